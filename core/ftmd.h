@@ -1,0 +1,256 @@
+/*
+ * ftmd.h -- friction tuned mass damper: response, limit friction, design.
+ *
+ * Pure computation: no I/O, no global state; every function is reentrant and
+ * may be called from any number of threads at once.  All quantities are in the
+ * nondimensional form of docs/physics.md unless a name says otherwise
+ * (ftmd_physical holds SI units).
+ *
+ * Ownership: the library never allocates memory that it hands to the caller.
+ * Every output array is caller-owned and sized as each function documents.
+ * Errors are reported through a caller-provided ftmd_error (may be NULL).
+ */
+#ifndef FTMD_H
+#define FTMD_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The one place the version is defined (the Makefile reads it from here). */
+#define FTMD_VERSION_STRING "0.1.0"
+
+/* Version of the library actually linked. */
+const char *ftmd_version(void);
+
+/* ---------------------------------------------------------------- errors */
+
+typedef enum {
+    FTMD_OK = 0,
+    FTMD_EINVAL,      /* a parameter is out of range; error.field names it */
+    FTMD_ENOSOLUTION, /* the design problem has no solution */
+    FTMD_EUNBOUNDED,  /* no damping at a resonance: the amplitude is infinite */
+    FTMD_ELIMIT,      /* the request exceeds a compute limit */
+    FTMD_ENOMEM
+} ftmd_status;
+
+typedef struct {
+    ftmd_status code;
+    char field[32]; /* parameter at fault ("mu", "omega", ...), "" if none */
+    char text[200]; /* human-readable reason, naming the allowed range */
+} ftmd_error;
+
+/* --------------------------------------------------------- the system */
+
+/* Nondimensional parameters (physics.md §1). */
+typedef struct {
+    double r;       /* mass ratio m2/m1, > 0 */
+    double omega_a; /* tuning ratio ω2/ω1, > 0 */
+    double xi1;     /* primary damping ratio, [0, 1) */
+    double xi2;     /* absorber damping ratio, [0, 1) */
+    double mu;      /* friction coefficient, >= 0 */
+    double fe;      /* force ratio F0/N, > 0 */
+} ftmd_system;
+
+/* The same system in SI units. */
+typedef struct {
+    double m1, k1, c1;   /* primary: kg, N/m, N s/m */
+    double m2, k2, c2;   /* absorber: kg, N/m, N s/m */
+    double mu;           /* friction coefficient, - */
+    double normal_force; /* N on the contact, N */
+    double force;        /* forcing amplitude F0, N */
+} ftmd_physical;
+
+/* Upper bounds accepted by validation; far outside any real damper, they keep
+ * every computation finite. */
+#define FTMD_MAX_RATIO 1e6 /* r, omega_a, fe, mu */
+#define FTMD_OMEGA_MIN 1e-3
+#define FTMD_OMEGA_MAX 1e3
+
+/* Returns FTMD_OK or FTMD_EINVAL with the field and its range in err. */
+ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err);
+ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err);
+
+/* SI -> nondimensional.  Validates p, then the resulting system. */
+ftmd_status ftmd_physical_to_system(const ftmd_physical *p, ftmd_system *s,
+                                    ftmd_error *err);
+
+/* Nondimensional -> SI, given the primary (m1, k1) and the normal force. */
+void ftmd_system_to_physical(const ftmd_system *s, double m1, double k1,
+                             double normal_force, ftmd_physical *p);
+
+/* Scales of a physical system: ω1 = √(k1/m1) in rad/s and x_s = N/k1 in m. */
+double ftmd_physical_omega1(const ftmd_physical *p);
+double ftmd_physical_length(const ftmd_physical *p);
+
+/* Checks a nondimensional forcing frequency against [FTMD_OMEGA_MIN,
+ * FTMD_OMEGA_MAX]; field names it in err. */
+ftmd_status ftmd_omega_validate(double omega, const char *field,
+                                ftmd_error *err);
+
+/* ---------------------------------------- equivalent-damping response */
+
+typedef enum { FTMD_STICK = 0, FTMD_SLIP = 1 } ftmd_regime;
+
+/* Steady state at one frequency (physics.md §2). */
+typedef struct {
+    double y1, y2;          /* amplitudes of the primary and the absorber */
+    double mu_limit;        /* Eq 16 at this frequency */
+    double y1_uncontrolled; /* primary without absorber */
+    ftmd_regime regime;
+    int ambiguous; /* two positive slip roots: the larger was taken */
+} ftmd_point;
+
+/* Eq 14: amplitude with the absorber stuck to the primary. */
+double ftmd_stuck_amplitude(const ftmd_system *s, double omega);
+/* Eq 16: friction coefficient needed to keep the contact stuck. */
+double ftmd_mu_limit(const ftmd_system *s, double omega);
+/* Eq 15 in the stuck state: F_a = (μ_lim − μ)/r; positive means it slips. */
+double ftmd_friction_margin(const ftmd_system *s, double omega);
+/* Primary alone: fe / |1 − ω² + 2iξ1ω|. */
+double ftmd_uncontrolled_amplitude(const ftmd_system *s, double omega);
+
+/* One frequency.  FTMD_EUNBOUNDED when the amplitude is infinite. */
+ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
+                                           ftmd_point *out);
+
+/* n frequencies into out[0..n-1].  Stops at the first unbounded point with
+ * FTMD_EUNBOUNDED, err.field = "omega" and the index in err.text. */
+ftmd_status ftmd_response_equivalent(const ftmd_system *s, const double *omega,
+                                     size_t n, ftmd_point *out,
+                                     ftmd_error *err);
+
+typedef struct {
+    double omega; /* frequency of the maximum of |Y1| */
+    double y1;    /* the maximum */
+} ftmd_peak;
+
+/* Maximum of |Y1| near the sampled curve: each local maximum of y1[0..n-1]
+ * (sampled at omega[], ascending) is refined between its neighbours to the
+ * true maximum of the equivalent-damping response. */
+ftmd_status ftmd_peak_refine(const ftmd_system *s, const double *omega,
+                             const double *y1, size_t n, ftmd_peak *peak);
+
+/* Maximum of |Y1(ω)| over all ω in [FTMD_OMEGA_MIN, FTMD_OMEGA_MAX].
+ * FTMD_EUNBOUNDED if it is infinite. */
+ftmd_status ftmd_peak_global(const ftmd_system *s, ftmd_peak *peak);
+
+/* Resonances of the slipping system and μ_lim at each (physics.md §4). */
+typedef struct {
+    double theta[2];      /* undamped θ1 < θ2, Eqs 17-18 */
+    double mu_limit[2];   /* Eq 16 at θ1, θ2 */
+    int has_damped;       /* 1 when xi1 > 0 and ξ1 θi < 1 for both */
+    double theta_d[2];    /* damped θd1, θd2, Eq 28 (Rayleigh, β = 2ξ1) */
+    double mu_limit_d[2]; /* Eq 16 at θd1, θd2 */
+    double theta_stuck;   /* undamped resonance of the stuck system, 1/√(1+r) */
+} ftmd_resonances;
+
+void ftmd_resonances_compute(const ftmd_system *s, ftmd_resonances *out);
+
+/* ------------------------------------------------------------ design */
+
+typedef enum {
+    FTMD_EQUAL_RESONANCE = 0, /* the paper's: μ_lim equal at both resonances */
+    FTMD_MINMAX = 1           /* minimise the peak of |Y1(ω)| over (ωa, μ) */
+} ftmd_criterion;
+
+#define FTMD_MAX_ROOTS 8
+
+typedef struct {
+    double r, fe, xi1;
+    double xi2; /* minmax only; equal-resonance sets ξ2 = ξ1 ωa (Eq 27) */
+    ftmd_criterion criterion;
+} ftmd_design_request;
+
+typedef struct {
+    double omega_a, mu, xi2;
+    ftmd_peak peak; /* equivalent-damping peak of this design */
+} ftmd_design;
+
+typedef struct {
+    size_t n;                           /* designs found, >= 1 on success */
+    ftmd_design design[FTMD_MAX_ROOTS]; /* design[0] is the one to build:
+                                           lowest ωa for equal-resonance */
+    double y1_uncontrolled_peak;        /* INFINITY when xi1 = 0 */
+    int evaluations;                    /* objective evaluations (minmax) */
+} ftmd_design_result;
+
+ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
+                                ftmd_design_result *out, ftmd_error *err);
+
+typedef struct {
+    double fe, ya, xi1;
+    double xi2; /* minmax only */
+    ftmd_criterion criterion;
+} ftmd_inverse_request;
+
+typedef struct {
+    double r, omega_a, mu, xi2;
+    ftmd_peak peak; /* achieved equivalent-damping peak */
+} ftmd_inverse_design;
+
+typedef struct {
+    size_t n; /* designs found; design[0] has the smallest r */
+    ftmd_inverse_design design[FTMD_MAX_ROOTS];
+    int evaluations;
+} ftmd_inverse_result;
+
+ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
+                                ftmd_inverse_result *out, ftmd_error *err);
+
+/* ---------------------------------------- exact time-domain simulation */
+
+typedef struct {
+    unsigned max_periods;        /* settle for at most this many periods */
+    unsigned record_periods;     /* periods sampled once settled */
+    unsigned samples_per_period; /* samples per recorded period */
+    double tolerance; /* steady when the per-period amplitude changes by less
+                         than this (relative) over several periods */
+} ftmd_sim_options;
+
+#define FTMD_SIM_MAX_PERIODS 100000u
+#define FTMD_SIM_MAX_SAMPLES 100000u /* record_periods*samples_per_period */
+
+/* Defaults: 400 periods, 5 recorded, 64 samples each, tolerance 1e-6. */
+void ftmd_sim_options_default(ftmd_sim_options *opt);
+
+typedef struct {
+    double t;  /* nondimensional time τ from the start at rest */
+    double y1, y2;
+    ftmd_regime regime;
+} ftmd_sample;
+
+typedef struct {
+    double y1, y2;    /* steady amplitudes: half peak-to-peak, last period */
+    int converged;    /* 0 when max_periods passed before steadiness */
+    unsigned periods; /* periods integrated before the recording */
+    unsigned long stick_events, slip_events; /* transitions into each regime */
+    ftmd_regime regime; /* FTMD_SLIP if the contact slipped in the last
+                           settling period, else FTMD_STICK */
+} ftmd_steady;
+
+/* Number of ftmd_sample entries ftmd_simulate writes for opt. */
+size_t ftmd_simulate_samples(const ftmd_sim_options *opt);
+
+/* Integrates from rest at forcing frequency omega.  samples, if not NULL,
+ * receives ftmd_simulate_samples(opt) entries covering the recorded periods. */
+ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
+                          const ftmd_sim_options *opt, ftmd_sample *samples,
+                          ftmd_steady *steady, ftmd_error *err);
+
+/* Time-domain steady state at n frequencies: out[i].y1, .y2 and .regime from
+ * ftmd_simulate (no samples), .mu_limit and .y1_uncontrolled as in the
+ * equivalent method; converged[i] (caller-owned, n entries) is the steady
+ * flag of each point. */
+ftmd_status ftmd_response_time_domain(const ftmd_system *s,
+                                      const double *omega, size_t n,
+                                      const ftmd_sim_options *opt,
+                                      ftmd_point *out, int *converged,
+                                      ftmd_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* FTMD_H */
