@@ -46,7 +46,7 @@ typedef struct {
 
 /* Nondimensional parameters (physics.md §1). */
 typedef struct {
-    double r;       /* mass ratio m2/m1, > 0 */
+    double r;       /* mass ratio m2/m1, [1e-9, 1e6] */
     double omega_a; /* tuning ratio ω2/ω1, > 0 */
     double xi1;     /* primary damping ratio, [0, 1) */
     double xi2;     /* absorber damping ratio, [0, 1) */

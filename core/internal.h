@@ -1,0 +1,26 @@
+/* Private helpers shared by the core's modules; not installed. */
+#ifndef FTMD_INTERNAL_H
+#define FTMD_INTERNAL_H
+
+#include "ftmd.h"
+
+#if defined(__GNUC__)
+#define FTMD_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define FTMD_PRINTF(f, a)
+#endif
+
+/* π; M_PI is not in strict C11. */
+#define FTMD_PI 3.14159265358979323846
+
+/* Fills *err (which may be NULL) and returns code, so that a refusal is one
+ * statement: `return ftmd_fail(err, FTMD_EINVAL, "mu", "must be >= 0");`. */
+ftmd_status ftmd_fail(ftmd_error *err, ftmd_status code, const char *field,
+                      const char *fmt, ...) FTMD_PRINTF(4, 5);
+
+/* Checks lo <= x <= hi (or lo < x when lo_open), finite; the message names the
+ * range in interval notation. */
+ftmd_status ftmd_check_range(double x, double lo, int lo_open, double hi,
+                             int hi_open, const char *field, ftmd_error *err);
+
+#endif
