@@ -57,8 +57,9 @@ static void large_friction_is_stuck_sdof(void **state)
     }
 }
 
-/* In slip, the amplitude is self-consistent: with ce = 4μ/(πω|Z|) built from
- * the returned |Y1 − Y2|, the direct solve gives back the same Y1, Y2, Z. */
+/* In slip, the quadratic's root is the self-consistent amplitude: solving the
+ * linear system directly with ce = 4μ/(πω|Z|) at its fixed point gives the
+ * same |Y1| and |Y2|. */
 static void slip_amplitude_is_self_consistent(void **state)
 {
     (void)state;
