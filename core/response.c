@@ -5,10 +5,14 @@
 
 #include "internal.h"
 
+/* |x + iy|.  hypot() guards against an overflow that the validated ranges
+ * cannot reach, and costs a third of a response point. */
+static inline double modulus(double x, double y) { return sqrt(x * x + y * y); }
+
 double ftmd_stuck_amplitude(const ftmd_system *s, double omega)
 {
     double w2 = omega * omega;
-    return s->fe / hypot(1 - (1 + s->r) * w2, 2 * s->xi1 * omega);
+    return s->fe / modulus(1 - (1 + s->r) * w2, 2 * s->xi1 * omega);
 }
 
 double ftmd_mu_limit(const ftmd_system *s, double omega)
@@ -23,7 +27,7 @@ double ftmd_friction_margin(const ftmd_system *s, double omega)
 
 double ftmd_uncontrolled_amplitude(const ftmd_system *s, double omega)
 {
-    return s->fe / hypot(1 - omega * omega, 2 * s->xi1 * omega);
+    return s->fe / modulus(1 - omega * omega, 2 * s->xi1 * omega);
 }
 
 /* Relative amplitude |Z| of the slipping system, or 0 when no positive root
@@ -94,8 +98,8 @@ ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
             /* D = D0 + iω ce/r with ce = k/|Z|; Y2 = −D Z/ω², Y1 = Z (1 − D/ω²) */
             double dic = t.di + omega * (t.k / z) / s->r;
             out->regime = FTMD_SLIP;
-            out->y1 = z * hypot(t.qr, -dic / w2);
-            out->y2 = z * hypot(t.dr, dic) / w2;
+            out->y1 = z * modulus(t.qr, -dic / w2);
+            out->y2 = z * modulus(t.dr, dic) / w2;
             return FTMD_OK;
         }
     }
@@ -117,7 +121,7 @@ static int undamped_slip_unbounded(const ftmd_system *s)
     for (int i = 0; i < 2; i++) {
         slip_terms t;
         slip_terms_at(s, res.theta[i], &t);
-        double friction = hypot(t.d1r, t.d1i) * t.k;
+        double friction = modulus(t.d1r, t.d1i) * t.k;
         if (s->mu < res.mu_limit[i] && friction < s->fe)
             return 1;
     }
