@@ -37,28 +37,43 @@ LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 LIB       := $(BUILD)/libftmd.a
-PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench
+# server/main.c is the program; the other server modules form a library the
+# unit tests link too.
+SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c))
+SRV_OBJ   := $(SRV_SRC:%.c=$(BUILD)/obj/%.o)
+SRV_LIB   := $(BUILD)/libftmd-server.a
+PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
-.PHONY: all test test-unit test-cli bench clean
+.PHONY: all test bench run clean
 all: $(LIB) $(PROGRAMS) $(TEST_BIN)
 
-$(BUILD)/obj/%.o: %.c $(wildcard core/*.h api/*.h)
+$(BUILD)/obj/%.o: %.c $(wildcard core/*.h api/*.h server/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(SRV_LIB): $(SRV_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
 $(BUILD)/ftmd: cli/ftmd.c $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
 
+$(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(LIB)
+	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) -pthread -o $@
+
+run: $(BUILD)/ftmd-server
+	$(BUILD)/ftmd-server
+
 $(BUILD)/ftmd-bench: bench/bench.c $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/support.h $(LIB)
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/support.h $(SRV_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) -Itests/unit $< $(LIB) $(LDFLAGS) $(LIB_LIBS) $(TEST_LIBS) -o $@
+	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver -Itests/unit $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) $(TEST_LIBS) -pthread -o $@
 
 test: all
 	@scripts/run-tests $(BUILD)
