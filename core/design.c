@@ -1,0 +1,402 @@
+/* Optimum design (physics.md §4): the paper's equal-resonance criterion and a
+ * min-max design that minimises the actual equivalent-damping peak. */
+#include <float.h>
+#include <math.h>
+#include <nlopt.h>
+
+#include "design_internal.h"
+
+/* ------------------------------------------------------- root finding */
+
+/* Brent's method on [a, b] with f(a), f(b) of opposite signs: inverse
+ * quadratic or secant steps, falling back to bisection whenever they do not
+ * shrink the bracket fast enough.  NaN when f leaves its domain inside. */
+static double brent_root(ftmd_scalar_fn f, void *ctx, double a, double b,
+                         double fa, double fb)
+{
+    double c = b, fc = fb, d = b - a, e = d;
+    for (int iter = 0; iter < 200; iter++) {
+        if ((fb > 0) == (fc > 0)) {
+            c = a, fc = fa;
+            d = e = b - a;
+        }
+        if (fabs(fc) < fabs(fb)) {
+            a = b, b = c, c = a;
+            fa = fb, fb = fc, fc = fa;
+        }
+        double tol = 2 * DBL_EPSILON * fabs(b) + 0.5e-12 * fabs(b);
+        double m = 0.5 * (c - b);
+        if (fabs(m) <= tol || fb == 0)
+            return b;
+        if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
+            double s = fb / fa, p, q;
+            if (a == c) {
+                p = 2 * m * s, q = 1 - s;
+            } else {
+                double qa = fa / fc, rb = fb / fc;
+                p = s * (2 * m * qa * (qa - rb) - (b - a) * (rb - 1));
+                q = (qa - 1) * (rb - 1) * (s - 1);
+            }
+            if (p > 0)
+                q = -q;
+            else
+                p = -p;
+            if (2 * p < fmin(3 * m * q - fabs(tol * q), fabs(e * q))) {
+                e = d, d = p / q;
+            } else {
+                d = e = m;
+            }
+        } else {
+            d = e = m;
+        }
+        a = b, fa = fb;
+        b += fabs(d) > tol ? d : (m > 0 ? tol : -tol);
+        fb = f(b, ctx);
+        if (isnan(fb))
+            return NAN;
+    }
+    return b;
+}
+
+/* A refined point is a root only if f is small there compared with the
+ * bracket's ends: a jump of f (a branch that ends) also changes sign. */
+#define ROOT_RESIDUAL 1e-6
+
+size_t ftmd_roots_log_scan(ftmd_scalar_fn f, void *ctx, double lo, double hi,
+                           int points, double *roots, size_t max)
+{
+    size_t n = 0;
+    double x0 = lo, f0 = f(lo, ctx);
+    for (int i = 1; i < points && n < max; i++) {
+        double x1 = lo * pow(hi / lo, (double)i / (points - 1));
+        double f1 = f(x1, ctx);
+        if (f1 == 0) {
+            roots[n++] = x1;
+        } else if ((f0 < 0 && f1 > 0) || (f0 > 0 && f1 < 0)) {
+            double x = brent_root(f, ctx, x0, x1, f0, f1);
+            double fx = isnan(x) ? NAN : f(x, ctx);
+            if (fabs(fx) <= ROOT_RESIDUAL * fmax(fabs(f0), fabs(f1)))
+                roots[n++] = x;
+        }
+        x0 = x1, f0 = f1;
+    }
+    return n;
+}
+
+/* ------------------------------------------------ equal resonance */
+
+/* The damped criterion is used only while both modes keep a resonance: modal
+ * damping ξ1θi below 1/√2.  Closer to critical damping Eq 28 sends θd2 back
+ * down through the stuck resonance, where μ_lim peaks, and that produces a
+ * spurious pair of roots just below ξ1θ2 = 1 at every ξ1 > 0 (at r = 0.1:
+ * ωa ≈ 19.05 for ξ1 = 0.05, ≈ 2.9 and 3.0 for ξ1 = 0.3). */
+#define MODAL_DAMPING_MAX 0.70710678118654752
+/* Tunings scanned for the damped criterion (logarithmic grid). */
+#define TUNING_SCAN_MIN 1e-2
+#define TUNING_SCAN_MAX 1e2
+#define TUNING_SCAN_POINTS 800
+
+ftmd_design ftmd_equal_resonance_undamped(double r, double fe)
+{
+    ftmd_design d = {.omega_a = 1 / sqrt(1 + r),
+                     .mu = fe * sqrt(r / (1 + r)),
+                     .xi2 = 0};
+    return d;
+}
+
+/* The Rayleigh-damped system of Section 4.2 at tuning omega_a: ξ2 = ξ1 ωa
+ * (Eq 27); the friction does not enter the resonances. */
+static ftmd_system rayleigh_system(const ftmd_system *base, double omega_a)
+{
+    ftmd_system s = *base;
+    s.omega_a = omega_a;
+    s.xi2 = s.xi1 * omega_a;
+    return s;
+}
+
+/* μ_lim(θd1) − μ_lim(θd2) (Eq 16 at Eq 28), NaN outside the admissible
+ * modal damping. */
+static double resonance_mismatch(double omega_a, void *ctx)
+{
+    ftmd_system s = rayleigh_system(ctx, omega_a);
+    ftmd_resonances res;
+    ftmd_resonances_compute(&s, &res);
+    if (!res.has_damped || s.xi1 * res.theta[1] >= MODAL_DAMPING_MAX)
+        return NAN;
+    return res.mu_limit_d[0] - res.mu_limit_d[1];
+}
+
+/* The tuning at which ξ1θ2 reaches MODAL_DAMPING_MAX: θ2 = t solves
+ * θ⁴ − Sθ² + ωa² = 0, so ωa² = t²(t² − 1)/((1+r)t² − 1).  0 when even
+ * ωa → 0 (θ2 → 1) is beyond it. */
+static double tuning_limit(double r, double xi1)
+{
+    double t2 = pow(MODAL_DAMPING_MAX / xi1, 2);
+    return t2 > 1 ? sqrt(t2 * (t2 - 1) / ((1 + r) * t2 - 1)) : 0;
+}
+
+size_t ftmd_equal_resonance_tunings(double r, double xi1, double fe,
+                                    ftmd_design *d, size_t max)
+{
+    if (xi1 == 0) {
+        d[0] = ftmd_equal_resonance_undamped(r, fe);
+        return 1;
+    }
+    ftmd_system base = {.r = r, .xi1 = xi1, .fe = fe};
+    double hi = fmin(tuning_limit(r, xi1), TUNING_SCAN_MAX);
+    double wa[FTMD_MAX_ROOTS];
+    if (max > FTMD_MAX_ROOTS)
+        max = FTMD_MAX_ROOTS;
+    if (hi <= TUNING_SCAN_MIN)
+        return 0;
+    size_t n = ftmd_roots_log_scan(resonance_mismatch, &base, TUNING_SCAN_MIN,
+                                   hi, TUNING_SCAN_POINTS, wa, max);
+    for (size_t i = 0; i < n; i++) {
+        ftmd_system s = rayleigh_system(&base, wa[i]);
+        ftmd_resonances res;
+        ftmd_resonances_compute(&s, &res);
+        d[i] = (ftmd_design){.omega_a = wa[i], .mu = res.mu_limit_d[0],
+                             .xi2 = s.xi2};
+    }
+    return n;
+}
+
+double ftmd_uncontrolled_peak(double fe, double xi1)
+{
+    if (xi1 == 0)
+        return INFINITY;
+    /* The maximum at ω² = 1 − 2ξ1² exists only below ξ1 = 1/√2; above, the
+     * amplitude falls from its static value fe. */
+    if (2 * xi1 * xi1 >= 1)
+        return fe;
+    return fe / (2 * xi1 * sqrt(1 - xi1 * xi1));
+}
+
+void ftmd_design_peak(const ftmd_system *s, ftmd_design *d)
+{
+    ftmd_system x = *s;
+    x.omega_a = d->omega_a, x.mu = d->mu, x.xi2 = d->xi2;
+    if (ftmd_peak_global(&x, &d->peak))
+        d->peak.y1 = INFINITY;
+}
+
+/* ------------------------------------------------------------ min-max */
+
+/* The search box, in variables that make it independent of r and fe: the
+ * tuning relative to the stuck resonance, ωa √(1+r), and μ/fe (the response
+ * scales with fe at fixed μ/fe). */
+#define MINMAX_TUNING_LO 0.3
+#define MINMAX_TUNING_HI 2.0
+#define MINMAX_FRICTION_HI 3.0
+#define MINMAX_XTOL 1e-6
+#define MINMAX_MAXEVAL 2000 /* per design, all searches together */
+/* Objective of an unbounded response: finite, so the simplex can leave it. */
+#define MINMAX_UNBOUNDED 1e12
+
+/* A coarse grid picks one more start.  The objective has plateaus: with
+ * enough friction its peak is the stuck system's, whatever ωa and μ are, and
+ * a local search started there never leaves (at r = 0.1, ξ1 = 0.2 from the
+ * equal-resonance design it stops at 2.67; the optimum is 1.89 at a quarter
+ * of that friction).  Friction is gridded relative to √(r/(1+r)), the
+ * undamped equal-resonance value. */
+static const double grid_tuning[] = {0.4, 0.7, 0.8, 0.9, 1.0, 1.1, 1.4};
+static const double grid_friction[] = {0.02, 0.1, 0.25, 0.5, 0.75, 1.0};
+
+typedef struct {
+    ftmd_system s; /* r, xi1, xi2, fe of the design */
+    int evaluations;
+} minmax_problem;
+
+static ftmd_system minmax_system(const minmax_problem *p, const double *x)
+{
+    ftmd_system s = p->s;
+    s.omega_a = x[0] / sqrt(1 + s.r);
+    s.mu = x[1] * s.fe;
+    return s;
+}
+
+static double minmax_objective(unsigned n, const double *x, double *grad,
+                               void *data)
+{
+    minmax_problem *p = data;
+    ftmd_system s = minmax_system(p, x);
+    ftmd_peak peak;
+    (void)n, (void)grad;
+    p->evaluations++;
+    return ftmd_peak_global(&s, &peak) ? MINMAX_UNBOUNDED : peak.y1 / s.fe;
+}
+
+/* The best point so far, in the search variables. */
+typedef struct {
+    double x[2], f;
+} minmax_point;
+
+/* One Nelder-Mead search from start (clamped into the box), with a simplex
+ * of `scale` times the start's size and at most `budget` evaluations;
+ * returns the point it ends at, f < 0 when NLopt ran out of memory. */
+static minmax_point minmax_search(nlopt_opt opt, minmax_point start,
+                                  double scale, int budget)
+{
+    const double lo[2] = {MINMAX_TUNING_LO, 0};
+    const double hi[2] = {MINMAX_TUNING_HI, MINMAX_FRICTION_HI};
+    minmax_point p = start;
+    double step[2];
+    for (int i = 0; i < 2; i++) {
+        p.x[i] = fmin(fmax(p.x[i], lo[i]), hi[i]);
+        step[i] = scale * fmax(fmin(p.x[i], hi[i] - p.x[i]), 1e-3);
+    }
+    nlopt_set_initial_step(opt, step);
+    nlopt_set_maxeval(opt, budget);
+    p.f = HUGE_VAL; /* stays so if NLopt refuses to start */
+    if (nlopt_optimize(opt, p.x, &p.f) == NLOPT_OUT_OF_MEMORY)
+        p.f = -1;
+    return p;
+}
+
+static minmax_point grid_start(minmax_problem *p)
+{
+    size_t nt = sizeof grid_tuning / sizeof *grid_tuning;
+    size_t nf = sizeof grid_friction / sizeof *grid_friction;
+    double unit = sqrt(p->s.r / (1 + p->s.r));
+    minmax_point best = {{1, unit}, HUGE_VAL};
+    for (size_t i = 0; i < nt; i++)
+        for (size_t j = 0; j < nf; j++) {
+            minmax_point g = {{grid_tuning[i], grid_friction[j] * unit}, 0};
+            g.f = minmax_objective(2, g.x, NULL, p);
+            if (g.f < best.f)
+                best = g;
+        }
+    return best;
+}
+
+/* Local searches from every start and the grid's best, then one restart
+ * from the best with a fresh, smaller simplex: Nelder-Mead can stall on the
+ * kinks of a max of several peaks, and a restart is the standard remedy.
+ * All of it shares MINMAX_MAXEVAL evaluations. */
+static ftmd_status minmax_optimize(nlopt_opt opt, minmax_problem *p,
+                                   const ftmd_design *start, size_t n,
+                                   minmax_point *best)
+{
+    *best = grid_start(p);
+    minmax_point grid = *best;
+    for (size_t i = 0; i <= n + 1; i++) {
+        int budget = MINMAX_MAXEVAL - p->evaluations;
+        if (budget <= 0)
+            break;
+        minmax_point s = i == n + 1 ? *best : grid;
+        if (i < n)
+            s = (minmax_point){{start[i].omega_a * sqrt(1 + p->s.r),
+                                start[i].mu / p->s.fe}, 0};
+        minmax_point m = minmax_search(opt, s, i == n + 1 ? 0.02 : 0.1,
+                                       budget);
+        if (m.f < 0)
+            return FTMD_ENOMEM;
+        if (m.f < best->f)
+            *best = m;
+    }
+    return FTMD_OK;
+}
+
+ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
+                               size_t n, ftmd_design *out, int *evaluations,
+                               ftmd_error *err)
+{
+    const double lo[2] = {MINMAX_TUNING_LO, 0};
+    const double hi[2] = {MINMAX_TUNING_HI, MINMAX_FRICTION_HI};
+    minmax_problem p = {.s = *s, .evaluations = 0};
+    minmax_point best;
+    /* Nelder-Mead: on this non-smooth objective it reached the lowest peaks
+     * (checked against a dense grid); Sbplx stalled on some, BOBYQA and COBYLA
+     * stop early because their smooth models do not fit the kinks. */
+    nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, 2);
+    if (!opt)
+        return ftmd_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
+    nlopt_set_min_objective(opt, minmax_objective, &p);
+    nlopt_set_lower_bounds(opt, lo);
+    nlopt_set_upper_bounds(opt, hi);
+    nlopt_set_xtol_rel(opt, MINMAX_XTOL);
+    ftmd_status st = minmax_optimize(opt, &p, start, n, &best);
+    nlopt_destroy(opt);
+    *evaluations += p.evaluations;
+    if (st)
+        return ftmd_fail(err, st, "", "out of memory (NLopt)");
+    if (!(best.f < MINMAX_UNBOUNDED))
+        return ftmd_fail(err, FTMD_ENOSOLUTION, "",
+                         "no min-max design with a bounded response was found "
+                         "(omega_a sqrt(1+r) in [%g, %g], mu/fe in [0, %g])",
+                         MINMAX_TUNING_LO, MINMAX_TUNING_HI,
+                         MINMAX_FRICTION_HI);
+    ftmd_system d = minmax_system(&p, best.x);
+    *out = (ftmd_design){.omega_a = d.omega_a, .mu = d.mu, .xi2 = d.xi2};
+    ftmd_design_peak(s, out);
+    return FTMD_OK;
+}
+
+/* ------------------------------------------------------------ requests */
+
+ftmd_status ftmd_criterion_validate(ftmd_criterion c, ftmd_error *err)
+{
+    if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX)
+        return ftmd_fail(err, FTMD_EINVAL, "criterion",
+                         "criterion must be equal-resonance or minmax");
+    return FTMD_OK;
+}
+
+/* The ranges of r, xi1, xi2 and fe are the system's, so they are checked as
+ * one (ωa = 1 and μ = 0 stand in for the unknowns).  ξ2 is an input of
+ * min-max only; equal resonance derives it. */
+static ftmd_status validate_optimum(const ftmd_design_request *q,
+                                    ftmd_error *err)
+{
+    ftmd_status st = ftmd_criterion_validate(q->criterion, err);
+    if (st)
+        return st;
+    ftmd_system s = {.r = q->r, .omega_a = 1, .xi1 = q->xi1,
+                     .xi2 = q->criterion == FTMD_MINMAX ? q->xi2 : 0,
+                     .mu = 0, .fe = q->fe};
+    return ftmd_system_validate(&s, err);
+}
+
+/* Starts of a min-max search: the undamped closed form, and with damping
+ * also the lowest damped equal-resonance root when it exists. */
+static size_t minmax_starts(const ftmd_system *s, ftmd_design *start)
+{
+    start[0] = ftmd_equal_resonance_undamped(s->r, s->fe);
+    if (s->xi1 == 0)
+        return 1;
+    return 1 + (ftmd_equal_resonance_tunings(s->r, s->xi1, s->fe, start + 1,
+                                             1) > 0);
+}
+
+ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
+                                ftmd_design_result *out, ftmd_error *err)
+{
+    ftmd_status st = validate_optimum(req, err);
+    if (st)
+        return st;
+    ftmd_system s = {.r = req->r, .xi1 = req->xi1, .xi2 = req->xi2,
+                     .fe = req->fe};
+    out->n = 0;
+    out->evaluations = 0;
+    out->y1_uncontrolled_peak = ftmd_uncontrolled_peak(s.fe, s.xi1);
+    if (req->criterion == FTMD_MINMAX) {
+        ftmd_design start[2];
+        size_t n = minmax_starts(&s, start);
+        st = ftmd_minmax_design(&s, start, n, &out->design[0],
+                                &out->evaluations, err);
+        out->n = st == FTMD_OK;
+        return st;
+    }
+    out->n = ftmd_equal_resonance_tunings(s.r, s.xi1, s.fe, out->design,
+                                          FTMD_MAX_ROOTS);
+    if (out->n == 0)
+        return ftmd_fail(err, FTMD_ENOSOLUTION, "xi1",
+                         "the equal-resonance criterion has no solution at "
+                         "xi1 = %g, r = %g (it holds only for low damping: "
+                         "modal damping below 1/sqrt(2)); use criterion "
+                         "minmax",
+                         s.xi1, s.r);
+    for (size_t i = 0; i < out->n; i++)
+        ftmd_design_peak(&s, &out->design[i]);
+    return FTMD_OK;
+}
