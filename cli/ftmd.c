@@ -1,0 +1,163 @@
+/*
+ * ftmd -- the command-line face of the JSON API.
+ *
+ *   ftmd ENDPOINT [FILE]     request from FILE (or stdin), answer on stdout
+ *
+ * The answer is the API's body, byte for byte what the HTTP server sends.
+ * Exit status: 0 answered, 1 refused (the problem is on stdout), 2 usage
+ * error or I/O failure (message on stderr).
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api.h"
+#include "ftmd.h"
+
+/* Requests above this size are refused like an over-large HTTP body. */
+#define MAX_REQUEST (16u << 20)
+
+enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
+
+static void usage(FILE *to)
+{
+    fprintf(to,
+            "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
+            "(default: stdin)\n"
+            "       ftmd --help | --version\n"
+            "exit status: 0 answered, 1 refused (problem on stdout), "
+            "2 usage error\n");
+}
+
+static void help(void)
+{
+    usage(stdout);
+    printf("\nendpoints, each with an example request:\n");
+    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
+        printf("  %-15s %s\n", ftmd_api_endpoint_name(i),
+               ftmd_api_endpoint_example(i));
+    printf("\nreference: docs/api.md\n");
+}
+
+static int known_endpoint(const char *name)
+{
+    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
+        if (!strcmp(name, ftmd_api_endpoint_name(i)))
+            return 1;
+    return 0;
+}
+
+static int unknown_endpoint(const char *name)
+{
+    fprintf(stderr, "ftmd: unknown endpoint \"%s\"; the endpoints are:", name);
+    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
+        fprintf(stderr, " %s", ftmd_api_endpoint_name(i));
+    fprintf(stderr, "\n");
+    return EXIT_USAGE;
+}
+
+/* Reads all of in, up to MAX_REQUEST + 1 bytes (one more tells "too
+ * large").  NULL on a read error. */
+static char *slurp(FILE *in, size_t *length)
+{
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t want = cap - n;
+        if (want > MAX_REQUEST + 1 - n)
+            want = MAX_REQUEST + 1 - n;
+        size_t got = fread(buf + n, 1, want, in);
+        n += got;
+        if (got < want || n > MAX_REQUEST)
+            break;
+        if (n == cap) {
+            char *bigger = realloc(buf, cap *= 2);
+            if (!bigger)
+                free(buf);
+            buf = bigger;
+        }
+    }
+    if (buf && ferror(in)) {
+        free(buf);
+        buf = NULL;
+    }
+    *length = n;
+    return buf;
+}
+
+static int answer(const char *endpoint, const char *path)
+{
+    int stdin_input = !path || !strcmp(path, "-");
+    FILE *in = stdin_input ? stdin : fopen(path, "rb");
+    size_t length;
+    char *body;
+    ftmd_api_answer a;
+    if (!in) {
+        fprintf(stderr, "ftmd: cannot open %s: %s\n", path, strerror(errno));
+        return EXIT_USAGE;
+    }
+    body = slurp(in, &length);
+    if (!body)
+        fprintf(stderr, "ftmd: cannot read %s: %s\n",
+                stdin_input ? "stdin" : path, strerror(errno));
+    if (!stdin_input)
+        fclose(in);
+    if (!body)
+        return EXIT_USAGE;
+    if (length > MAX_REQUEST) {
+        char detail[96];
+        snprintf(detail, sizeof detail, "the request is over %u bytes",
+                 MAX_REQUEST);
+        ftmd_api_problem(FTMD_PROBLEM_BODY_TOO_LARGE, NULL, detail, &a);
+    } else {
+        ftmd_api_handle(endpoint, body, length, &a);
+    }
+    free(body);
+    int refused = ftmd_api_is_problem(&a);
+    int written = a.body && fwrite(a.body, 1, a.length, stdout) == a.length;
+    ftmd_api_answer_free(&a);
+    if (!written || fflush(stdout)) {
+        fprintf(stderr, "ftmd: cannot write the answer\n");
+        return EXIT_USAGE;
+    }
+    return refused ? EXIT_REFUSED : EXIT_ANSWERED;
+}
+
+int main(int argc, char **argv)
+{
+    const char *arg[2] = {NULL, NULL};
+    int n = 0, options = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (options && (!strcmp(a, "--help") || !strcmp(a, "-h"))) {
+            help();
+            return EXIT_ANSWERED;
+        }
+        if (options && !strcmp(a, "--version")) {
+            printf("ftmd %s\n", ftmd_version());
+            return EXIT_ANSWERED;
+        }
+        if (options && !strcmp(a, "--")) {
+            options = 0;
+        } else if (options && a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "ftmd: unknown option %s\n", a);
+            usage(stderr);
+            return EXIT_USAGE;
+        } else if (n < 2) {
+            arg[n++] = a;
+        } else {
+            fprintf(stderr, "ftmd: too many arguments\n");
+            usage(stderr);
+            return EXIT_USAGE;
+        }
+    }
+    if (n == 0) {
+        fprintf(stderr, "ftmd: no endpoint given\n");
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    if (!known_endpoint(arg[0]))
+        return unknown_endpoint(arg[0]);
+    return answer(arg[0], arg[1]);
+}
