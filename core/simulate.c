@@ -410,7 +410,8 @@ static int poly_first_zero(const sim_poly *p, double len, double *root)
 
 /* --------------------------------------------------------------- events */
 
-/* The first event of the current regime in (0, len] from x; 0 if none. */
+/* The first event of the current regime in (0, len] on the expansion t of
+ * n terms; 0 if none. */
 static int next_event(const sim_model *md, const sim_state *st,
                       const double t[][X_N], int n, double len, double *at)
 {
@@ -453,7 +454,9 @@ static void enter_slip(sim_state *st, double mu, int dir)
     st->x[X_F] = mu * dir;
 }
 
-/* Applies the transition at an event located at state x (= st->x). */
+/* Applies the transition at an event located at st->x.  A slip that ends
+ * either sticks (a stick event) or reverses, which stays a slip and is not
+ * counted; a stick that ends starts a slip (a slip event). */
 static void transition(const sim_model *md, sim_state *st)
 {
     double *x = st->x;
@@ -692,6 +695,11 @@ void ftmd_sim_options_default(ftmd_sim_options *opt)
 
 size_t ftmd_simulate_samples(const ftmd_sim_options *opt)
 {
+    ftmd_sim_options defaults;
+    if (!opt) { /* as ftmd_simulate does */
+        ftmd_sim_options_default(&defaults);
+        opt = &defaults;
+    }
     return (size_t)opt->record_periods * opt->samples_per_period;
 }
 
