@@ -212,6 +212,9 @@ typedef struct {
 
 #define FTMD_SIM_MAX_PERIODS 100000u
 #define FTMD_SIM_MAX_SAMPLES 100000u /* record_periods*samples_per_period */
+/* Compute budget of one call of ftmd_simulate or ftmd_response_time_domain,
+ * in exact integration steps (about 20-50 ns each): past it, FTMD_ELIMIT. */
+#define FTMD_SIM_STEP_BUDGET 50000000.0
 
 /* Defaults: 400 periods, 5 recorded, 64 samples each, tolerance 1e-6. */
 void ftmd_sim_options_default(ftmd_sim_options *opt);
@@ -230,6 +233,11 @@ typedef struct {
     ftmd_regime regime; /* FTMD_SLIP if the contact slipped in the last
                            settling period, else FTMD_STICK */
 } ftmd_steady;
+
+/* Integration steps per forcing period that ftmd_simulate takes for s at
+ * omega (more for stiff systems and low frequencies); 0 when it would need
+ * more than the simulator allows. */
+unsigned ftmd_simulate_steps(const ftmd_system *s, double omega);
 
 /* Number of ftmd_sample entries ftmd_simulate writes for opt. */
 size_t ftmd_simulate_samples(const ftmd_sim_options *opt);

@@ -741,6 +741,26 @@ static void record(sim_model *md, sim_state *st, const ftmd_sim_options *opt,
                    ((double)settled + p) * spp, dt);
 }
 
+unsigned ftmd_simulate_steps(const ftmd_system *s, double omega)
+{
+    sim_model md;
+    model_init(&md, s, omega);
+    return model_steps_needed(&md);
+}
+
+/* Refuses a run of `periods` periods at `steps` steps each past the budget. */
+static ftmd_status check_budget(double steps, const char *field,
+                                ftmd_error *err)
+{
+    if (steps <= FTMD_SIM_STEP_BUDGET)
+        return FTMD_OK;
+    return ftmd_fail(err, FTMD_ELIMIT, field,
+                     "the simulation needs %.3g integration steps, over the "
+                     "limit of %.3g; ask for fewer periods or frequencies, or "
+                     "higher frequencies",
+                     steps, FTMD_SIM_STEP_BUDGET);
+}
+
 ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
                           const ftmd_sim_options *opt, ftmd_sample *samples,
                           ftmd_steady *steady, ftmd_error *err)
@@ -766,6 +786,9 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
                          "the system's fastest motion needs more than %u time "
                          "steps per forcing period at omega = %g",
                          SIM_MAX_STEPS, omega);
+    double periods = opt->max_periods + (samples ? opt->record_periods : 0);
+    if ((code = check_budget(periods * steps, "periods", err)))
+        return code;
     model_set_steps(&md, steps);
 
     sim_state st;
@@ -807,9 +830,23 @@ ftmd_status ftmd_response_time_domain(const ftmd_system *s,
     if (n > 0 && (!omega || !out || !converged))
         return ftmd_fail(err, FTMD_EINVAL, "omega",
                          "omega, out and converged must hold n entries");
+    ftmd_sim_options defaults;
+    if (!opt) {
+        ftmd_sim_options_default(&defaults);
+        opt = &defaults;
+    }
+    ftmd_status code = s ? ftmd_system_validate(s, err) : FTMD_OK;
+    if (code)
+        return code;
+    double total = 0; /* worst case: no point settles early */
+    for (size_t i = 0; s && i < n; i++)
+        if (ftmd_omega_validate(omega[i], "omega", NULL) == FTMD_OK)
+            total += (double)ftmd_simulate_steps(s, omega[i]) * opt->max_periods;
+    if ((code = check_budget(total, "omega", err)))
+        return code;
     for (size_t i = 0; i < n; i++) {
         ftmd_steady st;
-        ftmd_status code = ftmd_simulate(s, omega[i], opt, NULL, &st, err);
+        code = ftmd_simulate(s, omega[i], opt, NULL, &st, err);
         if (code) {
             if (err && strcmp(err->field, "omega") == 0) {
                 char why[sizeof err->text];

@@ -466,6 +466,36 @@ static void sweep_names_the_bad_frequency(void **state)
     assert_non_null(strstr(err.text, "omega[1]"));
 }
 
+/* The budget FTMD_SIM_STEP_BUDGET bounds every call: at ω = 1e-3 a period
+ * takes ftmd_simulate_steps() steps, so a run of budget/steps + 1 periods is
+ * refused naming "periods", and a sweep over the budget names "omega". */
+static void compute_budget_is_enforced(void **state)
+{
+    (void)state;
+    ftmd_system s = {.r = 0.1, .omega_a = 1, .xi1 = 0.01, .xi2 = 0.01,
+                     .mu = 0.1, .fe = 1};
+    unsigned steps = ftmd_simulate_steps(&s, 1e-3);
+    assert_true(steps >= 64);
+    ftmd_sim_options opt;
+    ftmd_sim_options_default(&opt);
+    opt.max_periods = (unsigned)(FTMD_SIM_STEP_BUDGET / steps) + 1;
+    ftmd_error err;
+    assert_int_equal(ftmd_simulate(&s, 1e-3, &opt, NULL, NULL, &err),
+                     FTMD_ELIMIT);
+    assert_string_equal(err.field, "periods");
+    double w[2000];
+    ftmd_point out[2000];
+    int conv[2000];
+    for (int i = 0; i < 2000; i++)
+        w[i] = 1e-3;
+    ftmd_sim_options_default(&opt);
+    assert_true(2000.0 * steps * opt.max_periods > FTMD_SIM_STEP_BUDGET);
+    assert_int_equal(ftmd_response_time_domain(&s, w, 2000, &opt, out, conv,
+                                               &err),
+                     FTMD_ELIMIT);
+    assert_string_equal(err.field, "omega");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -484,6 +514,7 @@ int main(void)
         cmocka_unit_test(too_stiff_refused_with_limit),
         cmocka_unit_test(sweep_fills_every_point),
         cmocka_unit_test(sweep_names_the_bad_frequency),
+        cmocka_unit_test(compute_budget_is_enforced),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
