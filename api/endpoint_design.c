@@ -103,25 +103,20 @@ static void emit_head(ftmd_out *o, const ftmd_input *in, ftmd_criterion c)
 /* ------------------------------------------------------------ design */
 
 static const ftmd_number_spec design_spec[] = {
-    {"r", offsetof(ftmd_design_request, r), FTMD_REQUIRED, 0, "a number > 0"},
-    {"fe", offsetof(ftmd_design_request, fe), FTMD_REQUIRED, 0,
-     "a number > 0"},
-    {"xi1", offsetof(ftmd_design_request, xi1), FTMD_DEFAULT, 0,
-     "a number in [0, 1)"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_POSITIVE(ftmd_design_request, r),
+    FTMD_SPEC_POSITIVE(ftmd_design_request, fe),
+    FTMD_SPEC_DAMPING_RATIO(ftmd_design_request, xi1),
+    FTMD_NUMBERS_END};
 
+/* k2 and c2 are the unknowns. */
 static const ftmd_number_spec design_si_spec[] = {
-    {"m1", offsetof(ftmd_physical, m1), FTMD_REQUIRED, 0, "a mass > 0 in kg"},
-    {"k1", offsetof(ftmd_physical, k1), FTMD_REQUIRED, 0,
-     "a stiffness > 0 in N/m"},
-    {"c1", offsetof(ftmd_physical, c1), FTMD_DEFAULT, 0,
-     "a damping >= 0 in N s/m"},
-    {"m2", offsetof(ftmd_physical, m2), FTMD_REQUIRED, 0, "a mass > 0 in kg"},
-    {"normal_force", offsetof(ftmd_physical, normal_force), FTMD_REQUIRED, 0,
-     "a force > 0 in N"},
-    {"force", offsetof(ftmd_physical, force), FTMD_REQUIRED, 0,
-     "a force amplitude > 0 in N"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_MASS(m1),
+    FTMD_SPEC_STIFFNESS(k1),
+    FTMD_SPEC_DAMPING(c1),
+    FTMD_SPEC_MASS(m2),
+    FTMD_SPEC_NORMAL_FORCE,
+    FTMD_SPEC_FORCE,
+    FTMD_NUMBERS_END};
 
 int ftmd_design_parse(json_t *root, ftmd_input *in, ftmd_fault *fault)
 {
@@ -173,33 +168,29 @@ void ftmd_design_run(const ftmd_input *in, ftmd_out *o)
 /* ---------------------------------------------------- inverse-design */
 
 static const ftmd_number_spec inverse_spec[] = {
-    {"fe", offsetof(ftmd_inverse_request, fe), FTMD_REQUIRED, 0,
-     "a number > 0"},
-    {"ya", offsetof(ftmd_inverse_request, ya), FTMD_REQUIRED, 0,
-     "a number > 0"},
-    {"xi1", offsetof(ftmd_inverse_request, xi1), FTMD_DEFAULT, 0,
-     "a number in [0, 1)"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_POSITIVE(ftmd_inverse_request, fe),
+    FTMD_SPEC_POSITIVE(ftmd_inverse_request, ya),
+    FTMD_SPEC_DAMPING_RATIO(ftmd_inverse_request, xi1),
+    FTMD_NUMBERS_END};
 
-/* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns. */
+/* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns.  p
+ * comes first so that the SI specs (offsets in an ftmd_physical) apply. */
 typedef struct {
     ftmd_physical p;
     double max_displacement;
 } inverse_si;
 
+_Static_assert(offsetof(inverse_si, p) == 0, "inverse_si must begin with p");
+
 static const ftmd_number_spec inverse_si_spec[] = {
-    {"m1", offsetof(inverse_si, p.m1), FTMD_REQUIRED, 0, "a mass > 0 in kg"},
-    {"k1", offsetof(inverse_si, p.k1), FTMD_REQUIRED, 0,
-     "a stiffness > 0 in N/m"},
-    {"c1", offsetof(inverse_si, p.c1), FTMD_DEFAULT, 0,
-     "a damping >= 0 in N s/m"},
-    {"normal_force", offsetof(inverse_si, p.normal_force), FTMD_REQUIRED, 0,
-     "a force > 0 in N"},
-    {"force", offsetof(inverse_si, p.force), FTMD_REQUIRED, 0,
-     "a force amplitude > 0 in N"},
-    {"max_displacement", offsetof(inverse_si, max_displacement),
-     FTMD_REQUIRED, 0, "a length > 0 in m"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_MASS(m1),
+    FTMD_SPEC_STIFFNESS(k1),
+    FTMD_SPEC_DAMPING(c1),
+    FTMD_SPEC_NORMAL_FORCE,
+    FTMD_SPEC_FORCE,
+    FTMD_NUMBER(inverse_si, max_displacement, FTMD_REQUIRED,
+                "a length > 0 in m"),
+    FTMD_NUMBERS_END};
 
 int ftmd_inverse_parse(json_t *root, ftmd_input *in, ftmd_fault *fault)
 {

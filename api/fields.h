@@ -5,6 +5,7 @@
 #define FTMD_API_FIELDS_H
 
 #include <jansson.h>
+#include <stddef.h>
 
 #include "problem.h"
 
@@ -30,6 +31,12 @@ typedef struct {
     double def;
     const char *allowed; /* "a number > 0": told when it is missing or wrong */
 } ftmd_number_spec;
+
+/* The spec of member M of struct T, read under the name M; a table of them
+ * ends with FTMD_NUMBERS_END. */
+#define FTMD_NUMBER(T, M, presence, allowed) \
+    {#M, offsetof(T, M), presence, 0, allowed}
+#define FTMD_NUMBERS_END {NULL, 0, FTMD_REQUIRED, 0, NULL}
 
 /* An interval for members the api checks itself. */
 typedef struct {

@@ -11,30 +11,23 @@
 #define PI 3.14159265358979323846
 
 static const ftmd_number_spec system_spec[] = {
-    {"r", offsetof(ftmd_system, r), FTMD_REQUIRED, 0, "a number > 0"},
-    {"omega_a", offsetof(ftmd_system, omega_a), FTMD_REQUIRED, 0,
-     "a number > 0"},
-    {"xi1", offsetof(ftmd_system, xi1), FTMD_DEFAULT, 0, "a number in [0, 1)"},
-    {"xi2", offsetof(ftmd_system, xi2), FTMD_DEFAULT, 0, "a number in [0, 1)"},
-    {"fe", offsetof(ftmd_system, fe), FTMD_REQUIRED, 0, "a number > 0"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_POSITIVE(ftmd_system, r),
+    FTMD_SPEC_POSITIVE(ftmd_system, omega_a),
+    FTMD_SPEC_DAMPING_RATIO(ftmd_system, xi1),
+    FTMD_SPEC_DAMPING_RATIO(ftmd_system, xi2),
+    FTMD_SPEC_POSITIVE(ftmd_system, fe),
+    FTMD_NUMBERS_END};
 
 static const ftmd_number_spec physical_spec[] = {
-    {"m1", offsetof(ftmd_physical, m1), FTMD_REQUIRED, 0, "a mass > 0 in kg"},
-    {"k1", offsetof(ftmd_physical, k1), FTMD_REQUIRED, 0,
-     "a stiffness > 0 in N/m"},
-    {"c1", offsetof(ftmd_physical, c1), FTMD_DEFAULT, 0,
-     "a damping >= 0 in N s/m"},
-    {"m2", offsetof(ftmd_physical, m2), FTMD_REQUIRED, 0, "a mass > 0 in kg"},
-    {"k2", offsetof(ftmd_physical, k2), FTMD_REQUIRED, 0,
-     "a stiffness > 0 in N/m"},
-    {"c2", offsetof(ftmd_physical, c2), FTMD_DEFAULT, 0,
-     "a damping >= 0 in N s/m"},
-    {"normal_force", offsetof(ftmd_physical, normal_force), FTMD_REQUIRED, 0,
-     "a force > 0 in N"},
-    {"force", offsetof(ftmd_physical, force), FTMD_REQUIRED, 0,
-     "a force amplitude > 0 in N"},
-    {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+    FTMD_SPEC_MASS(m1),
+    FTMD_SPEC_STIFFNESS(k1),
+    FTMD_SPEC_DAMPING(c1),
+    FTMD_SPEC_MASS(m2),
+    FTMD_SPEC_STIFFNESS(k2),
+    FTMD_SPEC_DAMPING(c2),
+    FTMD_SPEC_NORMAL_FORCE,
+    FTMD_SPEC_FORCE,
+    FTMD_NUMBERS_END};
 
 static const char *const mu_member[] = {"mu", NULL};
 
@@ -43,7 +36,7 @@ static int read_mu(ftmd_fields *f, double *mu, ftmd_presence presence)
 {
     const ftmd_number_spec spec[] = {
         {"mu", 0, presence, 0, "a friction coefficient >= 0"},
-        {NULL, 0, FTMD_REQUIRED, 0, NULL}};
+        FTMD_NUMBERS_END};
     *mu = 0; /* a placeholder that validates when mu is left out */
     return ftmd_fields_numbers(f, spec, mu);
 }

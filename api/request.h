@@ -12,6 +12,26 @@
 /* Frequencies above this many are refused (too-large). */
 #define FTMD_API_MAX_POINTS 100000u
 
+/* The numeric members several endpoints read, by kind, so that what each
+ * kind allows (and says it allows) is written once.  The nondimensional ones
+ * are read into member M of struct T; the SI ones into member M of an
+ * ftmd_physical (or of a struct that begins with one). */
+#define FTMD_SPEC_POSITIVE(T, M) \
+    FTMD_NUMBER(T, M, FTMD_REQUIRED, "a number > 0")
+#define FTMD_SPEC_DAMPING_RATIO(T, M) \
+    FTMD_NUMBER(T, M, FTMD_DEFAULT, "a number in [0, 1)")
+#define FTMD_SPEC_MASS(M) \
+    FTMD_NUMBER(ftmd_physical, M, FTMD_REQUIRED, "a mass > 0 in kg")
+#define FTMD_SPEC_STIFFNESS(M) \
+    FTMD_NUMBER(ftmd_physical, M, FTMD_REQUIRED, "a stiffness > 0 in N/m")
+#define FTMD_SPEC_DAMPING(M) \
+    FTMD_NUMBER(ftmd_physical, M, FTMD_DEFAULT, "a damping >= 0 in N s/m")
+#define FTMD_SPEC_NORMAL_FORCE \
+    FTMD_NUMBER(ftmd_physical, normal_force, FTMD_REQUIRED, "a force > 0 in N")
+#define FTMD_SPEC_FORCE                              \
+    FTMD_NUMBER(ftmd_physical, force, FTMD_REQUIRED, \
+                "a force amplitude > 0 in N")
+
 /* Everything an endpoint may need, validated, with defaults filled. */
 typedef struct {
     json_t *echo; /* the normalized request (owned by the request) */

@@ -522,8 +522,8 @@ static void test_simulate_physical_stuck_amplitude(void **state)
 
 /* ------------------------------------------------------------ refusals */
 
-static const char *const SYS = "\"system\":{\"r\":0.1,\"omega_a\":1,"
-                               "\"mu\":0.3,\"fe\":1}";
+/* A valid system, spliced into request literals: "{" SYS ",...}". */
+#define SYS "\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.3,\"fe\":1}"
 
 static void test_refuses_text_that_is_not_json(void **state)
 {
@@ -553,12 +553,11 @@ static void test_refuses_unknown_members(void **state)
                    "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.3,\"fe\":1,"
                    "\"xi_1\":0.1},\"omega\":[1]}",
                    422, "invalid-field", "/system/xi_1");
-    char b[256];
-    snprintf(b, sizeof b, "{%s,\"omega\":[1],\"methd\":\"x\"}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/methd");
+    expect_refusal("response", "{" SYS ",\"omega\":[1],\"methd\":\"x\"}", 422,
+                   "invalid-field", "/methd");
     /* RFC 6901 escapes "/" as "~1" and "~" as "~0" */
-    snprintf(b, sizeof b, "{%s,\"omega\":[1],\"a/b~\":1}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/a~1b~0");
+    expect_refusal("response", "{" SYS ",\"omega\":[1],\"a/b~\":1}", 422,
+                   "invalid-field", "/a~1b~0");
     /* nondimensional members do not mix with physical */
     expect_refusal("design",
                    "{\"r\":0.1,\"physical\":{\"m1\":1,\"k1\":1,\"m2\":0.1,"
@@ -581,13 +580,11 @@ static void test_refuses_missing_null_and_wrong_type(void **state)
                    "{\"system\":{\"r\":\"0.1\",\"omega_a\":1,\"mu\":0.3,"
                    "\"fe\":1},\"omega\":[1]}",
                    422, "invalid-field", "/system/r");
-    char b[256];
-    snprintf(b, sizeof b, "{%s}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega");
-    snprintf(b, sizeof b, "{%s,\"omega\":[1,true]}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega/1");
-    snprintf(b, sizeof b, "{%s,\"omega\":[1],\"method\":\"exact\"}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/method");
+    expect_refusal("response", "{" SYS "}", 422, "invalid-field", "/omega");
+    expect_refusal("response", "{" SYS ",\"omega\":[1,true]}", 422,
+                   "invalid-field", "/omega/1");
+    expect_refusal("response", "{" SYS ",\"omega\":[1],\"method\":\"exact\"}",
+                   422, "invalid-field", "/method");
     expect_refusal("design", "{\"fe\":1}", 422, "invalid-field", "/r");
     expect_refusal("simulate",
                    "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.3,\"fe\":1},"
@@ -614,32 +611,31 @@ static void test_refuses_out_of_range(void **state)
                    "/fe");
     expect_refusal("inverse-design", "{\"fe\":1,\"ya\":0}", 422,
                    "invalid-field", "/ya");
-    char b[256];
-    snprintf(b, sizeof b, "{%s,\"omega\":0.9,\"samples_per_period\":2}", SYS);
-    expect_refusal("simulate", b, 422, "invalid-field", "/samples_per_period");
-    snprintf(b, sizeof b, "{%s,\"omega\":0.9,\"periods\":1.5}", SYS);
-    expect_refusal("simulate", b, 422, "invalid-field", "/periods");
+    expect_refusal("simulate",
+                   "{" SYS ",\"omega\":0.9,\"samples_per_period\":2}", 422,
+                   "invalid-field", "/samples_per_period");
+    expect_refusal("simulate", "{" SYS ",\"omega\":0.9,\"periods\":1.5}", 422,
+                   "invalid-field", "/periods");
 }
 
 static void test_refuses_bad_frequencies(void **state)
 {
     (void)state;
-    char b[256];
-    snprintf(b, sizeof b, "{%s,\"omega\":[0.5,1e4]}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega/1");
-    snprintf(b, sizeof b, "{%s,\"omega\":{\"from\":0,\"to\":1,\"points\":3}}",
-             SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega/from");
-    snprintf(b, sizeof b, "{%s,\"omega\":{\"from\":1,\"to\":0.5,\"points\":3}}",
-             SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega/to");
-    snprintf(b, sizeof b,
-             "{%s,\"omega\":{\"from\":0.5,\"to\":1,\"points\":2.5}}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega/points");
-    snprintf(b, sizeof b, "{%s,\"omega\":[]}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/omega");
-    snprintf(b, sizeof b, "{%s,\"frequency_hz\":[1]}", SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/frequency_hz");
+    expect_refusal("response", "{" SYS ",\"omega\":[0.5,1e4]}", 422,
+                   "invalid-field", "/omega/1");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":0,\"to\":1,\"points\":3}}",
+                   422, "invalid-field", "/omega/from");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":1,\"to\":0.5,\"points\":3}}",
+                   422, "invalid-field", "/omega/to");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":0.5,\"to\":1,\"points\":2.5}}",
+                   422, "invalid-field", "/omega/points");
+    expect_refusal("response", "{" SYS ",\"omega\":[]}", 422, "invalid-field",
+                   "/omega");
+    expect_refusal("response", "{" SYS ",\"frequency_hz\":[1]}", 422,
+                   "invalid-field", "/frequency_hz");
     /* 1e-3 of ω1/(2π) = 1/(2π) Hz is below the range: ω = 6.28e-4 */
     expect_refusal("response",
                    "{\"physical\":{\"m1\":1,\"k1\":1,\"m2\":0.1,\"k2\":0.1,"
@@ -656,34 +652,32 @@ static void test_refuses_bad_frequencies(void **state)
 static void test_refuses_what_is_too_large(void **state)
 {
     (void)state;
-    char b[256];
-    snprintf(b, sizeof b,
-             "{%s,\"omega\":{\"from\":0.5,\"to\":1,\"points\":100001}}", SYS);
-    expect_refusal("response", b, 422, "too-large", "/omega/points");
-    snprintf(b, sizeof b,
-             "{%s,\"omega\":{\"from\":0.5,\"to\":1,\"points\":1e300}}", SYS);
-    expect_refusal("response", b, 422, "too-large", "/omega/points");
-    snprintf(b, sizeof b,
-             "{%s,\"omega\":{\"from\":0.5,\"to\":1,\"points\":2001},"
-             "\"method\":\"time-domain\"}",
-             SYS);
-    expect_refusal("response", b, 422, "too-large", "/omega");
-    snprintf(b, sizeof b,
-             "{%s,\"omega\":0.9,\"record_periods\":1000,"
-             "\"samples_per_period\":1000}",
-             SYS);
-    expect_refusal("simulate", b, 422, "too-large", "/record_periods");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":0.5,\"to\":1,"
+                   "\"points\":100001}}",
+                   422, "too-large", "/omega/points");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":0.5,\"to\":1,"
+                   "\"points\":1e300}}",
+                   422, "too-large", "/omega/points");
+    expect_refusal("response",
+                   "{" SYS ",\"omega\":{\"from\":0.5,\"to\":1,\"points\":2001},"
+                   "\"method\":\"time-domain\"}",
+                   422, "too-large", "/omega");
+    expect_refusal("simulate",
+                   "{" SYS ",\"omega\":0.9,\"record_periods\":1000,"
+                   "\"samples_per_period\":1000}",
+                   422, "too-large", "/record_periods");
 }
 
 static void test_refuses_system_and_physical_together_or_neither(void **state)
 {
     (void)state;
-    char b[512];
-    snprintf(b, sizeof b,
-             "{%s,\"physical\":{\"m1\":1,\"k1\":1,\"m2\":0.1,\"k2\":0.1,"
-             "\"mu\":0.1,\"normal_force\":1,\"force\":1},\"omega\":[1]}",
-             SYS);
-    expect_refusal("response", b, 422, "invalid-field", "/physical");
+    expect_refusal("response",
+                   "{" SYS ",\"physical\":{\"m1\":1,\"k1\":1,\"m2\":0.1,"
+                   "\"k2\":0.1,\"mu\":0.1,\"normal_force\":1,\"force\":1},"
+                   "\"omega\":[1]}",
+                   422, "invalid-field", "/physical");
     expect_refusal("limit-friction", "{\"omega\":[1]}", 422, "invalid-field",
                    "/system");
 }
