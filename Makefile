@@ -42,6 +42,9 @@ LIB       := $(BUILD)/libftmd.a
 SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c))
 SRV_OBJ   := $(SRV_SRC:%.c=$(BUILD)/obj/%.o)
 SRV_LIB   := $(BUILD)/libftmd-server.a
+# Files the server serves, embedded in it as C arrays (server/assets.h).
+SRV_ASSETS := api/openapi.json $(wildcard web/*)
+SRV_OBJ   += $(BUILD)/obj/gen/assets.o
 PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
 .PHONY: all test bench run clean
@@ -58,6 +61,14 @@ $(LIB): $(LIB_OBJ)
 $(SRV_LIB): $(SRV_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/gen/assets.c: scripts/embed-assets $(SRV_ASSETS)
+	@mkdir -p $(dir $@)
+	scripts/embed-assets $(SRV_ASSETS) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c server/assets.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Iserver -c $< -o $@
 
 $(BUILD)/ftmd: cli/ftmd.c $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@

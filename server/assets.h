@@ -1,0 +1,18 @@
+/* Files served by the server, embedded in the binary at build time
+ * (scripts/embed-assets writes the table): nothing is ever read from a path
+ * taken from a URL. */
+#ifndef FTMD_SERVER_ASSETS_H
+#define FTMD_SERVER_ASSETS_H
+
+#include <stddef.h>
+
+typedef struct {
+    const char *path;          /* "/" + the file's base name */
+    const unsigned char *data; /* length bytes, then a NUL */
+    size_t length;
+} ftmd_asset;
+
+extern const ftmd_asset ftmd_assets[];
+extern const size_t ftmd_asset_count;
+
+#endif

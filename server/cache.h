@@ -1,0 +1,45 @@
+/* The answer cache: an LRU of serialized 200 answers keyed by the canonical
+ * form of a request (ftmd_api_request_key), bounded in bytes, safe to use
+ * from any number of threads at once (one mutex: every operation is a hash
+ * lookup and a few pointer moves, far cheaper than the computations it
+ * saves). */
+#ifndef FTMD_SERVER_CACHE_H
+#define FTMD_SERVER_CACHE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct ftmd_cache ftmd_cache;
+
+typedef struct {
+    uint64_t hits, misses;
+    size_t bytes;    /* the sum of ftmd_cache_entry_cost over the entries */
+    size_t entries;
+    size_t capacity; /* the bound on bytes */
+} ftmd_cache_stats;
+
+/* A cache holding at most capacity bytes; 0 makes a cache that stores
+ * nothing (every lookup misses).  NULL when out of memory. */
+ftmd_cache *ftmd_cache_new(size_t capacity);
+void ftmd_cache_free(ftmd_cache *c);
+
+/* The bytes an entry counts for against the capacity: key, body and the
+ * bookkeeping, so that the bound is on real memory, not only on bodies. */
+size_t ftmd_cache_entry_cost(const char *key, size_t length);
+
+/* On a hit returns 1 with *body a malloc'ed, NUL-terminated copy of length
+ * *length (the caller frees it) and makes the entry the most recent.
+ * Returns 0 on a miss (or when the copy cannot be allocated). */
+int ftmd_cache_get(ftmd_cache *c, const char *key, char **body,
+                   size_t *length);
+
+/* Stores a copy of body under key, replacing an entry of the same key, and
+ * evicts least recently used entries until the bound holds.  Returns 0 when
+ * nothing was stored: the entry alone is over the capacity, or out of
+ * memory. */
+int ftmd_cache_put(ftmd_cache *c, const char *key, const char *body,
+                   size_t length);
+
+void ftmd_cache_stats_get(ftmd_cache *c, ftmd_cache_stats *out);
+
+#endif

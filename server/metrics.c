@@ -1,0 +1,123 @@
+/* Prometheus text format: https://prometheus.io/docs/instrumenting/
+ * exposition_formats/ -- HELP and TYPE lines, then one sample a line; a
+ * histogram has cumulative _bucket{le} samples ending in le="+Inf", then
+ * _sum and _count. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "metrics.h"
+
+static const double bounds[FTMD_METRICS_BUCKETS] = {
+    0.0001, 0.0005, 0.001, 0.005, 0.01, 0.05, 0.1, 0.5, 1, 5, 10, 30};
+
+int ftmd_metrics_init(ftmd_metrics *m)
+{
+    memset(m, 0, sizeof *m);
+    return pthread_mutex_init(&m->lock, NULL) == 0 ? 0 : -1;
+}
+
+void ftmd_metrics_destroy(ftmd_metrics *m) { pthread_mutex_destroy(&m->lock); }
+
+static ftmd_metrics_series *series_of(ftmd_metrics *m, const char *path,
+                                      int status)
+{
+    for (size_t i = 0; i < m->nseries; i++) {
+        ftmd_metrics_series *s = &m->series[i];
+        if (s->status == status && strcmp(s->path, path) == 0)
+            return s;
+    }
+    if (m->nseries == FTMD_METRICS_SERIES) {
+        if (strcmp(path, "other") == 0)
+            return &m->series[FTMD_METRICS_SERIES - 1]; /* full even so */
+        return series_of(m, "other", status);
+    }
+    ftmd_metrics_series *s = &m->series[m->nseries++];
+    s->path = path;
+    s->status = status;
+    s->count = 0;
+    return s;
+}
+
+void ftmd_metrics_observe(ftmd_metrics *m, const char *path, int status,
+                          double seconds)
+{
+    size_t b = 0;
+    while (b < FTMD_METRICS_BUCKETS && seconds > bounds[b])
+        b++;
+    pthread_mutex_lock(&m->lock);
+    series_of(m, path, status)->count++;
+    if (b < FTMD_METRICS_BUCKETS)
+        m->bucket[b]++;
+    m->count++;
+    m->sum += seconds;
+    pthread_mutex_unlock(&m->lock);
+}
+
+/* Label values are route names: no quote, backslash or newline to escape. */
+static void render_locked(ftmd_metrics *m, FILE *f)
+{
+    fputs("# HELP ftmd_requests_total HTTP requests answered, by path and "
+          "status.\n# TYPE ftmd_requests_total counter\n", f);
+    for (size_t i = 0; i < m->nseries; i++)
+        fprintf(f, "ftmd_requests_total{path=\"%s\",status=\"%d\"} %llu\n",
+                m->series[i].path, m->series[i].status,
+                (unsigned long long)m->series[i].count);
+    fputs("# HELP ftmd_request_duration_seconds Time from the request's "
+          "headers to its answer.\n# TYPE ftmd_request_duration_seconds "
+          "histogram\n", f);
+    uint64_t cumulative = 0;
+    for (size_t b = 0; b < FTMD_METRICS_BUCKETS; b++) {
+        cumulative += m->bucket[b];
+        fprintf(f, "ftmd_request_duration_seconds_bucket{le=\"%g\"} %llu\n",
+                bounds[b], (unsigned long long)cumulative);
+    }
+    fprintf(f, "ftmd_request_duration_seconds_bucket{le=\"+Inf\"} %llu\n",
+            (unsigned long long)m->count);
+    fprintf(f, "ftmd_request_duration_seconds_sum %.9g\n", m->sum);
+    fprintf(f, "ftmd_request_duration_seconds_count %llu\n",
+            (unsigned long long)m->count);
+}
+
+static void render_cache(ftmd_cache *cache, FILE *f)
+{
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(cache, &s);
+    fprintf(f,
+            "# HELP ftmd_cache_hits_total Answers served from the cache.\n"
+            "# TYPE ftmd_cache_hits_total counter\n"
+            "ftmd_cache_hits_total %llu\n"
+            "# HELP ftmd_cache_misses_total Cache lookups that missed.\n"
+            "# TYPE ftmd_cache_misses_total counter\n"
+            "ftmd_cache_misses_total %llu\n"
+            "# HELP ftmd_cache_bytes Bytes held by the answer cache.\n"
+            "# TYPE ftmd_cache_bytes gauge\n"
+            "ftmd_cache_bytes %zu\n"
+            "# HELP ftmd_cache_entries Answers held by the cache.\n"
+            "# TYPE ftmd_cache_entries gauge\n"
+            "ftmd_cache_entries %zu\n",
+            (unsigned long long)s.hits, (unsigned long long)s.misses,
+            s.bytes, s.entries);
+}
+
+char *ftmd_metrics_render(ftmd_metrics *m, ftmd_cache *cache, size_t *length)
+{
+    char *text = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&text, &n);
+    if (!f)
+        return NULL;
+    pthread_mutex_lock(&m->lock);
+    render_locked(m, f);
+    pthread_mutex_unlock(&m->lock);
+    if (cache)
+        render_cache(cache, f);
+    int failed = ferror(f);
+    failed |= fclose(f) != 0; /* the final flush may fail to allocate */
+    if (failed) {
+        free(text);
+        return NULL;
+    }
+    *length = n;
+    return text;
+}

@@ -1,0 +1,288 @@
+#!/usr/bin/env bash
+# The server suite: starts the real BUILD/ftmd-server on a free loopback port
+# and talks to it over HTTP with curl (bash's /dev/tcp for the keep-alive
+# connection of the drain test).  Every expected body comes from the CLI
+# (BUILD/ftmd prints the api layer's answer) or from the contract
+# (../shared/docs/api-contract.md: statuses, types, headers).
+# Usage: tests/server/run.sh BUILD.  Ends with "N passed, N failed".
+set -u
+BUILD=${1:-build}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$ROOT" || exit 1
+SERVER=$BUILD/ftmd-server
+CLI=$BUILD/ftmd
+TMP=$(mktemp -d)
+PID=""
+MAIN=$BASHPID
+passed=0
+failed=0
+
+# Background subshells inherit the trap: only the main shell cleans up.
+cleanup() {
+    [ "$BASHPID" = "$MAIN" ] || return
+    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
+    rm -rf "$TMP"
+}
+trap cleanup EXIT
+
+ok() { passed=$((passed + 1)); echo "ok - $1"; }
+not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
+# check NAME COMMAND...: passes when the command succeeds.
+check() {
+    local name=$1
+    shift
+    if "$@"; then ok "$name"; else not_ok "$name"; fi
+}
+
+# Every curl has a deadline, so that no test can hang.
+c() { curl -s --max-time 30 "$@"; }
+# status URL [curl options]: prints the HTTP status only.
+status() { local u=$1; shift; c -o /dev/null -w '%{http_code}' "$@" "$u"; }
+
+# start_server [options]: runs the server on a port it picks and sets PID,
+# PORT and URL; the access log goes to $TMP/log.
+start_server() {
+    "$SERVER" --port 0 "$@" >"$TMP/out" 2>"$TMP/log" &
+    PID=$!
+    PORT=""
+    for _ in $(seq 100); do
+        PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
+        [ -n "$PORT" ] && break
+        kill -0 "$PID" 2>/dev/null || break
+        sleep 0.05
+    done
+    URL=http://127.0.0.1:$PORT
+    [ -n "$PORT" ]
+}
+
+# stop_server: SIGTERM, then waits at most 10 s; sets RC to the exit status.
+stop_server() {
+    kill -TERM "$PID" 2>/dev/null
+    wait_exit
+}
+wait_exit() {
+    (trap - EXIT; sleep 10; kill -KILL "$PID" 2>/dev/null) &
+    local watchdog=$!
+    wait "$PID"
+    RC=$?
+    kill "$watchdog" 2>/dev/null
+    wait "$watchdog" 2>/dev/null
+    PID=""
+}
+
+metric() { c "$URL/metrics" | sed -n "s/^$1 //p"; }
+header() { tr -d '\r' <"$1" | sed -n "s/^$2: //Ip" | head -1; }
+
+# endpoint_of FILE: the endpoint an example is for (design-physical.json ->
+# design).
+endpoint_of() {
+    local base
+    base=$(basename "$1" .json)
+    for e in response limit-friction design inverse-design simulate; do
+        case $base in "$e" | "$e"-*) echo "$e"; return ;; esac
+    done
+}
+
+# ------------------------------------------------------------------ options
+"$SERVER" --help >"$TMP/help" 2>&1
+check "--help exits 0 and names every option" \
+    grep -q -- "--bind.*" "$TMP/help"
+for o in --port --threads --cache-mb --quiet; do
+    grep -q -- "$o" "$TMP/help" || not_ok "--help names $o"
+done
+"$SERVER" --port 99999 >/dev/null 2>&1
+check "an out-of-range --port is a usage error (exit 2)" test $? -eq 2
+FTMD_THREADS=zero "$SERVER" >/dev/null 2>&1
+check "a bad FTMD_THREADS is a usage error (exit 2)" test $? -eq 2
+
+if ! start_server; then
+    not_ok "the server starts and prints its port"
+    echo "$passed passed, $failed failed"
+    exit 1
+fi
+ok "the server starts on a free port ($PORT) and prints it"
+
+# -------------------------------------------------------------- operations
+check "GET /healthz is 200" test "$(status "$URL/healthz")" = 200
+check "GET /readyz is 200 while serving" test "$(status "$URL/readyz")" = 200
+c -D "$TMP/h" -o "$TMP/page" "$URL/"
+check "GET / is the HTML page" \
+    test "$(header "$TMP/h" Content-Type)" = "text/html; charset=utf-8"
+check "GET / is web/index.html as built in" cmp -s "$TMP/page" web/index.html
+c -D "$TMP/h" -o "$TMP/doc" "$URL/openapi.json"
+check "GET /openapi.json is api/openapi.json byte for byte" \
+    cmp -s "$TMP/doc" api/openapi.json
+etag=$(header "$TMP/h" ETag)
+check "GET /openapi.json has an ETag" test -n "$etag"
+check "If-None-Match with that ETag is 304" \
+    test "$(status "$URL/openapi.json" -H "If-None-Match: $etag")" = 304
+check "If-None-Match with another tag is 200" \
+    test "$(status "$URL/openapi.json" -H 'If-None-Match: "other"')" = 200
+check "HEAD / is 200" test "$(status "$URL/" -I)" = 200
+
+# ------------------------------------------------- every endpoint = the CLI
+shopt -s nullglob
+examples=(examples/*.json)
+check "examples/ has a request for each endpoint" test "${#examples[@]}" -ge 5
+for f in "${examples[@]}"; do
+    e=$(endpoint_of "$f")
+    [ -n "$e" ] || continue
+    "$CLI" "$e" "$f" >"$TMP/cli"
+    code=$(c -D "$TMP/h" -o "$TMP/srv" -w '%{http_code}' --data-binary "@$f" "$URL/$e")
+    check "POST /$e with $f is 200 application/json" \
+        test "$code $(header "$TMP/h" Content-Type)" = "200 application/json"
+    check "POST /$e with $f equals the CLI byte for byte" cmp -s "$TMP/cli" "$TMP/srv"
+done
+
+# curl -d sends application/x-www-form-urlencoded; chunked is also a body.
+d='{"r":0.05,"fe":0.5,"xi1":0.01}'
+printf '%s' "$d" | "$CLI" design >"$TMP/cli"
+c -o "$TMP/srv" -d "$d" "$URL/design"
+check "a form-encoded JSON body is read as JSON" cmp -s "$TMP/cli" "$TMP/srv"
+printf '%s' "$d" | c -o "$TMP/srv" -H 'Transfer-Encoding: chunked' \
+    -H 'Content-Type: application/json' --data-binary @- "$URL/design"
+check "a chunked body is read whole" cmp -s "$TMP/cli" "$TMP/srv"
+c -D "$TMP/h" -o /dev/null -d "$d" "$URL/design"
+check "a 200 answer has an ETag" test -n "$(header "$TMP/h" ETag)"
+
+# --------------------------------------------------------- every error status
+# expect_problem NAME STATUS TYPE [curl args...]: status, problem content
+# type and the problem's type member.
+expect_problem() {
+    local name=$1 want=$2 type=$3
+    shift 3
+    local code
+    code=$(c -D "$TMP/h" -o "$TMP/p" -w '%{http_code}' "$@")
+    check "$name: $want $type" test "$code $(header "$TMP/h" Content-Type)" = \
+        "$want application/problem+json"
+    check "$name: body type is /problems/$type" \
+        grep -q "\"type\":\"/problems/$type\"" "$TMP/p"
+}
+expect_problem "body not JSON" 400 not-json -d '{"r": 0.05,' "$URL/design"
+check "400 detail gives line and column" grep -q 'line 1, column' "$TMP/p"
+printf '{"r": 0.05,' | "$CLI" design >"$TMP/cli"
+check "400 body equals the CLI's" cmp -s "$TMP/cli" "$TMP/p"
+expect_problem "unknown path" 404 not-found -d '{}' "$URL/nope"
+expect_problem "unknown asset" 404 not-found "$URL/../etc/passwd"
+expect_problem "GET on a POST endpoint" 405 method-not-allowed "$URL/design"
+check "405 on /design has Allow: POST" test "$(header "$TMP/h" Allow)" = POST
+expect_problem "POST on a GET route" 405 method-not-allowed -d '{}' "$URL/healthz"
+check "405 on /healthz has Allow: GET, HEAD" \
+    test "$(header "$TMP/h" Allow)" = "GET, HEAD"
+head -c 1100000 /dev/zero | tr '\0' ' ' >"$TMP/big"
+expect_problem "Content-Length over 1 MiB" 413 body-too-large \
+    --data-binary "@$TMP/big" "$URL/design"
+expect_problem "chunked body over 1 MiB" 413 body-too-large \
+    -H 'Transfer-Encoding: chunked' --data-binary "@$TMP/big" "$URL/design"
+expect_problem "unknown member" 422 invalid-field -d '{"r":0.05,"fe":0.5,"xi_1":0}' "$URL/design"
+check "422 names the member at fault" grep -q '"field":"/xi_1"' "$TMP/p"
+printf '{"r":0.05,"fe":0.5,"xi_1":0}' | "$CLI" design >"$TMP/cli"
+check "422 body equals the CLI's" cmp -s "$TMP/cli" "$TMP/p"
+expect_problem "no solution" 422 no-solution -d '{"fe":1,"ya":1.5}' "$URL/inverse-design"
+
+# ------------------------------------------------------------------- cache
+# The same request spelled differently (key order, spaces, 1 vs 1.0) has
+# one canonical key: the second one is a hit.
+hits0=$(metric ftmd_cache_hits_total)
+c -o "$TMP/a" -d '{"r":0.07,"fe":1,"xi1":0.01}' "$URL/design"
+c -o "$TMP/b" -d '{ "xi1" : 0.010, "fe" : 1.0, "r" : 0.07 }' "$URL/design"
+hits1=$(metric ftmd_cache_hits_total)
+check "a respelled request is a cache hit in /metrics ($hits0 -> $hits1)" \
+    test "$hits1" -eq $((hits0 + 1))
+check "the cached answer is the computed one" cmp -s "$TMP/a" "$TMP/b"
+check "ftmd_cache_bytes counts the entries" test "$(metric ftmd_cache_bytes)" -gt 0
+
+c -D "$TMP/h" -o "$TMP/m" "$URL/metrics"
+check "/metrics is Prometheus text 0.0.4" \
+    grep -q '^text/plain; version=0.0.4' <(header "$TMP/h" Content-Type)
+check "/metrics counts requests by path and status" \
+    grep -q '^ftmd_requests_total{path="/design",status="422"} 1$' "$TMP/m"
+check "/metrics has the duration histogram" \
+    grep -q '^ftmd_request_duration_seconds_bucket{le="+Inf"} [1-9]' "$TMP/m"
+check "/metrics has the cache misses" grep -q '^ftmd_cache_misses_total [1-9]' "$TMP/m"
+check "the access log has method, path, status, bytes, microseconds" \
+    grep -Eq '^POST /design 200 [0-9]+ [0-9]+$' "$TMP/log"
+
+# ------------------------------------------------------------ the OpenAPI
+if command -v node >/dev/null; then
+    if [ ! -d node_modules/@seriousme/openapi-schema-validator ]; then
+        npm ci --no-audit --no-fund >"$TMP/npm" 2>&1 || cat "$TMP/npm"
+    fi
+    node tests/server/openapi.mjs "$URL" >"$TMP/oa" 2>&1
+    cat "$TMP/oa"
+    passed=$((passed + $(grep -c '^ok - ' "$TMP/oa")))
+    failed=$((failed + $(grep -c '^not ok - ' "$TMP/oa")))
+    check "the OpenAPI checks ran and passed" grep -q '^ok - openapi.json is a valid' "$TMP/oa"
+else
+    echo "skip - node is absent: the OpenAPI document is not validated (scripts/install-deps installs nodejs)"
+fi
+
+stop_server
+check "SIGTERM on an idle server exits 0" test "$RC" -eq 0
+
+# --------------------------------------------------------------- threading
+# A time-domain sweep of 1800 frequencies takes about a second here (2000
+# is over the api's budget of integration steps); four of them (distinct,
+# so none is a cache hit) keep both slots busy while /healthz must still
+# answer within 50 ms.
+heavy() { # heavy MU OUTPUT: the request, in the background
+    c -o "$2" -w '%{http_code}' -d '{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":'"$1"',"fe":1},"omega":{"from":0.5,"to":1.5,"points":1800},"method":"time-domain"}' \
+        "$URL/response" >"$2.code" &
+}
+start_server --quiet --threads 2 || not_ok "the server restarts"
+jobs_=()
+for mu in 0.21 0.22 0.23 0.24; do
+    heavy "$mu" "$TMP/heavy$mu"
+    jobs_+=($!)
+done
+sleep 0.3
+slowest=0
+for _ in 1 2 3 4 5; do
+    t=$(c -o /dev/null -w '%{time_total}' "$URL/healthz")
+    slowest=$(awk -v a="$slowest" -v b="$t" 'BEGIN { print (b > a) ? b : a }')
+    sleep 0.05
+done
+running=0
+for j in "${jobs_[@]}"; do kill -0 "$j" 2>/dev/null && running=$((running + 1)); done
+check "the heavy requests were still running during the probes ($running of 4)" \
+    test "$running" -ge 2
+check "/healthz answers within 50 ms under load (slowest ${slowest} s)" \
+    awk -v t="$slowest" 'BEGIN { exit !(t < 0.05) }'
+wait "${jobs_[@]}"
+check "the four heavy requests answered 200" \
+    test "$(cat "$TMP"/heavy*.code | tr -d '\n')" = 200200200200
+check "--quiet writes no access log" \
+    test -z "$(grep -E '^(GET|POST) ' "$TMP/log")"
+
+# ------------------------------------------------------------------- drain
+# A heavy request in flight and an idle keep-alive connection; SIGTERM;
+# then on the open connection /readyz is 503, a new connection is not
+# served, the in-flight request completes and the server exits 0.
+heavy 0.3 "$TMP/inflight"
+inflight=$!
+exec 3<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'GET /healthz HTTP/1.1\r\nHost: t\r\n\r\n' >&3
+IFS= read -r -t 5 first <&3
+check "the keep-alive connection is served" test "${first%$'\r'}" = "HTTP/1.1 200 OK"
+while IFS= read -r -t 5 line <&3 && [ "${line%$'\r'}" != "" ]; do :; done
+head -c 16 <&3 >/dev/null # {"status":"ok"}\n
+sleep 0.2
+check "the heavy request is in flight when SIGTERM comes" kill -0 "$inflight"
+kill -TERM "$PID"
+sleep 0.2
+printf 'GET /readyz HTTP/1.1\r\nHost: t\r\n\r\n' >&3
+IFS= read -r -t 5 line <&3
+check "/readyz is 503 while draining" \
+    test "${line%$'\r'}" = "HTTP/1.1 503 Service Unavailable"
+exec 3<&-
+check "a new connection is not served while draining" \
+    test "$(status "$URL/healthz" --max-time 1)" = 000
+wait "$inflight"
+check "the in-flight request completed with 200" test "$(cat "$TMP/inflight.code")" = 200
+wait_exit
+check "the drained server exits 0" test "$RC" -eq 0
+check "it said it drained" grep -q 'draining' "$TMP/log"
+
+echo
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,218 @@
+/* The answer cache (server/cache.c): hits and copies, LRU eviction order, the
+ * byte bound, and consistency under concurrent use.  Capacities are built
+ * from ftmd_cache_entry_cost, so each expected eviction follows from the
+ * documented accounting rather than from a measured figure. */
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cache.h"
+#include "support.h"
+
+static void expect_hit(ftmd_cache *c, const char *key, const char *body)
+{
+    char *got = NULL;
+    size_t n = 0;
+    if (!ftmd_cache_get(c, key, &got, &n))
+        fail_msg("expected a hit for %s", key);
+    assert_int_equal(n, strlen(body));
+    assert_string_equal(got, body);
+    free(got);
+}
+
+static void expect_miss(ftmd_cache *c, const char *key)
+{
+    char *got = NULL;
+    size_t n = 0;
+    if (ftmd_cache_get(c, key, &got, &n)) {
+        free(got);
+        fail_msg("expected a miss for %s", key);
+    }
+}
+
+static void miss_then_hit_returns_the_stored_body(void **state)
+{
+    (void)state;
+    ftmd_cache *c = ftmd_cache_new(1 << 20);
+    assert_non_null(c);
+    expect_miss(c, "design\n{}");
+    assert_int_equal(ftmd_cache_put(c, "design\n{}", "{\"mu\":0.1}\n", 11), 1);
+    expect_hit(c, "design\n{}", "{\"mu\":0.1}\n");
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.hits, 1);
+    assert_int_equal(s.misses, 1);
+    assert_int_equal(s.entries, 1);
+    assert_int_equal(s.bytes, ftmd_cache_entry_cost("design\n{}", 11));
+    ftmd_cache_free(c);
+}
+
+/* Room for exactly three entries of equal cost: a fourth evicts the least
+ * recently used, and a get counts as a use. */
+static void least_recently_used_is_evicted_first(void **state)
+{
+    (void)state;
+    size_t cost = ftmd_cache_entry_cost("k1", 2);
+    ftmd_cache *c = ftmd_cache_new(3 * cost);
+    ftmd_cache_put(c, "k1", "v1", 2);
+    ftmd_cache_put(c, "k2", "v2", 2);
+    ftmd_cache_put(c, "k3", "v3", 2);
+    expect_hit(c, "k1", "v1"); /* k2 is now the oldest */
+    ftmd_cache_put(c, "k4", "v4", 2);
+    expect_miss(c, "k2");
+    expect_hit(c, "k3", "v3");
+    expect_hit(c, "k1", "v1");
+    expect_hit(c, "k4", "v4");
+    ftmd_cache_put(c, "k5", "v5", 2); /* oldest now: k3 */
+    expect_miss(c, "k3");
+    ftmd_cache_free(c);
+}
+
+/* Bodies of many sizes into a small cache: after every put the accounted
+ * bytes stay within the capacity, and an entry bigger than the whole
+ * capacity is refused without evicting anything. */
+static void bytes_never_exceed_the_capacity(void **state)
+{
+    (void)state;
+    enum { CAP = 2000 };
+    static char body[CAP + 1], want[CAP + 1];
+    memset(body, 'x', CAP);
+    ftmd_cache *c = ftmd_cache_new(CAP);
+    ftmd_cache_stats s;
+    for (int i = 0; i < 200; i++) {
+        char key[16];
+        snprintf(key, sizeof key, "key-%d", i);
+        size_t n = (size_t)(i * 37) % 900; /* 0 .. 899 bytes */
+        assert_int_equal(ftmd_cache_put(c, key, body, n), 1);
+        ftmd_cache_stats_get(c, &s);
+        assert_true(s.bytes <= CAP);
+        memcpy(want, body, n);
+        want[n] = '\0';
+        expect_hit(c, key, want); /* the newest entry is never evicted */
+    }
+    size_t before = s.entries;
+    assert_int_equal(ftmd_cache_put(c, "huge", body, CAP), 0);
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.entries, before);
+    ftmd_cache_free(c);
+}
+
+static void replacing_a_key_keeps_one_entry(void **state)
+{
+    (void)state;
+    ftmd_cache *c = ftmd_cache_new(1 << 16);
+    ftmd_cache_put(c, "k", "first", 5);
+    ftmd_cache_put(c, "k", "second!", 7);
+    expect_hit(c, "k", "second!");
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.entries, 1);
+    assert_int_equal(s.bytes, ftmd_cache_entry_cost("k", 7));
+    ftmd_cache_free(c);
+}
+
+static void zero_capacity_stores_nothing(void **state)
+{
+    (void)state;
+    ftmd_cache *c = ftmd_cache_new(0);
+    assert_non_null(c);
+    assert_int_equal(ftmd_cache_put(c, "k", "v", 1), 0);
+    expect_miss(c, "k");
+    ftmd_cache_free(c);
+}
+
+/* More entries than the first table has buckets: the table grows and every
+ * entry is still found. */
+static void many_entries_stay_reachable(void **state)
+{
+    (void)state;
+    ftmd_cache *c = ftmd_cache_new(1 << 24);
+    char key[32], body[32];
+    for (int i = 0; i < 5000; i++) {
+        snprintf(key, sizeof key, "k%d", i);
+        snprintf(body, sizeof body, "b%d", i);
+        ftmd_cache_put(c, key, body, strlen(body));
+    }
+    for (int i = 0; i < 5000; i++) {
+        snprintf(key, sizeof key, "k%d", i);
+        snprintf(body, sizeof body, "b%d", i);
+        expect_hit(c, key, body);
+    }
+    ftmd_cache_free(c);
+}
+
+/* Four threads share 64 keys in a cache that holds 16: every hit must return
+ * the body of its own key, the counters must add up to the lookups made, and
+ * (keys and bodies being of one length) bytes = entries × one cost. */
+enum { THREADS = 4, ROUNDS = 4000, KEYS = 64, HELD = 16 };
+
+typedef struct {
+    ftmd_cache *cache;
+    unsigned seed;
+    int wrong;
+} worker;
+
+static void body_of(int k, char *out) { snprintf(out, 24, "body-of-%03d!", k); }
+
+static void *hammer(void *arg)
+{
+    worker *w = arg;
+    char key[16], want[24];
+    for (int i = 0; i < ROUNDS; i++) {
+        w->seed = w->seed * 1103515245u + 12345u;
+        int k = (int)((w->seed >> 16) % KEYS);
+        snprintf(key, sizeof key, "key-%03d", k);
+        body_of(k, want);
+        char *got = NULL;
+        size_t n = 0;
+        if (ftmd_cache_get(w->cache, key, &got, &n)) {
+            if (n != strlen(want) || strcmp(got, want) != 0)
+                w->wrong++;
+            free(got);
+        } else {
+            ftmd_cache_put(w->cache, key, want, strlen(want));
+        }
+    }
+    return NULL;
+}
+
+static void concurrent_use_stays_consistent(void **state)
+{
+    (void)state;
+    char want[24];
+    body_of(0, want);
+    size_t cost = ftmd_cache_entry_cost("key-000", strlen(want));
+    ftmd_cache *c = ftmd_cache_new(HELD * cost);
+    pthread_t t[THREADS];
+    worker w[THREADS];
+    for (int i = 0; i < THREADS; i++) {
+        w[i] = (worker){.cache = c, .seed = 17u + (unsigned)i, .wrong = 0};
+        assert_int_equal(pthread_create(&t[i], NULL, hammer, &w[i]), 0);
+    }
+    for (int i = 0; i < THREADS; i++) {
+        pthread_join(t[i], NULL);
+        assert_int_equal(w[i].wrong, 0);
+    }
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.hits + s.misses, THREADS * ROUNDS);
+    assert_true(s.hits > 0 && s.misses > 0);
+    assert_int_equal(s.entries, HELD);
+    assert_int_equal(s.bytes, s.entries * cost);
+    ftmd_cache_free(c);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(miss_then_hit_returns_the_stored_body),
+        cmocka_unit_test(least_recently_used_is_evicted_first),
+        cmocka_unit_test(bytes_never_exceed_the_capacity),
+        cmocka_unit_test(replacing_a_key_keeps_one_entry),
+        cmocka_unit_test(zero_capacity_stores_nothing),
+        cmocka_unit_test(many_entries_stay_reachable),
+        cmocka_unit_test(concurrent_use_stays_consistent),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

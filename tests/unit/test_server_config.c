@@ -1,0 +1,107 @@
+/* ftmd-server's settings (server/config.c): the defaults of the issue, the
+ * environment, the command line over the environment, and refusals. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "config.h"
+#include "support.h"
+
+static ftmd_config_outcome parse(ftmd_server_config *c, int argc,
+                                 char *const argv[])
+{
+    char err[256];
+    return ftmd_server_config_parse(c, 3, argc, argv, err, sizeof err);
+}
+
+static void clear_env(void)
+{
+    unsetenv("FTMD_BIND");
+    unsetenv("FTMD_PORT");
+    unsetenv("FTMD_THREADS");
+    unsetenv("FTMD_CACHE_MB");
+}
+
+/* Issue 3: 127.0.0.1, 8080, the number of cores (3 here), 64 MiB. */
+static void defaults_are_those_of_the_issue(void **state)
+{
+    (void)state;
+    clear_env();
+    ftmd_server_config c;
+    char *argv[] = {"ftmd-server", NULL};
+    assert_int_equal(parse(&c, 1, argv), FTMD_CONFIG_RUN);
+    assert_string_equal(c.bind, "127.0.0.1");
+    assert_int_equal(c.port, 8080);
+    assert_int_equal(c.threads, 3);
+    assert_int_equal(c.cache_mb, 64);
+    assert_int_equal(c.quiet, 0);
+}
+
+static void command_line_overrides_environment(void **state)
+{
+    (void)state;
+    clear_env();
+    setenv("FTMD_PORT", "9000", 1);
+    setenv("FTMD_CACHE_MB", "0", 1);
+    setenv("FTMD_BIND", "::1", 1);
+    ftmd_server_config c;
+    char *argv[] = {"ftmd-server", "--port=9100", "--threads", "7", "--quiet",
+                    NULL};
+    assert_int_equal(parse(&c, 5, argv), FTMD_CONFIG_RUN);
+    assert_int_equal(c.port, 9100);
+    assert_int_equal(c.threads, 7);
+    assert_int_equal(c.cache_mb, 0);
+    assert_string_equal(c.bind, "::1");
+    assert_int_equal(c.quiet, 1);
+    clear_env();
+}
+
+static void expect_error(int argc, char *const argv[], const char *named)
+{
+    ftmd_server_config c;
+    char err[256];
+    assert_int_equal(ftmd_server_config_parse(&c, 2, argc, argv, err,
+                                              sizeof err),
+                     FTMD_CONFIG_ERROR);
+    assert_non_null(strstr(err, named));
+}
+
+static void bad_values_are_refused_by_name(void **state)
+{
+    (void)state;
+    clear_env();
+    char *port[] = {"s", "--port", "65536", NULL};
+    expect_error(3, port, "--port");
+    char *threads[] = {"s", "--threads=0", NULL};
+    expect_error(2, threads, "--threads");
+    char *bind[] = {"s", "--bind", "localhost", NULL};
+    expect_error(3, bind, "--bind");
+    char *sign[] = {"s", "--cache-mb", "-1", NULL};
+    expect_error(3, sign, "--cache-mb");
+    char *missing[] = {"s", "--port", NULL};
+    expect_error(2, missing, "--port");
+    char *unknown[] = {"s", "--prot", "1", NULL};
+    expect_error(3, unknown, "--prot");
+    setenv("FTMD_THREADS", "many", 1);
+    char *none[] = {"s", NULL};
+    expect_error(1, none, "FTMD_THREADS");
+    clear_env();
+}
+
+static void help_is_recognised(void **state)
+{
+    (void)state;
+    ftmd_server_config c;
+    char *argv[] = {"ftmd-server", "--help", NULL};
+    assert_int_equal(parse(&c, 2, argv), FTMD_CONFIG_HELP);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(defaults_are_those_of_the_issue),
+        cmocka_unit_test(command_line_overrides_environment),
+        cmocka_unit_test(bad_values_are_refused_by_name),
+        cmocka_unit_test(help_is_recognised),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
