@@ -94,3 +94,25 @@ bench: $(BUILD)/ftmd-bench
 
 clean:
 	rm -rf $(BUILD)
+
+# `make install [PREFIX=/usr/local] [DESTDIR=]`: the programs, the library with
+# its header and pkg-config file (from scripts/ftmd.pc.in), the man pages.
+PREFIX  ?= /usr/local
+INSTALL_FILES := bin/ftmd bin/ftmd-server include/ftmd.h lib/libftmd.a \
+                 lib/pkgconfig/ftmd.pc share/man/man1/ftmd.1 \
+                 share/man/man8/ftmd-server.8
+.PHONY: install uninstall
+install: $(LIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/include \
+	    $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/share/man/man1 \
+	    $(DESTDIR)$(PREFIX)/share/man/man8
+	install -m 755 $(BUILD)/ftmd $(BUILD)/ftmd-server $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 core/ftmd.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' \
+	    scripts/ftmd.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/ftmd.pc
+	install -m 644 docs/man/ftmd.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	install -m 644 docs/man/ftmd-server.8 $(DESTDIR)$(PREFIX)/share/man/man8/
+
+uninstall:
+	rm -f $(addprefix $(DESTDIR)$(PREFIX)/,$(INSTALL_FILES))
