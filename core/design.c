@@ -334,26 +334,18 @@ ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
 
 /* ------------------------------------------------------------ requests */
 
-ftmd_status ftmd_criterion_validate(ftmd_criterion c, ftmd_error *err)
+ftmd_status ftmd_design_inputs_validate(ftmd_criterion c, double r,
+                                        double xi1, double xi2, double fe,
+                                        ftmd_error *err)
 {
     if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX)
         return ftmd_fail(err, FTMD_EINVAL, "criterion",
                          "criterion must be equal-resonance or minmax");
-    return FTMD_OK;
-}
-
-/* The ranges of r, xi1, xi2 and fe are the system's, so they are checked as
- * one (ωa = 1 and μ = 0 stand in for the unknowns).  ξ2 is an input of
- * min-max only; equal resonance derives it. */
-static ftmd_status validate_optimum(const ftmd_design_request *q,
-                                    ftmd_error *err)
-{
-    ftmd_status st = ftmd_criterion_validate(q->criterion, err);
-    if (st)
-        return st;
-    ftmd_system s = {.r = q->r, .omega_a = 1, .xi1 = q->xi1,
-                     .xi2 = q->criterion == FTMD_MINMAX ? q->xi2 : 0,
-                     .mu = 0, .fe = q->fe};
+    /* The ranges are the system's, checked as one (ωa = 1 and μ = 0 stand
+     * in for the unknowns).  ξ2 is an input of min-max only; equal
+     * resonance derives it. */
+    ftmd_system s = {.r = r, .omega_a = 1, .xi1 = xi1,
+                     .xi2 = c == FTMD_MINMAX ? xi2 : 0, .mu = 0, .fe = fe};
     return ftmd_system_validate(&s, err);
 }
 
@@ -371,7 +363,9 @@ static size_t minmax_starts(const ftmd_system *s, ftmd_design *start)
 ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
                                 ftmd_design_result *out, ftmd_error *err)
 {
-    ftmd_status st = validate_optimum(req, err);
+    ftmd_status st = ftmd_design_inputs_validate(req->criterion, req->r,
+                                                 req->xi1, req->xi2, req->fe,
+                                                 err);
     if (st)
         return st;
     ftmd_system s = {.r = req->r, .xi1 = req->xi1, .xi2 = req->xi2,

@@ -39,8 +39,11 @@ ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
  * d on the r, xi1 and fe of s; d->peak.y1 = INFINITY when unbounded. */
 void ftmd_design_peak(const ftmd_system *s, ftmd_design *d);
 
-/* FTMD_EINVAL (field "criterion") unless c is a known criterion. */
-ftmd_status ftmd_criterion_validate(ftmd_criterion c, ftmd_error *err);
+/* FTMD_EINVAL naming the field unless c is a known criterion and r, xi1,
+ * xi2 (min-max only) and fe lie in the system's ranges. */
+ftmd_status ftmd_design_inputs_validate(ftmd_criterion c, double r,
+                                        double xi1, double xi2, double fe,
+                                        ftmd_error *err);
 
 /* The undamped equal-resonance design, a start for min-max at any damping:
  * ωa = 1/√(1+r) (Eq 21), μ = fe √(r/(1+r)) (Eq 22 corrected). */

@@ -15,20 +15,15 @@ typedef struct {
     double fe, ya, xi1, xi2;
 } inverse_problem;
 
+/* r = 1 stands in for the unknown mass ratio. */
 static ftmd_status validate_inverse(const ftmd_inverse_request *q,
                                     ftmd_error *err)
 {
-    ftmd_status st = ftmd_criterion_validate(q->criterion, err);
+    ftmd_status st = ftmd_design_inputs_validate(q->criterion, 1, q->xi1,
+                                                 q->xi2, q->fe, err);
     if (st)
         return st;
-    if ((st = ftmd_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err)))
-        return st;
-    /* fe, xi1 and xi2 have the system's ranges (r = ωa = 1, μ = 0 stand in
-     * for the unknowns); ξ2 is an input of min-max only. */
-    ftmd_system s = {.r = 1, .omega_a = 1, .xi1 = q->xi1,
-                     .xi2 = q->criterion == FTMD_MINMAX ? q->xi2 : 0,
-                     .mu = 0, .fe = q->fe};
-    return ftmd_system_validate(&s, err);
+    return ftmd_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err);
 }
 
 /* Refusals common to every criterion: the amplitude tends to fe as ω → 0
