@@ -22,12 +22,14 @@ ifeq ($(WERROR),1)
 CFLAGS  += -Werror
 endif
 ifeq ($(SANITIZE),1)
-CFLAGS  += -fsanitize=address,undefined -fno-omit-frame-pointer
+# UBSan aborts on its first report, so that a test run fails on it.
+CFLAGS  += -fsanitize=address,undefined -fno-sanitize-recover=undefined \
+           -fno-omit-frame-pointer
 LDFLAGS += -fsanitize=address,undefined
 endif
 
 LIB_CFLAGS := $(shell pkg-config --cflags jansson nlopt)
-LIB_LIBS   := $(shell pkg-config --libs jansson nlopt) -lm
+LIB_LIBS   := $(shell pkg-config --libs jansson nlopt) -lm -pthread
 MHD_CFLAGS := $(shell pkg-config --cflags libmicrohttpd)
 MHD_LIBS   := $(shell pkg-config --libs libmicrohttpd)
 TEST_LIBS  := $(shell pkg-config --libs cmocka)
@@ -116,3 +118,40 @@ install: $(LIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
 
 uninstall:
 	rm -f $(addprefix $(DESTDIR)$(PREFIX)/,$(INSTALL_FILES))
+
+# `make fuzz [FUZZ_SECONDS=60]`: builds the libFuzzer targets fuzz/fuzz_*.c
+# with clang (ASan + UBSan, every report fatal) and runs each for
+# FUZZ_SECONDS from its seed corpus fuzz/corpus/<target>/ (scripts/run-fuzz);
+# fails on any crash, leak, hang or sanitizer report.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := $(BUILD)/fuzz
+FUZZ_CFLAGS  := -std=c11 -D_POSIX_C_SOURCE=200809L -O1 -g -Wall -Wextra \
+                -Werror -fno-omit-frame-pointer \
+                -fsanitize=fuzzer,address,undefined \
+                -fno-sanitize-recover=undefined -Icore -Iapi -Iserver
+FUZZ_BIN     := $(patsubst fuzz/%.c,$(FUZZ_BUILD)/%,$(wildcard fuzz/fuzz_*.c))
+.PHONY: fuzz fuzz-build
+fuzz-build: $(FUZZ_BIN)
+
+# fuzz_http links the server too; fuzz_api only the library.
+$(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c $(LIB_SRC) $(wildcard core/*.h api/*.h)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(LIB_CFLAGS) $< $(LIB_SRC) $(LIB_LIBS) -o $@
+
+$(FUZZ_BUILD)/fuzz_http: fuzz/fuzz_http.c $(LIB_SRC) $(SRV_SRC) \
+        $(BUILD)/gen/assets.c $(wildcard core/*.h api/*.h server/*.h)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) $< $(LIB_SRC) \
+	    $(SRV_SRC) $(BUILD)/gen/assets.c $(MHD_LIBS) $(LIB_LIBS) -pthread -o $@
+
+fuzz: $(FUZZ_BIN)
+	scripts/run-fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# `make bench-peers`: ftmd-bench, numpy, scipy, and ftmd-server vs nginx with
+# wrk, side by side in one run, then the ratios (docs/BENCHMARKS.md).  Not in
+# .ci/run; installs its peers itself (bench/install-peers).
+.PHONY: bench-peers
+bench-peers: $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-server
+	bench/install-peers
+	bench/peers.sh $(BUILD)

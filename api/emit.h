@@ -10,10 +10,19 @@
 #include "ftmd.h"
 #include "problem.h"
 
+/* Arrays of an answer rendered as JSON text at once, most per answer (more
+ * are built as jansson arrays: correct, only slower). */
+#define FTMD_OUT_VERBATIM 32
+
 typedef struct {
     json_t *root;     /* the answer object */
     int failed;       /* set by the first failure; later ones are ignored */
     ftmd_fault fault; /* the first failure */
+    /* String nodes of root holding an array's JSON text, written unquoted by
+     * ftmd_out_finish: a 501-point answer is some 3000 numbers, and a jansson
+     * node for each cost more than computing them (docs/BENCHMARKS.md). */
+    const json_t *verbatim[FTMD_OUT_VERBATIM];
+    size_t n_verbatim;
 } ftmd_out;
 
 /* Whether a number may be infinite: FTMD_FINITE refuses it (a bug: 500),

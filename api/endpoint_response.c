@@ -1,6 +1,8 @@
 /* response: the steady-state amplitudes over a list of frequencies, by
  * equivalent damping (default) or by time-domain simulation. */
+#include <stdatomic.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include "request.h"
 
@@ -137,6 +139,24 @@ static void emit(ftmd_out *o, const ftmd_input *in, const ftmd_point *pt,
     emit_indices(o, pt, n);
 }
 
+/* Time-domain sweeps running in this process.  A sweep takes the cores the
+ * others leave, at least one: alone it runs on every core, while as many
+ * concurrent ones as cores (the server's default) take one each, since more
+ * busy threads than cores would delay every light request (/healthz).  The
+ * results do not depend on the number of threads; this count only divides
+ * the machine. */
+static atomic_uint sweeps_running;
+
+/* Counts a sweep in (sweep_end counts it out); returns its threads. */
+static unsigned sweep_begin(void)
+{
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    unsigned others = atomic_fetch_add(&sweeps_running, 1);
+    return cores > (long)others + 1 ? (unsigned)(cores - (long)others) : 1;
+}
+
+static void sweep_end(void) { atomic_fetch_sub(&sweeps_running, 1); }
+
 void ftmd_response_run(const ftmd_input *in, ftmd_out *o)
 {
     ftmd_point *pt = malloc(in->n * sizeof *pt);
@@ -149,8 +169,11 @@ void ftmd_response_run(const ftmd_input *in, ftmd_out *o)
     } else if (in->u.time_domain) {
         ftmd_sim_options opt;
         ftmd_sim_options_default(&opt);
-        if (ftmd_response_time_domain(&in->sys, in->omega, in->n, &opt, pt,
-                                      converged, &err)) {
+        ftmd_status code = ftmd_response_time_domain_parallel(
+            &in->sys, in->omega, in->n, &opt, sweep_begin(), pt, converged,
+            &err);
+        sweep_end();
+        if (code) {
             ftmd_core_fault(in, &err, ftmd_out_refusal(o));
         } else {
             grid_peak(in, pt, &peak);

@@ -1,7 +1,9 @@
 /* ftmd-bench: core benchmarks, one JSON object per line:
- *   {"bench": NAME, "median_ns": X, "n": N}
+ *   {"bench": NAME, "median_ns": X, "n": N, "result": R}
  * median_ns is the median over N repetitions of one operation (per point for
- * equivalent_response).  `ftmd-bench NAME...` runs only the named ones. */
+ * equivalent_response); R is a number the operation computed (for
+ * time_domain_steady the amplitude y1, which bench/peer_scipy.py compares
+ * with scipy's).  `ftmd-bench NAME...` runs only the named ones. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,6 +62,30 @@ static void run_time_domain_steady(void)
     sink = st.y1;
 }
 
+/* A time-domain sweep of 16 frequencies across both resonances, 300 periods
+ * each (never steady early), on 1 and on 2 threads: the speed-up of the
+ * parallel sweep is the ratio of the two lines of one run. */
+#define TD_SWEEP_POINTS 16
+
+static void run_time_domain_sweep(unsigned threads)
+{
+    double w[TD_SWEEP_POINTS];
+    ftmd_point out[TD_SWEEP_POINTS];
+    int conv[TD_SWEEP_POINTS];
+    ftmd_sim_options opt;
+    ftmd_sim_options_default(&opt);
+    opt.max_periods = 300;
+    opt.tolerance = 1e-300;
+    for (int i = 0; i < TD_SWEEP_POINTS; i++)
+        w[i] = 0.6 + 0.8 * i / (TD_SWEEP_POINTS - 1);
+    ftmd_response_time_domain_parallel(&fig2, w, TD_SWEEP_POINTS, &opt,
+                                       threads, out, conv, NULL);
+    sink = out[TD_SWEEP_POINTS / 2].y1;
+}
+
+static void run_time_domain_sweep_1(void) { run_time_domain_sweep(1); }
+static void run_time_domain_sweep_2(void) { run_time_domain_sweep(2); }
+
 static void run_design(ftmd_criterion c)
 {
     ftmd_design_request req = {.r = 0.1, .fe = 1, .xi1 = 0.02, .xi2 = 0,
@@ -86,6 +112,10 @@ static const bench benches[] = {
      .run = run_equivalent_response},
     {.name = "time_domain_steady", .reps = 51, .per = 1,
      .run = run_time_domain_steady},
+    {.name = "time_domain_sweep_1thread", .reps = 11, .per = 1,
+     .run = run_time_domain_sweep_1},
+    {.name = "time_domain_sweep_2threads", .reps = 11, .per = 1,
+     .run = run_time_domain_sweep_2},
     {.name = "design_equal_resonance", .reps = 201, .per = 1,
      .run = run_design_equal_resonance},
     {.name = "design_minmax", .reps = 21, .per = 1, .run = run_design_minmax},
@@ -125,8 +155,10 @@ int main(int argc, char **argv)
         const bench *b = &benches[i];
         if (!selected(b->name, argc, argv))
             continue;
-        printf("{\"bench\": \"%s\", \"median_ns\": %.1f, \"n\": %d}\n", b->name,
-               median_ns(b), b->reps);
+        double ns = median_ns(b);
+        printf("{\"bench\": \"%s\", \"median_ns\": %.1f, \"n\": %d, "
+               "\"result\": %.12g}\n",
+               b->name, ns, b->reps, sink);
         fflush(stdout);
     }
     return 0;

@@ -258,6 +258,21 @@ ftmd_status ftmd_response_time_domain(const ftmd_system *s,
                                       ftmd_point *out, int *converged,
                                       ftmd_error *err);
 
+/* ftmd_response_time_domain computed on up to `threads` threads (the calling
+ * one included; 0 or 1 = serial, in the calling thread only; at most
+ * FTMD_SWEEP_MAX_THREADS).  Every point is computed by the same ftmd_simulate
+ * call as in the serial sweep, so out[] and converged[] are bit for bit the
+ * serial ones, and a refusal is the one the serial sweep gives: that of the
+ * lowest failing index.  The threads live for the call only. */
+ftmd_status ftmd_response_time_domain_parallel(const ftmd_system *s,
+                                               const double *omega, size_t n,
+                                               const ftmd_sim_options *opt,
+                                               unsigned threads,
+                                               ftmd_point *out, int *converged,
+                                               ftmd_error *err);
+
+#define FTMD_SWEEP_MAX_THREADS 64u
+
 #ifdef __cplusplus
 }
 #endif

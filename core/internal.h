@@ -23,4 +23,9 @@ ftmd_status ftmd_fail(ftmd_error *err, ftmd_status code, const char *field,
 ftmd_status ftmd_check_range(double x, double lo, int lo_open, double hi,
                              int hi_open, const char *field, ftmd_error *err);
 
+/* The simulator's compute budget (core/simulate.c), shared with the sweep:
+ * refuses `steps` integration steps past FTMD_SIM_STEP_BUDGET, naming field. */
+ftmd_status ftmd_sim_check_budget(double steps, const char *field,
+                                  ftmd_error *err);
+
 #endif

@@ -749,8 +749,8 @@ unsigned ftmd_simulate_steps(const ftmd_system *s, double omega)
 }
 
 /* Refuses a run of `periods` periods at `steps` steps each past the budget. */
-static ftmd_status check_budget(double steps, const char *field,
-                                ftmd_error *err)
+ftmd_status ftmd_sim_check_budget(double steps, const char *field,
+                                  ftmd_error *err)
 {
     if (steps <= FTMD_SIM_STEP_BUDGET)
         return FTMD_OK;
@@ -787,7 +787,7 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
                          "steps per forcing period at omega = %g",
                          SIM_MAX_STEPS, omega);
     double periods = opt->max_periods + (samples ? opt->record_periods : 0);
-    if ((code = check_budget(periods * steps, "periods", err)))
+    if ((code = ftmd_sim_check_budget(periods * steps, "periods", err)))
         return code;
     model_set_steps(&md, steps);
 
@@ -818,50 +818,5 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     out.slip_events = st.slip_events;
     if (steady)
         *steady = out;
-    return FTMD_OK;
-}
-
-ftmd_status ftmd_response_time_domain(const ftmd_system *s,
-                                      const double *omega, size_t n,
-                                      const ftmd_sim_options *opt,
-                                      ftmd_point *out, int *converged,
-                                      ftmd_error *err)
-{
-    if (n > 0 && (!omega || !out || !converged))
-        return ftmd_fail(err, FTMD_EINVAL, "omega",
-                         "omega, out and converged must hold n entries");
-    ftmd_sim_options defaults;
-    if (!opt) {
-        ftmd_sim_options_default(&defaults);
-        opt = &defaults;
-    }
-    ftmd_status code = s ? ftmd_system_validate(s, err) : FTMD_OK;
-    if (code)
-        return code;
-    double total = 0; /* worst case: no point settles early */
-    for (size_t i = 0; s && i < n; i++)
-        if (ftmd_omega_validate(omega[i], "omega", NULL) == FTMD_OK)
-            total += (double)ftmd_simulate_steps(s, omega[i]) * opt->max_periods;
-    if ((code = check_budget(total, "omega", err)))
-        return code;
-    for (size_t i = 0; i < n; i++) {
-        ftmd_steady st;
-        code = ftmd_simulate(s, omega[i], opt, NULL, &st, err);
-        if (code) {
-            if (err && strcmp(err->field, "omega") == 0) {
-                char why[sizeof err->text];
-                memcpy(why, err->text, sizeof why);
-                ftmd_fail(err, code, "omega", "omega[%zu]: %s", i, why);
-            }
-            return code;
-        }
-        out[i].y1 = st.y1;
-        out[i].y2 = st.y2;
-        out[i].regime = st.regime;
-        out[i].mu_limit = ftmd_mu_limit(s, omega[i]);
-        out[i].y1_uncontrolled = ftmd_uncontrolled_amplitude(s, omega[i]);
-        out[i].ambiguous = 0;
-        converged[i] = st.converged;
-    }
     return FTMD_OK;
 }

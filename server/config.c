@@ -10,18 +10,26 @@
 
 const char ftmd_server_usage[] =
     "usage: ftmd-server [--bind ADDR] [--port N] [--threads N] "
-    "[--cache-mb N] [--quiet]\n"
+    "[--cache-mb N] [--queue-wait S] [--quiet]\n"
     "  --bind ADDR    numeric address to listen on (FTMD_BIND, 127.0.0.1)\n"
     "  --port N       TCP port, 0 picks a free one (FTMD_PORT, 8080)\n"
     "  --threads N    computations run at once (FTMD_THREADS, the cores)\n"
     "  --cache-mb N   answer cache in MiB, 0 disables it "
     "(FTMD_CACHE_MB, 64)\n"
+    "  --queue-wait S longest wait for a computation, then 503 "
+    "(FTMD_QUEUE_WAIT, 10)\n"
     "  --quiet        no access log on stderr\n"
     "  --help         this text\n"
     "The listening address is printed on stdout; SIGTERM or SIGINT drain\n"
     "in-flight requests (5 s at most) and exit 0.\n";
 
-typedef enum { OPT_BIND, OPT_PORT, OPT_THREADS, OPT_CACHE_MB } option_id;
+typedef enum {
+    OPT_BIND,
+    OPT_PORT,
+    OPT_THREADS,
+    OPT_CACHE_MB,
+    OPT_QUEUE_WAIT
+} option_id;
 
 typedef struct {
     const char *flag;
@@ -35,6 +43,8 @@ static const option options[] = {
     [OPT_THREADS] = {"--threads", "FTMD_THREADS", 1, FTMD_SERVER_MAX_THREADS},
     [OPT_CACHE_MB] = {"--cache-mb", "FTMD_CACHE_MB", 0,
                       FTMD_SERVER_MAX_CACHE_MB},
+    [OPT_QUEUE_WAIT] = {"--queue-wait", "FTMD_QUEUE_WAIT", 1,
+                        FTMD_SERVER_MAX_QUEUE_WAIT},
 };
 
 static int fail(char *err, size_t errlen, const char *what, const char *flag,
@@ -73,7 +83,8 @@ static int set(ftmd_server_config *c, option_id id, const char *value,
         return fail(err, errlen, range, from, value);
     }
     unsigned *field[] = {[OPT_PORT] = &c->port, [OPT_THREADS] = &c->threads,
-                         [OPT_CACHE_MB] = &c->cache_mb};
+                         [OPT_CACHE_MB] = &c->cache_mb,
+                         [OPT_QUEUE_WAIT] = &c->queue_wait};
     *field[id] = (unsigned)v;
     return 0;
 }
@@ -112,7 +123,8 @@ ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
                                              size_t errlen)
 {
     *c = (ftmd_server_config){.bind = "127.0.0.1", .port = 8080,
-                              .threads = cores ? cores : 1, .cache_mb = 64};
+                              .threads = cores ? cores : 1, .cache_mb = 64,
+                              .queue_wait = 10};
     if (c->threads > FTMD_SERVER_MAX_THREADS)
         c->threads = FTMD_SERVER_MAX_THREADS;
     for (option_id id = 0; id < sizeof options / sizeof *options; id++) {

@@ -1,5 +1,6 @@
 /* The server's settings: defaults, then the environment (FTMD_BIND,
- * FTMD_PORT, FTMD_THREADS, FTMD_CACHE_MB), then the command line. */
+ * FTMD_PORT, FTMD_THREADS, FTMD_CACHE_MB, FTMD_QUEUE_WAIT), then the
+ * command line. */
 #ifndef FTMD_SERVER_CONFIG_H
 #define FTMD_SERVER_CONFIG_H
 
@@ -10,11 +11,13 @@ typedef struct {
     unsigned port;     /* 0: the system picks a free port */
     unsigned threads;  /* computations run at once */
     unsigned cache_mb; /* answer cache bound, MiB; 0 disables it */
+    unsigned queue_wait; /* longest wait for a computation slot, s */
     int quiet;         /* no access log */
 } ftmd_server_config;
 
 #define FTMD_SERVER_MAX_THREADS 1024u
 #define FTMD_SERVER_MAX_CACHE_MB 65536u
+#define FTMD_SERVER_MAX_QUEUE_WAIT 3600u
 
 typedef enum {
     FTMD_CONFIG_RUN,  /* start the server */

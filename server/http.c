@@ -132,6 +132,11 @@ static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
         MHD_add_response_header(r, MHD_HTTP_HEADER_ETAG, rep->etag);
     if (rep->allow)
         MHD_add_response_header(r, MHD_HTTP_HEADER_ALLOW, rep->allow);
+    if (rep->retry_after) {
+        char seconds[16];
+        snprintf(seconds, sizeof seconds, "%u", rep->retry_after);
+        MHD_add_response_header(r, MHD_HTTP_HEADER_RETRY_AFTER, seconds);
+    }
     if (atomic_load(&x->http->service->draining))
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONNECTION, "close");
     enum MHD_Result ok = MHD_queue_response(c, (unsigned)rep->status, r);
@@ -289,6 +294,7 @@ ftmd_http *ftmd_http_start(const ftmd_server_config *c, ftmd_service *s,
         MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)FTMD_HTTP_TIMEOUT_S,
         MHD_OPTION_CONNECTION_LIMIT, (unsigned)FTMD_HTTP_CONNECTION_LIMIT,
+        MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)FTMD_HTTP_PER_IP_LIMIT,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)FTMD_HTTP_MEMORY_LIMIT,
         MHD_OPTION_NOTIFY_COMPLETED, on_completed, h, MHD_OPTION_END);
     if (!h->daemon) {

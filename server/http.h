@@ -12,7 +12,10 @@
 #include "config.h"
 #include "service.h"
 
-#define FTMD_HTTP_CONNECTION_LIMIT 256u
+/* Connections (so threads) at once, and from one client address: one
+ * client holding connections open (slowloris) cannot take them all. */
+#define FTMD_HTTP_CONNECTION_LIMIT 1024u
+#define FTMD_HTTP_PER_IP_LIMIT 256u
 #define FTMD_HTTP_TIMEOUT_S 30u              /* idle connection */
 #define FTMD_HTTP_MEMORY_LIMIT (64u * 1024u) /* MHD's pool: headers, I/O */
 

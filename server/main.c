@@ -48,6 +48,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "ftmd-server: out of memory\n");
         return 1;
     }
+    service.slot_wait_s = cfg.queue_wait;
     ftmd_http *http = ftmd_http_start(&cfg, &service, err, sizeof err);
     if (!http) {
         fprintf(stderr, "ftmd-server: %s\n", err);

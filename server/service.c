@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "api.h"
 #include "assets.h"
@@ -46,6 +47,7 @@ int ftmd_service_init(ftmd_service *s, unsigned threads, size_t cache_bytes)
 {
     memset(s, 0, sizeof *s);
     atomic_init(&s->draining, 0);
+    s->slot_wait_s = FTMD_SERVICE_SLOT_WAIT_S;
     s->cache = ftmd_cache_new(cache_bytes);
     if (!s->cache)
         return -1;
@@ -126,12 +128,18 @@ static void reply_text(ftmd_service_reply *out, const char *text)
 
 /* -------------------------------------------------------- handlers */
 
-/* Waits for a computation slot; signals are blocked in server threads, so
- * EINTR only comes from a debugger. */
-static void slot_take(ftmd_service *s)
+/* Waits up to s->slot_wait_s for a computation slot; 0 when one was taken.
+ * sem_timedwait measures its deadline on the realtime clock.  Signals are
+ * blocked in server threads, so EINTR only comes from a debugger. */
+static int slot_take(ftmd_service *s)
 {
-    while (sem_wait(&s->slots) != 0 && errno == EINTR)
+    struct timespec deadline;
+    clock_gettime(CLOCK_REALTIME, &deadline);
+    deadline.tv_sec += (time_t)s->slot_wait_s;
+    int rc;
+    while ((rc = sem_timedwait(&s->slots, &deadline)) != 0 && errno == EINTR)
         ;
+    return rc;
 }
 
 static void compute(ftmd_service *s, const ftmd_service_request *req,
@@ -149,12 +157,18 @@ static void compute(ftmd_service *s, const ftmd_service_request *req,
         const char *key = ftmd_api_request_key(parsed);
         if (ftmd_cache_get(s->cache, key, &a.body, &a.length)) {
             a.status = 200;
-        } else {
-            slot_take(s);
+        } else if (slot_take(s) == 0) {
             ftmd_api_request_run(parsed, &a);
             sem_post(&s->slots);
             if (a.status == 200)
                 ftmd_cache_put(s->cache, key, a.body, a.length);
+        } else {
+            char detail[96];
+            snprintf(detail, sizeof detail,
+                     "every computation slot was busy for %u s; retry later",
+                     s->slot_wait_s);
+            ftmd_api_problem(FTMD_PROBLEM_OVER_BUDGET, NULL, detail, &a);
+            out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
         }
         ftmd_api_request_free(parsed);
     }

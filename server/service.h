@@ -14,10 +14,17 @@
 /* Request bodies above this are refused with 413. */
 #define FTMD_SERVICE_MAX_BODY (1024u * 1024u)
 
+/* A computation waits at most slot_wait_s for a slot (default below); past
+ * that it is refused with 503 over-budget and Retry-After, so that a queue
+ * of requests never holds connection threads without bound. */
+#define FTMD_SERVICE_SLOT_WAIT_S 10u
+#define FTMD_SERVICE_RETRY_AFTER_S 5u
+
 typedef struct {
     ftmd_cache *cache;
     ftmd_metrics metrics;
     sem_t slots;         /* one per computation allowed to run at once */
+    unsigned slot_wait_s; /* longest wait for a slot, seconds */
     atomic_int draining; /* set once on SIGTERM/SIGINT */
 } ftmd_service;
 
@@ -36,6 +43,7 @@ typedef struct {
     char *body;        /* length bytes; freed by ftmd_service_reply_free */
     size_t length;
     const char *allow; /* the Allow header of a 405, else NULL */
+    unsigned retry_after; /* seconds for a Retry-After header, 0: none */
     char etag[24];     /* quoted entity tag of a 200, else "" */
     const char *label; /* the metrics path: a route, an asset or "other" */
 } ftmd_service_reply;

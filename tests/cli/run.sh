@@ -25,6 +25,9 @@
 # examples/*.json must be answered (exit 0), and each examples/<endpoint>.json
 # must be the example that --help shows.
 # Prints "N passed, N failed"; exits non-zero if any check failed.
+# FTMD_WRAP, if set, prefixes every ftmd invocation (split on blanks), e.g.
+# FTMD_WRAP="valgrind --error-exitcode=99 -q" for a memcheck run: an error
+# then shows as a wrong exit status.
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -114,7 +117,8 @@ run_case() { # run_case DIR
     else
         : >"$tmp/in"
     fi
-    (cd "$dir" && "$ftmd" "$@") <"$tmp/in" >"$tmp/out" 2>"$tmp/err"
+    # shellcheck disable=SC2086 # FTMD_WRAP is a list of words
+    (cd "$dir" && $FTMD_WRAP "$ftmd" "$@") <"$tmp/in" >"$tmp/out" 2>"$tmp/err"
     status=$?
     case " $args " in
     *" --help "* | *" -h "* | *" --version "*) ;;
@@ -138,14 +142,16 @@ for dir in "$here"/cases/*/; do
 done
 
 # The examples: every one answered; the plain ones are --help's.
-"$ftmd" --help >"$tmp/help" 2>&1
+# shellcheck disable=SC2086
+$FTMD_WRAP "$ftmd" --help >"$tmp/help" 2>&1
 for ex in "$root"/examples/*.json; do
     [ -f "$ex" ] || continue
     case_name="examples/$(basename "$ex")"
     ok=1
     name=$(basename "$ex" .json)
     endpoint=${name%-physical}
-    "$ftmd" "$endpoint" "$ex" >"$tmp/out" 2>"$tmp/err"
+    # shellcheck disable=SC2086
+    $FTMD_WRAP "$ftmd" "$endpoint" "$ex" >"$tmp/out" 2>"$tmp/err"
     status=$?
     check exit 0
     is_json_answer || fail "stdout is not one JSON document ending in a newline"

@@ -79,8 +79,12 @@ int main(void)
     return 0;
 }
 PROG
-# shellcheck disable=SC2086 # $flags is a list of words
-if ${CC:-cc} -std=c11 -Wall -Wextra -Werror -o "$dest/prog" "$dest/prog.c" $flags
+# A library built with SANITIZE=1 needs the sanitizers' runtime in the program.
+san=""
+nm "$dest/usr/lib/libftmd.a" 2>/dev/null | grep -q __asan_init &&
+    san="-fsanitize=address,undefined"
+# shellcheck disable=SC2086 # $flags and $san are lists of words
+if ${CC:-cc} -std=c11 -Wall -Wextra -Werror $san -o "$dest/prog" "$dest/prog.c" $flags
 then pass; else fail "compile against the installed library"; fi
 got=$("$dest/prog") || fail "run the program"
 if awk -v g="$got" 'BEGIN { e = 1 / sqrt(1.1); d = g - e; if (d < 0) d = -d;

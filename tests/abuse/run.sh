@@ -1,0 +1,283 @@
+#!/usr/bin/env bash
+# HTTP abuse of the real BUILD/ftmd-server on 127.0.0.1: oversized request
+# lines and headers, header floods, pipelining, chunked bodies, clients that
+# vanish, hundreds of half-open connections (slowloris), many concurrent
+# clients, and a full compute queue.  Raw TCP goes through tcpc.c, compiled
+# here; the rest through curl.  Expected bodies come from the CLI (BUILD/ftmd,
+# the same api layer); statuses from RFC 9110/9112 and docs/api.md.  Every
+# client has a deadline; the whole suite takes under a minute.
+# Usage: tests/abuse/run.sh BUILD.  Ends with "N passed, N failed".
+set -u
+BUILD=${1:-build}
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+cd "$ROOT" || exit 1
+case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
+SERVER=$BUILD/ftmd-server
+CLI=$BUILD/ftmd
+TMP=$(mktemp -d)
+PID=""
+MAIN=$BASHPID
+passed=0
+failed=0
+cleanup() {
+    [ "$BASHPID" = "$MAIN" ] || return
+    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
+    rm -rf "$TMP"
+}
+trap cleanup EXIT
+
+ok() { passed=$((passed + 1)); echo "ok - $1"; }
+not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
+check() { # check NAME COMMAND...
+    local name=$1
+    shift
+    if "$@"; then ok "$name"; else not_ok "$name"; fi
+}
+
+if ! ${CC:-cc} -std=c11 -O2 -Wall -Wextra -Werror -o "$TMP/tcpc" "$HERE/tcpc.c"; then
+    not_ok "tcpc.c compiles"
+    echo "$passed passed, $failed failed"
+    exit 1
+fi
+TCPC=$TMP/tcpc
+
+start_server() { # [options]: sets PID, PORT, URL
+    : >"$TMP/out" # before the server writes it: the loop below reads it
+    "$SERVER" --port 0 --quiet "$@" >"$TMP/out" 2>"$TMP/log" &
+    PID=$!
+    PORT=""
+    for _ in $(seq 100); do
+        PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
+        [ -n "$PORT" ] && break
+        kill -0 "$PID" 2>/dev/null || break
+        sleep 0.05
+    done
+    URL=http://127.0.0.1:$PORT
+    [ -n "$PORT" ]
+}
+stop_server() { # SIGTERM; RC is its exit status (or 137 after 10 s)
+    kill -TERM "$PID" 2>/dev/null
+    for _ in $(seq 200); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
+    kill -KILL "$PID" 2>/dev/null
+    wait "$PID"
+    RC=$?
+    PID=""
+}
+
+c() { curl -s --max-time 20 "$@"; }
+code() { c -o /dev/null -w '%{http_code}' "$@"; }
+healthy() { # WHEN
+    check "the server still serves /healthz $1" \
+        test "$(kill -0 "$PID" 2>/dev/null && code "$URL/healthz")" = 200
+}
+# first_status: the status code of the first line tcpc printed ("" if none).
+first_status() { head -n 1 "$1" | tr -d '\r' | sed -n 's|^HTTP/1\.[01] \([0-9]*\) .*|\1|p'; }
+# answer_of DESIGN: what the CLI answers to a design request.
+answer_of() { printf '%s' "$1" | "$CLI" design; }
+repeat() { head -c "$2" /dev/zero | tr '\0' "$1"; } # repeat CHAR N
+
+start_server || { not_ok "the server starts"; echo "$passed passed, $failed failed"; exit 1; }
+ok "the server starts on port $PORT"
+D='{"r":0.05,"fe":0.5,"xi1":0.01}'
+answer_of "$D" >"$TMP/want"
+
+# ------------------------------------------- oversized request line, headers
+# The connection's memory pool (64 KiB, server/http.h) holds the request
+# line and headers; past it the answer is 414 or 431 (RFC 9110 §15.5.15,
+# RFC 6585 §5), or at worst a close.
+long=$(repeat a 100000)
+got=$(code "$URL/$long")
+check "a 100 kB request line is 414 or a close (got $got)" \
+    grep -qxE '414|000' <<<"$got"
+got=$(code -H "X-Big: $long" "$URL/healthz")
+check "a 100 kB header is 431 or a close (got $got)" grep -qxE '431|000' <<<"$got"
+{
+    printf 'GET /healthz HTTP/1.1\r\nHost: t\r\n'
+    for i in $(seq 20000); do printf 'X-%d: y\r\n' "$i"; done
+    printf '\r\n'
+} >"$TMP/flood"
+"$TCPC" send "$PORT" -t 5 <"$TMP/flood" >"$TMP/r"
+got=$(first_status "$TMP/r")
+check "a flood of 20000 headers is 431 or a close (got ${got:-close})" \
+    grep -qxE '431|' <<<"$got"
+healthy "after oversized requests"
+
+# ------------------------------------------------------ compute budget
+# Requests over a compute limit are refused before any integration: 422
+# too-large at once, whatever they would have cost (simulate: 100000
+# periods at the lowest frequency; response: 1999 undamped time-domain
+# frequencies; a stiff system needing too many steps a period).
+S='"system":{"r":0.1,"omega_a":1,"mu":0.3,"fe":1}'
+for req in "simulate {$S,\"omega\":0.001,\"periods\":100000}" \
+    "response {$S,\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":1999},\"method\":\"time-domain\"}" \
+    "simulate {\"system\":{\"r\":1e6,\"omega_a\":1e6,\"mu\":0.3,\"fe\":1},\"omega\":0.9,\"periods\":100000}"; do
+    e=${req%% *}
+    read -r got t < <(c -o "$TMP/r" -w '%{http_code} %{time_total}' -d "${req#* }" "$URL/$e")
+    check "an over-budget /$e is refused at once: $got in $t s" \
+        awk -v c="$got" -v t="$t" 'BEGIN { exit !(c == 422 && t < 1) }'
+    check "  with /problems/too-large saying the limit" \
+        grep -Eq '"type":"/problems/too-large".*(limit|at most|more than)' "$TMP/r"
+done
+
+# ---------------------------------------------------------- pipelining
+# Three requests in one write: three answers, in order (RFC 9112 §9.3.2).
+n=${#D}
+printf 'POST /design HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\n\r\n%sGET /healthz HTTP/1.1\r\nHost: t\r\n\r\nPOST /design HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\nConnection: close\r\n\r\n%s' \
+    "$n" "$D" "$n" "$D" | "$TCPC" send "$PORT" -t 5 >"$TMP/r"
+tr -d '\r' <"$TMP/r" | grep -E '^HTTP/' | cut -d' ' -f2 | paste -sd' ' >"$TMP/codes"
+check "three pipelined requests get three 200s ($(cat "$TMP/codes"))" \
+    test "$(cat "$TMP/codes")" = "200 200 200"
+grep -c -xF "$(cat "$TMP/want")" <(tr -d '\r' <"$TMP/r") >"$TMP/count"
+check "both pipelined designs are the CLI's answer" test "$(cat "$TMP/count")" = 2
+
+# ------------------------------------------------------------- chunked
+chunk() { printf '%x%s\r\n%s\r\n' "${#1}" "${2-}" "$1"; } # DATA [EXTENSION]
+post_chunked() { printf 'POST /design HTTP/1.1\r\nHost: t\r\nTransfer-Encoding: chunked\r\nConnection: close\r\n\r\n'; }
+{ post_chunked; chunk '{"r":'; chunk '0.0' ';ext=1'; chunk '5,"fe":0.5,"xi1":0.01}'; printf '0\r\nX-Trailer: 1\r\n\r\n'; } |
+    "$TCPC" send "$PORT" -t 5 >"$TMP/r"
+check "a chunked body with an extension and a trailer is read whole" \
+    grep -qxF "$(cat "$TMP/want")" <(tr -d '\r' <"$TMP/r")
+{ post_chunked; for ((i = 0; i < n; i++)); do chunk "${D:i:1}"; done; printf '0\r\n\r\n'; } |
+    "$TCPC" send "$PORT" -t 5 >"$TMP/r"
+check "a body in one-byte chunks is read whole" \
+    grep -qxF "$(cat "$TMP/want")" <(tr -d '\r' <"$TMP/r")
+{ post_chunked; printf 'zz\r\n{"r":\r\n0\r\n\r\n'; } | "$TCPC" send "$PORT" -t 5 >"$TMP/r"
+got=$(first_status "$TMP/r")
+check "a bad chunk size is 400 or a close (got ${got:-close})" grep -qxE '400|' <<<"$got"
+# A chunk that announces 2^48 bytes and streams 40 MB: thrown away past
+# the 1 MiB limit, then the connection is cut (16 MiB discarded).
+{ post_chunked; printf 'ffffffffffff\r\n'; head -c 40000000 /dev/zero; } |
+    "$TCPC" send "$PORT" -t 10 >"$TMP/r"
+got=$(first_status "$TMP/r")
+check "an endless chunk is cut off: 413 or a close (got ${got:-close})" \
+    grep -qxE '413|' <<<"$got"
+healthy "after chunked bodies"
+
+# ---------------------------------------------- clients that vanish
+for i in $(seq 50); do
+    printf 'POST /design HTTP/1.1\r\nHost: t\r\nContent-Length: 1000\r\n\r\n{"r":0.0%d' "$i" |
+        "$TCPC" send "$PORT" -x
+    { post_chunked; chunk '{"r":'; } | "$TCPC" send "$PORT" -x
+done
+# One that leaves while its computation runs: the answer goes nowhere.
+H='{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":0.31,"fe":1},"omega":{"from":0.5,"to":1.5,"points":600},"method":"time-domain"}'
+printf 'POST /response HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\n\r\n%s' "${#H}" "$H" |
+    "$TCPC" send "$PORT" -x
+healthy "after 101 clients vanished mid-request"
+got=$(c -d "$D" "$URL/design")
+check "a design after them is answered right" test "$got" = "$(cat "$TMP/want")"
+
+# ------------------------------------------------------------ slowloris
+# 300 half-open connections from 127.0.0.2 (each sending a header line a
+# second) and 200 from 127.0.0.1: one address may hold at most 256
+# (server/http.h), so a normal request still gets a connection and is
+# answered within a second.
+"$TCPC" hold "$PORT" 300 4 -s 127.0.0.2 >"$TMP/hold2" &
+h2=$!
+"$TCPC" hold "$PORT" 200 4 >"$TMP/hold1" &
+h1=$!
+for _ in $(seq 100); do
+    [ -s "$TMP/hold1" ] && [ -s "$TMP/hold2" ] && break
+    sleep 0.05
+done
+t=$(c -o "$TMP/slow" -w '%{time_total}' --max-time 5 -d "$D" "$URL/design")
+check "with 500 half-open connections a design is answered within 1 s (${t} s)" \
+    awk -v t="$t" 'BEGIN { exit !(t > 0 && t < 1) }'
+check "and it is the right answer" cmp -s "$TMP/slow" "$TMP/want"
+wait "$h1" "$h2"
+open2=$(sed -n 's/^open //p' "$TMP/hold2")
+alive2=$(sed -n 's/^alive //p' "$TMP/hold2")
+check "127.0.0.2 opened more connections than it may keep (${open2:-0} of 300)" \
+    test "${open2:-0}" -gt 256
+alive1=$(sed -n 's/^alive //p' "$TMP/hold1")
+check "127.0.0.2 kept at most 256 connections ($alive2 of 300)" \
+    test "${alive2:-999}" -le 256
+check "127.0.0.1 kept its 200 ($alive1)" test "${alive1:-0}" -eq 200
+healthy "after slowloris"
+
+# ------------------------------------------------- concurrent clients
+# 256 requests over 64 connections at once, of every endpoint, none the
+# same (so each is computed, not a cache hit): every body is the CLI's.
+: >"$TMP/par.cfg"
+for i in $(seq 0 255); do
+    case $((i % 5)) in
+    0) e=design b="{\"r\":0.0$((i + 100)),\"fe\":1,\"xi1\":0.01}" ;;
+    1) e=inverse-design b="{\"fe\":1,\"ya\":$((i + 5)),\"xi1\":0.01}" ;;
+    2) e=response b="{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,\"xi2\":0.01,\"mu\":0.$((i + 100)),\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":201}}" ;;
+    3) e=limit-friction b="{\"system\":{\"r\":0.$((i + 100)),\"omega_a\":1,\"fe\":1},\"omega\":[0.8,0.9,1.0]}" ;;
+    4) e=simulate b="{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,\"xi2\":0.01,\"mu\":0.$((i + 100)),\"fe\":1},\"omega\":0.9,\"periods\":50,\"record_periods\":1,\"samples_per_period\":16}" ;;
+    esac
+    printf '%s' "$b" >"$TMP/p$i.json"
+    "$CLI" "$e" "$TMP/p$i.json" >"$TMP/p$i.want"
+    [ "$i" -gt 0 ] && echo next >>"$TMP/par.cfg" # between blocks only
+    printf 'url = "%s/%s"\ndata-binary = "@%s"\noutput = "%s"\n' \
+        "$URL" "$e" "$TMP/p$i.json" "$TMP/p$i.got" >>"$TMP/par.cfg"
+done
+c --no-progress-meter --parallel --parallel-immediate --parallel-max 64 --max-time 60 -K "$TMP/par.cfg"
+wrong=0
+for i in $(seq 0 255); do cmp -s "$TMP/p$i.want" "$TMP/p$i.got" || wrong=$((wrong + 1)); done
+check "256 requests on 64 concurrent connections: every answer right ($wrong wrong)" \
+    test "$wrong" -eq 0
+healthy "after the concurrent clients"
+
+stop_server
+check "after all that, SIGTERM exits 0 (no thread held)" test "$RC" -eq 0
+
+# ------------------------------------------------ a full compute queue
+# One computation slot and a 1 s wait for it: of six heavy time-domain
+# sweeps sent at once (about 1 s of compute each here), one runs and those
+# still waiting after 1 s are refused with 503 over-budget and Retry-After;
+# none waits for ever.
+start_server --threads 1 --queue-wait 1 || not_ok "the server restarts"
+jobs_=()
+for mu in 21 22 23 24 25 26; do
+    c --max-time 60 -D "$TMP/q$mu.h" -o "$TMP/q$mu" -w '%{http_code} %{time_total}' \
+        -d "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,\"xi2\":0.01,\"mu\":0.$mu,\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":1800},\"method\":\"time-domain\"}" \
+        "$URL/response" >"$TMP/q$mu.code" &
+    jobs_+=($!)
+done
+wait "${jobs_[@]}"
+ok200=0 busy=0 bad=0 slowest=0 fastest=99
+for mu in 21 22 23 24 25 26; do
+    read -r got t <"$TMP/q$mu.code"
+    case $got in
+    200) ok200=$((ok200 + 1)) ;;
+    503) if grep -qi '^Retry-After: [1-9]' "$TMP/q$mu.h" &&
+        grep -q '"type":"/problems/over-budget"' "$TMP/q$mu"; then
+            busy=$((busy + 1))
+            slowest=$(awk -v a="$slowest" -v b="$t" 'BEGIN { print (b > a) ? b : a }')
+            fastest=$(awk -v a="$fastest" -v b="$t" 'BEGIN { print (b < a) ? b : a }')
+        else bad=$((bad + 1)); fi ;;
+    *) bad=$((bad + 1)) ;;
+    esac
+done
+check "six heavy requests on one slot: some 200 ($ok200), some 503 ($busy), nothing else ($bad)" \
+    test "$ok200" -ge 1 -a "$busy" -ge 1 -a "$bad" -eq 0
+# Bounds: the 1 s wait, plus up to 9 s of parsing and scheduling on a
+# loaded machine.
+check "each 503 has Retry-After and came after the 1 s wait, not much later (${fastest}-${slowest} s)" \
+    awk -v a="$fastest" -v b="$slowest" 'BEGIN { exit !(a >= 0.95 && b < 10) }'
+healthy "after the full queue"
+stop_server
+check "and it exits 0 on SIGTERM" test "$RC" -eq 0
+
+# ------------------------------------------------------- a short soak
+# bench/load/run.sh for 5 s at 64 connections (the 60 s figures are in
+# docs/RELIABILITY.md).  It asserts only what cannot flake on a slow
+# machine: no non-2xx answer to a valid request, and the RSS bound.
+if command -v wrk >/dev/null; then
+    bench/load/run.sh "$BUILD" 5 64 >"$TMP/load" 2>&1
+    rc=$?
+    grep -E '^(ftmd-load|rss_kb|not ok)' "$TMP/load"
+    check "5 s of mixed valid requests on 64 connections: no non-2xx, RSS bounded" \
+        test "$rc" -eq 0
+elif [ "${CI:-}" = true ]; then
+    not_ok "wrk is installed (scripts/install-deps installs it)"
+else
+    echo "skip - wrk is absent: no short soak (scripts/install-deps installs it)"
+fi
+
+echo
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
