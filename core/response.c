@@ -2,17 +2,41 @@
  * limit friction coefficient and the resonances (§4). */
 #include <math.h>
 #include <stdio.h>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "internal.h"
 
+/* The helpers of the batch kernel are always inlined: GCC does not inline
+ * into a function compiled with other options (the kernel's) otherwise. */
+#if defined(__GNUC__)
+#define FTMD_INLINE static inline __attribute__((always_inline))
+#else
+#define FTMD_INLINE static inline
+#endif
+
 /* |x + iy|.  hypot() guards against an overflow that the validated ranges
  * cannot reach, and costs a third of a response point. */
-static inline double modulus(double x, double y) { return sqrt(x * x + y * y); }
+FTMD_INLINE double modulus2(double x, double y) { return x * x + y * y; }
+static inline double modulus(double x, double y) { return sqrt(modulus2(x, y)); }
+
+/* |1 − (1 + r)ω² + 2iξ1ω|², the stuck system's denominator (Eq 14). */
+FTMD_INLINE double stuck_modulus2(const ftmd_system *s, double omega)
+{
+    double w2 = omega * omega;
+    return modulus2(1 - (1 + s->r) * w2, 2 * s->xi1 * omega);
+}
+
+/* |1 − ω² + 2iξ1ω|², the primary's alone. */
+FTMD_INLINE double uncontrolled_modulus2(const ftmd_system *s, double omega)
+{
+    return modulus2(1 - omega * omega, 2 * s->xi1 * omega);
+}
 
 double ftmd_stuck_amplitude(const ftmd_system *s, double omega)
 {
-    double w2 = omega * omega;
-    return s->fe / modulus(1 - (1 + s->r) * w2, 2 * s->xi1 * omega);
+    return s->fe / sqrt(stuck_modulus2(s, omega));
 }
 
 double ftmd_mu_limit(const ftmd_system *s, double omega)
@@ -27,31 +51,7 @@ double ftmd_friction_margin(const ftmd_system *s, double omega)
 
 double ftmd_uncontrolled_amplitude(const ftmd_system *s, double omega)
 {
-    return s->fe / modulus(1 - omega * omega, 2 * s->xi1 * omega);
-}
-
-/* Relative amplitude |Z| of the slipping system, or 0 when no positive root
- * exists (the contact does not slip).  The denominator of Z = fe/(d0 + d1 ce)
- * is affine in the equivalent dashpot ce = k/|Z|, k = 4μ/(πω); |Z| solves
- * |d0|²|Z|² + 2Re(d0 d1*) k|Z| + |d1|²k² − fe² = 0.  *ambiguous is set when
- * both roots are positive (the larger is returned). */
-static double slip_amplitude(double d0r, double d0i, double d1r, double d1i,
-                             double k, double fe, int *ambiguous)
-{
-    double a = d0r * d0r + d0i * d0i;
-    double b = 2 * (d0r * d1r + d0i * d1i) * k;
-    double c = (d1r * d1r + d1i * d1i) * k * k - fe * fe;
-    double disc = b * b - 4 * a * c;
-    *ambiguous = 0;
-    if (a == 0)
-        return (b > 0 && c < 0) ? -c / b : (b == 0 ? HUGE_VAL : 0);
-    if (c < 0) /* one positive root; the form avoids cancellation */
-        return b > 0 ? 2 * c / (-b - sqrt(disc)) : (-b + sqrt(disc)) / (2 * a);
-    if (b < 0 && disc >= 0) {
-        *ambiguous = c > 0;
-        return (-b + sqrt(disc)) / (2 * a);
-    }
-    return 0;
+    return s->fe / sqrt(uncontrolled_modulus2(s, omega));
 }
 
 /* The slipping system's denominator d0 + d1·ce at omega (physics.md §2),
@@ -62,7 +62,8 @@ typedef struct {
     double k;                  /* 4μ/(πω): ce = k/|Z| */
 } slip_terms;
 
-static void slip_terms_at(const ftmd_system *s, double omega, slip_terms *t)
+FTMD_INLINE void slip_terms_at(const ftmd_system *s, double omega,
+                               slip_terms *t)
 {
     double w2 = omega * omega;
     double pr = 1 - w2, pi = 2 * s->xi1 * omega; /* P = 1 − ω² + 2iξ1ω */
@@ -79,33 +80,50 @@ static void slip_terms_at(const ftmd_system *s, double omega, slip_terms *t)
     t->k = 4 * s->mu / (FTMD_PI * omega);
 }
 
-ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
-                                           ftmd_point *out)
+/* The relative amplitude |Z| of the slipping system solves
+ * a|Z|² + b|Z| + c = 0 with a = |d0|², b = 2Re(d0 d1*) k, c = |d1|²k² − fe²:
+ * the denominator of Z = fe/(d0 + d1 ce) is affine in the equivalent dashpot
+ * ce = k/|Z|, k = 4μ/(πω). */
+typedef struct {
+    double a, b, c, disc;
+} slip_quadratic;
+
+FTMD_INLINE slip_quadratic slip_quadratic_of(const slip_terms *t, double fe)
 {
-    double w2 = omega * omega;
-    double ys = ftmd_stuck_amplitude(s, omega);
-    out->mu_limit = s->r * w2 * ys;
-    out->y1_uncontrolled = ftmd_uncontrolled_amplitude(s, omega);
-    out->ambiguous = 0;
-    if (s->mu < out->mu_limit) {
-        slip_terms t;
-        slip_terms_at(s, omega, &t);
-        double z = slip_amplitude(t.d0r, t.d0i, t.d1r, t.d1i, t.k, s->fe,
-                                  &out->ambiguous);
-        if (z > 0) {
-            if (!isfinite(z))
-                return FTMD_EUNBOUNDED;
-            /* D = D0 + iω ce/r with ce = k/|Z|; Y2 = −D Z/ω², Y1 = Z (1 − D/ω²) */
-            double dic = t.di + omega * (t.k / z) / s->r;
-            out->regime = FTMD_SLIP;
-            out->y1 = z * modulus(t.qr, -dic / w2);
-            out->y2 = z * modulus(t.dr, dic) / w2;
-            return FTMD_OK;
-        }
-    }
-    out->regime = FTMD_STICK;
-    out->y1 = out->y2 = ys;
-    return isfinite(ys) ? FTMD_OK : FTMD_EUNBOUNDED;
+    slip_quadratic q;
+    q.a = t->d0r * t->d0r + t->d0i * t->d0i;
+    q.b = 2 * (t->d0r * t->d1r + t->d0i * t->d1i) * t->k;
+    q.c = (t->d1r * t->d1r + t->d1i * t->d1i) * t->k * t->k - fe * fe;
+    q.disc = q.b * q.b - 4 * q.a * q.c;
+    return q;
+}
+
+/* Its positive root given sq = √disc (NaN when disc < 0), or 0 when none
+ * exists (the contact does not slip).  *ambiguous is set when both roots are
+ * positive (the larger is returned).  Without branches in effect (the
+ * selections compile to masks), so that a batch of points vectorises. */
+FTMD_INLINE double slip_root(const slip_quadratic *q, double sq,
+                             int *ambiguous)
+{
+    double a = q->a, b = q->b, c = q->c;
+    /* The root is num/den; one division of the selected pair gives the
+     * quotient bit for bit, and costs a third of three. */
+    int two = (b < 0) & (q->disc >= 0); /* c >= 0: both positive if b < 0 */
+    int one = (c < 0) & (b > 0); /* one positive root, cancellation-free */
+    int none = !(c < 0) & !two;  /* no positive root */
+    /* one selection per statement: GCC if-converts these, not nested ones */
+    double num = -b + sq, den = 2 * a; /* the larger root */
+    num = none ? 0 : num;
+    den = none ? 1 : den;
+    num = one ? 2 * c : num;
+    den = one ? -b - sq : den;
+    /* a = 0: the equation is linear, its root −c/b is positive if `one` */
+    double lnum = b == 0 ? HUGE_VAL : 0;
+    lnum = one ? -c : lnum;
+    num = a == 0 ? lnum : num;
+    den = a == 0 ? (one ? b : 1) : den;
+    *ambiguous = (a != 0) & two & (c > 0);
+    return num / den;
 }
 
 /* Without viscous damping d0 vanishes at the resonances θ1, θ2 of the
@@ -128,16 +146,183 @@ static int undamped_slip_unbounded(const ftmd_system *s)
     return 0;
 }
 
+/* The response runs in blocks of points laid out as structure of arrays, so
+ * that the compiler vectorises it across a block (the arrays live on the
+ * stack); both the stuck and the slipping answers are computed for every
+ * point and the regime selects one.  The square roots are taken in passes of
+ * their own: with math-errno (on by default, and fixed for the whole file by
+ * the command line) GCC cannot vectorise a loop that calls sqrt.  The
+ * floating-point operations are those of the scalar formulas in the same
+ * order and C11 keeps contraction off, so a point's result does not depend
+ * on the block or the instruction set; ftmd_response_equivalent_point is a
+ * block of one.  GCC builds the kernel for AVX-512, AVX2 and baseline x86-64
+ * and picks one at load time. */
+enum { RESPONSE_BLOCK = 64 };
+
+typedef struct {
+    double w2[RESPONSE_BLOCK];
+    double stuck[RESPONSE_BLOCK], primary[RESPONSE_BLOCK]; /* |·|², then |·| */
+    double a[RESPONSE_BLOCK], b[RESPONSE_BLOCK], c[RESPONSE_BLOCK];
+    double disc[RESPONSE_BLOCK]; /* then √disc */
+    double m1[RESPONSE_BLOCK], m2[RESPONSE_BLOCK]; /* |Y1/Z|², |Y2 ω²/Z|², then |·| */
+    double qr[RESPONSE_BLOCK], di[RESPONSE_BLOCK], k[RESPONSE_BLOCK];
+    double z[RESPONSE_BLOCK];
+    double y1[RESPONSE_BLOCK], y2[RESPONSE_BLOCK];
+    double mu_limit[RESPONSE_BLOCK], y1_uncontrolled[RESPONSE_BLOCK];
+    long long slip[RESPONSE_BLOCK], ambiguous[RESPONSE_BLOCK];
+    long long unbounded[RESPONSE_BLOCK];
+} response_block;
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FTMD_VECTOR_KERNEL                                                  \
+    __attribute__((target_clones("avx512f", "avx2", "default"),             \
+                   optimize("O3", "no-trapping-math", "fp-contract=off")))
+#else
+#define FTMD_VECTOR_KERNEL
+#endif
+
+/* x[i] = √x[i] for i < n (x holds RESPONSE_BLOCK values).  The sqrt
+ * instructions need no errno check: x86-64 has SSE2, and AVX or AVX-512
+ * are used when the CPU has them. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target("avx512f"))) static void sqrt_all_avx512(double *x,
+                                                               size_t n)
+{
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        _mm512_storeu_pd(x + i, _mm512_sqrt_pd(_mm512_loadu_pd(x + i)));
+    for (; i < n; i++)
+        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
+}
+
+__attribute__((target("avx"))) static void sqrt_all_avx(double *x, size_t n)
+{
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+        _mm256_storeu_pd(x + i, _mm256_sqrt_pd(_mm256_loadu_pd(x + i)));
+    for (; i < n; i++)
+        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
+}
+#endif
+
+static void sqrt_all(double *x, size_t n)
+{
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+    if (n < 4) /* a lone point: not worth the dispatch */
+        ;
+    else if (__builtin_cpu_supports("avx512f")) {
+        sqrt_all_avx512(x, n);
+        return;
+    } else if (__builtin_cpu_supports("avx")) {
+        sqrt_all_avx(x, n);
+        return;
+    }
+#endif
+#if defined(__SSE2__)
+    size_t i = 0;
+    for (; i + 2 <= n; i += 2)
+        _mm_storeu_pd(x + i, _mm_sqrt_pd(_mm_loadu_pd(x + i)));
+    if (i < n)
+        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
+#else
+    for (size_t i = 0; i < n; i++)
+        x[i] = sqrt(x[i]);
+#endif
+}
+
+FTMD_VECTOR_KERNEL
+static void response_block_at(const ftmd_system *s,
+                              const double *restrict omega, size_t n,
+                              response_block *restrict p)
+{
+    const ftmd_system sys = *s;
+    for (size_t i = 0; i < n; i++) {
+        slip_terms t;
+        slip_terms_at(&sys, omega[i], &t);
+        slip_quadratic q = slip_quadratic_of(&t, sys.fe);
+        p->w2[i] = omega[i] * omega[i];
+        p->stuck[i] = stuck_modulus2(&sys, omega[i]);
+        p->primary[i] = uncontrolled_modulus2(&sys, omega[i]);
+        p->a[i] = q.a, p->b[i] = q.b, p->c[i] = q.c, p->disc[i] = q.disc;
+        p->qr[i] = t.qr, p->di[i] = t.di, p->k[i] = t.k;
+    }
+    sqrt_all(p->stuck, n);
+    sqrt_all(p->primary, n);
+    sqrt_all(p->disc, n);
+    for (size_t i = 0; i < n; i++) {
+        slip_quadratic q = {p->a[i], p->b[i], p->c[i], p->disc[i]};
+        double w2 = p->w2[i], ys = sys.fe / p->stuck[i];
+        p->y1[i] = p->y2[i] = ys;
+        p->mu_limit[i] = sys.r * w2 * ys;
+        p->y1_uncontrolled[i] = sys.fe / p->primary[i];
+        int amb, slips = sys.mu < p->mu_limit[i];
+        double z = slip_root(&q, p->disc[i], &amb);
+        p->z[i] = z;
+        p->ambiguous[i] = slips & amb;
+        p->slip[i] = slips & (z > 0);
+        /* D = D0 + iω ce/r with ce = k/|Z|; Y2 = −D Z/ω², Y1 = Z (1 − D/ω²) */
+        double dic = p->di[i] + omega[i] * (p->k[i] / z) / sys.r;
+        p->m1[i] = modulus2(p->qr[i], -dic / w2);
+        p->m2[i] = modulus2(sys.omega_a * sys.omega_a, dic); /* D0's real part */
+    }
+    sqrt_all(p->m1, n);
+    sqrt_all(p->m2, n);
+    for (size_t i = 0; i < n; i++) {
+        double z = p->z[i];
+        if (p->slip[i]) {
+            p->y1[i] = z * p->m1[i];
+            p->y2[i] = z * p->m2[i] / p->w2[i];
+        }
+        p->unbounded[i] = !isfinite(p->slip[i] ? z : p->y1[i]);
+    }
+}
+
+static ftmd_status block_point(const response_block *b, size_t i,
+                               ftmd_point *out)
+{
+    out->y1 = b->y1[i];
+    out->y2 = b->y2[i];
+    out->mu_limit = b->mu_limit[i];
+    out->y1_uncontrolled = b->y1_uncontrolled[i];
+    out->regime = b->slip[i] ? FTMD_SLIP : FTMD_STICK;
+    out->ambiguous = (int)b->ambiguous[i];
+    return b->unbounded[i] ? FTMD_EUNBOUNDED : FTMD_OK;
+}
+
+ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
+                                           ftmd_point *out)
+{
+    response_block b;
+    response_block_at(s, &omega, 1, &b);
+    return block_point(&b, 0, out);
+}
+
+/* out[0..n-1] block by block; returns the index of the first unbounded point
+ * (out filled up to it, included), or n. */
+static size_t response_sweep(const ftmd_system *s, const double *omega,
+                             size_t n, ftmd_point *out)
+{
+    response_block b;
+    for (size_t i0 = 0; i0 < n; i0 += RESPONSE_BLOCK) {
+        size_t m = n - i0 < RESPONSE_BLOCK ? n - i0 : RESPONSE_BLOCK;
+        response_block_at(s, omega + i0, m, &b);
+        for (size_t j = 0; j < m; j++)
+            if (block_point(&b, j, &out[i0 + j]))
+                return i0 + j;
+    }
+    return n;
+}
+
 ftmd_status ftmd_response_equivalent(const ftmd_system *s, const double *omega,
                                      size_t n, ftmd_point *out,
                                      ftmd_error *err)
 {
-    for (size_t i = 0; i < n; i++)
-        if (ftmd_response_equivalent_point(s, omega[i], &out[i]))
-            return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
-                             "the response is unbounded at omega[%zu] = %g "
-                             "(no damping at a resonance)",
-                             i, omega[i]);
+    size_t i = response_sweep(s, omega, n, out);
+    if (i < n)
+        return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
+                         "the response is unbounded at omega[%zu] = %g "
+                         "(no damping at a resonance)",
+                         i, omega[i]);
     return FTMD_OK;
 }
 
@@ -239,13 +424,15 @@ static size_t peak_grid(const ftmd_system *s, double *w)
 ftmd_status ftmd_peak_global(const ftmd_system *s, ftmd_peak *peak)
 {
     double w[PEAK_GRID], y[PEAK_GRID];
+    ftmd_point pt[PEAK_GRID];
     size_t n = peak_grid(s, w);
     if (undamped_slip_unbounded(s)) {
         *peak = (ftmd_peak){0, HUGE_VAL};
         return FTMD_EUNBOUNDED;
     }
+    size_t bounded = response_sweep(s, w, n, pt); /* points before the first unbounded */
     for (size_t i = 0; i < n; i++) {
-        y[i] = y1_at(s, w[i]);
+        y[i] = i < bounded ? pt[i].y1 : HUGE_VAL;
         if (!isfinite(y[i])) {
             *peak = (ftmd_peak){w[i], HUGE_VAL};
             return FTMD_EUNBOUNDED;

@@ -2,6 +2,8 @@
  * independent computations: a direct complex solve of the linearised 2DOF
  * system, the closed forms of physics.md, and the paper's Fig. 2. */
 #include <complex.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "support.h"
 
@@ -253,6 +255,89 @@ static void undamped_high_friction_peak_is_finite(void **state)
     assert_abs(pk.omega, 1 / sqrt(1.1), 1e-6);
 }
 
+/* x in [0, 1) from a fixed-seed linear congruential generator (Knuth's
+ * MMIX constants), so that a failure reproduces. */
+static double unit_random(uint64_t *x)
+{
+    *x = *x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*x >> 11) / 9007199254740992.0;
+}
+
+static void assert_same_point(const ftmd_point *a, const ftmd_point *b)
+{
+    assert_memory_equal(&a->y1, &b->y1, sizeof a->y1);
+    assert_memory_equal(&a->y2, &b->y2, sizeof a->y2);
+    assert_memory_equal(&a->mu_limit, &b->mu_limit, sizeof a->mu_limit);
+    assert_memory_equal(&a->y1_uncontrolled, &b->y1_uncontrolled,
+                        sizeof a->y1_uncontrolled);
+    assert_int_equal(a->regime, b->regime);
+    assert_int_equal(a->ambiguous, b->ambiguous);
+}
+
+/* The sweep computes its points in vectorised blocks; every point must be bit
+ * for bit the one-point answer (the same operations in the same order, no
+ * contraction under C11), wherever it falls in a block, and the sweep must
+ * refuse at the first unbounded point.  Random valid systems with μ = 0 and
+ * ξ = 0 mixed in; 150 points are two blocks of 64 and a tail.  Every sixth
+ * system has d0 = 0 exactly at ω = 0.5 (undamped, ωa = 1, r = (1 − ω²)²/ω²
+ * = 2.25: d0 = (1 − ω²)(1 − ωa²/ω²) + r ωa² = 0.75·(−3) + 2.25, all exact),
+ * where without friction |Z| is infinite; it sits at index 100. */
+static void sweep_matches_point_bit_for_bit(void **state)
+{
+    (void)state;
+    enum { N = 150, UNBOUNDED_AT = 100 };
+    uint64_t seed = 1;
+    int stick = 0, slip = 0, unbounded = 0;
+    for (int k = 0; k < 400; k++) {
+        ftmd_system s = {.r = pow(10, -3 + 4 * unit_random(&seed)),
+                         .omega_a = pow(10, -0.5 + unit_random(&seed)),
+                         .xi1 = 0.2 * unit_random(&seed),
+                         .xi2 = 0.2 * unit_random(&seed),
+                         .mu = 2 * unit_random(&seed),
+                         .fe = pow(10, -1 + 2 * unit_random(&seed))};
+        if (k % 5 == 0)
+            s.mu = 0;
+        if (k % 3 == 0)
+            s.xi1 = s.xi2 = 0;
+        if (k % 6 == 0)
+            s = (ftmd_system){.r = 2.25, .omega_a = 1, .mu = 0, .fe = 1};
+        double w[N];
+        for (int i = 0; i < N; i++)
+            w[i] = i % 2 ? pow(10, -3 + 6 * unit_random(&seed))
+                         : 0.2 + 2.8 * unit_random(&seed);
+        if (k % 6 == 0)
+            w[UNBOUNDED_AT] = 0.5;
+        ftmd_point sweep[N];
+        ftmd_error err = {0};
+        ftmd_status st = ftmd_response_equivalent(&s, w, N, sweep, &err);
+        size_t i = 0;
+        for (; i < N; i++) {
+            ftmd_point p;
+            if (ftmd_response_equivalent_point(&s, w[i], &p))
+                break;
+            assert_same_point(&sweep[i], &p);
+            stick += p.regime == FTMD_STICK;
+            slip += p.regime == FTMD_SLIP;
+        }
+        if (k % 6 == 0)
+            assert_int_equal(i, UNBOUNDED_AT);
+        if (i < N) {
+            char at[32];
+            snprintf(at, sizeof at, "omega[%zu] =", i);
+            assert_int_equal(st, FTMD_EUNBOUNDED);
+            assert_non_null(strstr(err.text, at));
+            unbounded++;
+        } else {
+            assert_int_equal(st, FTMD_OK);
+        }
+    }
+    /* every regime was taken; `ambiguous` is compared, but no ambiguous point
+     * turned up here (nor in 10^7 random points over wider ranges) */
+    assert_true(stick > 0);
+    assert_true(slip > 0);
+    assert_true(unbounded > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -266,6 +351,7 @@ int main(void)
         cmocka_unit_test(peak_refine_finds_true_maximum),
         cmocka_unit_test(undamped_low_friction_peak_is_unbounded),
         cmocka_unit_test(undamped_high_friction_peak_is_finite),
+        cmocka_unit_test(sweep_matches_point_bit_for_bit),
     };
     return cmocka_run_group_tests_name("response", tests, NULL, NULL);
 }
