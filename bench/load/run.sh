@@ -16,39 +16,14 @@ SECONDS_=${2:-60}
 CONNS=${3:-64}
 CACHE_MB=${4:-64}
 HERE=$(cd "$(dirname "$0")" && pwd)
-ROOT=$(cd "$HERE/../.." && pwd)
-case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
-SERVER=$BUILD/ftmd-server
+# shellcheck source=tests/lib.sh
+. "$HERE/../../tests/lib.sh"
 command -v wrk >/dev/null || { echo "load: wrk is missing (scripts/install-deps installs it)" >&2; exit 2; }
 [ -x "$SERVER" ] || { echo "load: no $SERVER" >&2; exit 2; }
-TMP=$(mktemp -d)
-PID=""
-passed=0
-failed=0
-cleanup() {
-    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
-check() { # NAME COMMAND...
-    local name=$1
-    shift
-    if "$@"; then passed=$((passed + 1)); echo "ok - $name"
-    else failed=$((failed + 1)); echo "not ok - $name"; fi
-}
 rss() { sed -n 's/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p' "/proc/$PID/status" 2>/dev/null; }
 
-: >"$TMP/out" # before the server writes it: the loop below reads it
-"$SERVER" --port 0 --quiet --cache-mb "$CACHE_MB" >"$TMP/out" 2>"$TMP/log" &
-PID=$!
-PORT=""
-for _ in $(seq 100); do
-    PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
-    [ -n "$PORT" ] && break
-    sleep 0.05
-done
-[ -n "$PORT" ] || { echo "load: the server did not start" >&2; cat "$TMP/log" >&2; exit 1; }
-URL=http://127.0.0.1:$PORT
+start_server --quiet --cache-mb "$CACHE_MB" ||
+    { echo "load: the server did not start" >&2; cat "$TMP/log" >&2; exit 1; }
 
 # Warm up: every endpoint once, so that "before" counts the code and
 # libraries in use rather than pages not yet touched.
@@ -87,14 +62,6 @@ else
 fi
 check "the server still serves /healthz" \
     test "$(curl -s --max-time 5 -o /dev/null -w '%{http_code}' "$URL/healthz")" = 200
-kill -TERM "$PID"
-( sleep 10; kill -KILL "$PID" 2>/dev/null ) &
-watchdog=$!
-wait "$PID"
-rc=$?
-kill "$watchdog" 2>/dev/null
-wait "$watchdog" 2>/dev/null
-PID=""
-check "it drains and exits 0 on SIGTERM (exit $rc)" test "$rc" -eq 0
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+stop_server
+check "it drains and exits 0 on SIGTERM (exit $RC)" test "$RC" -eq 0
+summary

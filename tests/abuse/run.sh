@@ -10,60 +10,13 @@
 set -u
 BUILD=${1:-build}
 HERE=$(cd "$(dirname "$0")" && pwd)
-ROOT=$(cd "$HERE/../.." && pwd)
-cd "$ROOT" || exit 1
-case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
-SERVER=$BUILD/ftmd-server
-CLI=$BUILD/ftmd
-TMP=$(mktemp -d)
-PID=""
-MAIN=$BASHPID
-passed=0
-failed=0
-cleanup() {
-    [ "$BASHPID" = "$MAIN" ] || return
-    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
-
-ok() { passed=$((passed + 1)); echo "ok - $1"; }
-not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
-check() { # check NAME COMMAND...
-    local name=$1
-    shift
-    if "$@"; then ok "$name"; else not_ok "$name"; fi
-}
+# shellcheck source=tests/lib.sh
+. "$HERE/../lib.sh"
 
 if ! ${CC:-cc} -std=c11 -O2 -Wall -Wextra -Werror -o "$TMP/tcpc" "$HERE/tcpc.c"; then
-    not_ok "tcpc.c compiles"
-    echo "$passed passed, $failed failed"
-    exit 1
+    bail "tcpc.c compiles"
 fi
 TCPC=$TMP/tcpc
-
-start_server() { # [options]: sets PID, PORT, URL
-    : >"$TMP/out" # before the server writes it: the loop below reads it
-    "$SERVER" --port 0 --quiet "$@" >"$TMP/out" 2>"$TMP/log" &
-    PID=$!
-    PORT=""
-    for _ in $(seq 100); do
-        PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
-        [ -n "$PORT" ] && break
-        kill -0 "$PID" 2>/dev/null || break
-        sleep 0.05
-    done
-    URL=http://127.0.0.1:$PORT
-    [ -n "$PORT" ]
-}
-stop_server() { # SIGTERM; RC is its exit status (or 137 after 10 s)
-    kill -TERM "$PID" 2>/dev/null
-    for _ in $(seq 200); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-    kill -KILL "$PID" 2>/dev/null
-    wait "$PID"
-    RC=$?
-    PID=""
-}
 
 c() { curl -s --max-time 20 "$@"; }
 code() { c -o /dev/null -w '%{http_code}' "$@"; }
@@ -77,7 +30,7 @@ first_status() { head -n 1 "$1" | tr -d '\r' | sed -n 's|^HTTP/1\.[01] \([0-9]*\
 answer_of() { printf '%s' "$1" | "$CLI" design; }
 repeat() { head -c "$2" /dev/zero | tr '\0' "$1"; } # repeat CHAR N
 
-start_server || { not_ok "the server starts"; echo "$passed passed, $failed failed"; exit 1; }
+start_server --quiet || bail "the server starts"
 ok "the server starts on port $PORT"
 D='{"r":0.05,"fe":0.5,"xi1":0.01}'
 answer_of "$D" >"$TMP/want"
@@ -229,7 +182,7 @@ check "after all that, SIGTERM exits 0 (no thread held)" test "$RC" -eq 0
 # sweeps sent at once (about 1 s of compute each here), one runs and those
 # still waiting after 1 s are refused with 503 over-budget and Retry-After;
 # none waits for ever.
-start_server --threads 1 --queue-wait 1 || not_ok "the server restarts"
+start_server --quiet --threads 1 --queue-wait 1 || not_ok "the server restarts"
 jobs_=()
 for mu in 21 22 23 24 25 26; do
     c --max-time 60 -D "$TMP/q$mu.h" -o "$TMP/q$mu" -w '%{http_code} %{time_total}' \
@@ -279,5 +232,4 @@ else
 fi
 
 echo
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

@@ -9,25 +9,9 @@
 # Usage: tests/docker/run.sh BUILD (unused: the stage builds afresh).
 # Ends with "N passed, N failed".
 set -u
-ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-cd "$ROOT" || exit 1
-TMP=$(mktemp -d)
-PID=""
-passed=0
-failed=0
-cleanup() {
-    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
+# shellcheck source=tests/lib.sh
+. "$(dirname "$0")/../lib.sh"
 
-ok() { passed=$((passed + 1)); echo "ok - $1"; }
-not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
-check() { # check NAME COMMAND...
-    local name=$1
-    shift
-    if "$@"; then ok "$name"; else not_ok "$name"; fi
-}
 fails() { ! "$@"; }
 # contains NEEDLE TEXT, has_word WORD LIST
 contains() { case $2 in *"$1"*) ;; *) return 1 ;; esac; }
@@ -164,42 +148,29 @@ mapfile -t cmd < <(jq -r '.[]' <<<"$cmd_json")
 "${as_user[@]}" env PATH="$out/usr/bin:$PATH" FTMD_PORT=0 "${cmd[@]}" \
     >"$TMP/server.out" 2>"$TMP/server.log" &
 PID=$!
-port=""
-for _ in $(seq 100); do
-    port=$(sed -n 's|^ftmd-server: listening on http://0\.0\.0\.0:\([0-9]*\)/$|\1|p' "$TMP/server.out")
-    [ -n "$port" ] && break
-    kill -0 "$PID" 2>/dev/null || break
-    sleep 0.05
-done
-check "the server listens on 0.0.0.0 (port ${port:-none})" test -n "$port"
+wait_port '0\.0\.0\.0' "$TMP/server.out"
+check "the server listens on 0.0.0.0 (port ${PORT:-none})" test -n "$PORT"
 uid=$(awk '/^Uid:/ {print $2}' "/proc/$PID/status" 2>/dev/null)
 check "the server runs as a non-root user (uid ${uid:-?})" non_root "$uid"
 
 # The HEALTHCHECK's CMD, run as Docker runs a shell-form command.
-healthcheck() { "${as_user[@]}" env FTMD_PORT="$port" timeout 5 /bin/sh -c "$health"; }
+healthcheck() { "${as_user[@]}" env FTMD_PORT="$PORT" timeout 5 /bin/sh -c "$health"; }
 check "the HEALTHCHECK command passes against the running server" healthcheck
 
 "$out/usr/bin/ftmd" design examples/design.json >"$TMP/want.json"
 code=$(curl -s --max-time 30 -o "$TMP/got.json" -w '%{http_code}' \
-    -d @examples/design.json "http://127.0.0.1:$port/design")
+    -d @examples/design.json "$URL/design")
 check "POST /design answers 200" test "$code" = 200
 check "POST /design answers, byte for byte, what the installed ftmd prints" \
     cmp -s "$TMP/got.json" "$TMP/want.json"
 # The image ships no web directory: the page must be inside the binary.
 type=$(curl -s --max-time 30 -o /dev/null -w '%{http_code} %{content_type}' \
-    "http://127.0.0.1:$port/")
+    "$URL/")
 check "GET / serves the page from the binary ($type)" contains "200 text/html" "$type"
 
-kill -TERM "$PID"
-rc=""
-for _ in $(seq 100); do
-    kill -0 "$PID" 2>/dev/null || { wait "$PID"; rc=$?; break; }
-    sleep 0.1
-done
-PID=""
-check "SIGTERM (docker stop) exits 0 (rc ${rc:-still running})" test "$rc" = 0
+stop_server
+check "SIGTERM (docker stop) exits 0 (rc $RC)" test "$RC" = 0
 check "the HEALTHCHECK command fails once the server is gone" \
     fails healthcheck 2>/dev/null
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

@@ -12,46 +12,18 @@
 set -u
 BUILD=${1:-build}
 HERE=$(cd "$(dirname "$0")" && pwd)
-ROOT=$(cd "$HERE/../.." && pwd)
-cd "$ROOT" || exit 1
-case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
-SERVER=$BUILD/ftmd-server
-CLI=$BUILD/ftmd
+# shellcheck source=tests/lib.sh
+. "$HERE/../lib.sh"
 BATCH=25 # cases between two /healthz probes
 for p in "$SERVER" "$CLI"; do
     [ -x "$p" ] || { echo "run.sh: no $p" >&2; exit 2; }
 done
 command -v jq >/dev/null || { echo "run.sh: jq is required" >&2; exit 2; }
-TMP=$(mktemp -d)
-PID=""
-passed=0
-failed=0
-cleanup() {
-    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
-
+# Quiet: a line for each of hundreds of cases would bury the failures.
 ok() { passed=$((passed + 1)); }
-not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
 
-# ---------------------------------------------------------- the server
-: >"$TMP/out" # before the server writes it: the loop below reads it
-"$SERVER" --port 0 >"$TMP/out" 2>"$TMP/log" &
-PID=$!
-PORT=""
-for _ in $(seq 100); do
-    PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
-    [ -n "$PORT" ] && break
-    kill -0 "$PID" 2>/dev/null || break
-    sleep 0.05
-done
-if [ -z "$PORT" ]; then
-    not_ok "the server starts"
-    echo "$passed passed, $failed failed"
-    exit 1
-fi
-URL=http://127.0.0.1:$PORT
+# shellcheck disable=SC2119 # the server takes no options here
+start_server || bail "the server starts"
 
 # ------------------------------------------------------------ the cases
 # Each case i: its body in $TMP/b.i, the CLI's answer in $TMP/c.i, the
@@ -137,13 +109,10 @@ for ((i = 0; i < n; i++)); do
 done
 
 # Every refusal is a 4xx: the access log has no 5xx line.
-kill -TERM "$PID"
-for _ in $(seq 100); do kill -0 "$PID" 2>/dev/null || break; sleep 0.05; done
-PID=""
+stop_server
 if grep -Eq '^[A-Z]+ [^ ]* 5[0-9][0-9] ' "$TMP/log"; then
     not_ok "no request was answered with a 5xx: $(grep -E '^[A-Z]+ [^ ]* 5' "$TMP/log" | head -3)"
 else
     ok
 fi
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

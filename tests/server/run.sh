@@ -7,68 +7,13 @@
 # Usage: tests/server/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
-ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-cd "$ROOT" || exit 1
-SERVER=$BUILD/ftmd-server
-CLI=$BUILD/ftmd
-TMP=$(mktemp -d)
-PID=""
-MAIN=$BASHPID
-passed=0
-failed=0
-
-# Background subshells inherit the trap: only the main shell cleans up.
-cleanup() {
-    [ "$BASHPID" = "$MAIN" ] || return
-    [ -n "$PID" ] && kill -KILL "$PID" 2>/dev/null
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
-
-ok() { passed=$((passed + 1)); echo "ok - $1"; }
-not_ok() { failed=$((failed + 1)); echo "not ok - $1"; }
-# check NAME COMMAND...: passes when the command succeeds.
-check() {
-    local name=$1
-    shift
-    if "$@"; then ok "$name"; else not_ok "$name"; fi
-}
+# shellcheck source=tests/lib.sh
+. "$(dirname "$0")/../lib.sh"
 
 # Every curl has a deadline, so that no test can hang.
 c() { curl -s --max-time 30 "$@"; }
 # status URL [curl options]: prints the HTTP status only.
 status() { local u=$1; shift; c -o /dev/null -w '%{http_code}' "$@" "$u"; }
-
-# start_server [options]: runs the server on a port it picks and sets PID,
-# PORT and URL; the access log goes to $TMP/log.
-start_server() {
-    "$SERVER" --port 0 "$@" >"$TMP/out" 2>"$TMP/log" &
-    PID=$!
-    PORT=""
-    for _ in $(seq 100); do
-        PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
-        [ -n "$PORT" ] && break
-        kill -0 "$PID" 2>/dev/null || break
-        sleep 0.05
-    done
-    URL=http://127.0.0.1:$PORT
-    [ -n "$PORT" ]
-}
-
-# stop_server: SIGTERM, then waits at most 10 s; sets RC to the exit status.
-stop_server() {
-    kill -TERM "$PID" 2>/dev/null
-    wait_exit
-}
-wait_exit() {
-    (trap - EXIT; sleep 10; kill -KILL "$PID" 2>/dev/null) &
-    local watchdog=$!
-    wait "$PID"
-    RC=$?
-    kill "$watchdog" 2>/dev/null
-    wait "$watchdog" 2>/dev/null
-    PID=""
-}
 
 metric() { c "$URL/metrics" | sed -n "s/^$1 //p"; }
 header() { tr -d '\r' <"$1" | sed -n "s/^$2: //Ip" | head -1; }
@@ -95,11 +40,7 @@ check "an out-of-range --port is a usage error (exit 2)" test $? -eq 2
 FTMD_THREADS=zero "$SERVER" >/dev/null 2>&1
 check "a bad FTMD_THREADS is a usage error (exit 2)" test $? -eq 2
 
-if ! start_server; then
-    not_ok "the server starts and prints its port"
-    echo "$passed passed, $failed failed"
-    exit 1
-fi
+start_server || bail "the server starts and prints its port"
 ok "the server starts on a free port ($PORT) and prints it"
 
 # -------------------------------------------------------------- operations
@@ -289,5 +230,4 @@ check "the drained server exits 0" test "$RC" -eq 0
 check "it said it drained" grep -q 'draining' "$TMP/log"
 
 echo
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

@@ -7,19 +7,9 @@
 # Usage: tests/web/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
-ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-cd "$ROOT" || exit 1
+# shellcheck source=tests/lib.sh
+. "$(dirname "$0")/../lib.sh"
 BUILD=$(cd "$BUILD" && pwd) || { echo "0 passed, 1 failed"; exit 1; }
-TMP=$(mktemp -d)
-PID=""
-cleanup() {
-    if [ -n "$PID" ]; then
-        kill -TERM "$PID" 2>/dev/null
-        wait "$PID" 2>/dev/null
-    fi
-    rm -rf "$TMP"
-}
-trap cleanup EXIT
 
 fail() { echo "not ok - $1"; echo; echo "0 passed, 1 failed"; exit 1; }
 [ -x /usr/bin/chromium ] || fail "/usr/bin/chromium is absent (scripts/install-deps installs chromium)"
@@ -27,20 +17,12 @@ command -v node >/dev/null || fail "node is absent (scripts/install-deps install
 [ -d node_modules/playwright-core ] || fail "node_modules/playwright-core is absent (run npm ci)"
 [ -x "$BUILD/ftmd-server" ] || fail "$BUILD/ftmd-server is not built"
 
-"$BUILD/ftmd-server" --port 0 --quiet >"$TMP/out" 2>"$TMP/log" &
-PID=$!
-PORT=""
-for _ in $(seq 100); do
-    PORT=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/out")
-    [ -n "$PORT" ] && break
-    kill -0 "$PID" 2>/dev/null || break
-    sleep 0.05
-done
-[ -n "$PORT" ] || fail "the server did not start: $(cat "$TMP/log")"
+start_server --quiet || fail "the server did not start: $(cat "$TMP/log")"
 
 mkdir -p "$BUILD/screenshots"
 # The whole browser run is bounded: no test can hang the suite.
-timeout 240 node tests/web/page.mjs "http://127.0.0.1:$PORT" "$BUILD/screenshots"
+timeout 240 node tests/web/page.mjs "$URL" "$BUILD/screenshots"
 rc=$?
+stop_server
 [ "$rc" -eq 124 ] && { echo "not ok - the browser suite timed out"; echo "0 passed, 1 failed"; }
 exit "$rc"
