@@ -84,7 +84,7 @@ run: $(BUILD)/ftmd-server
 $(BUILD)/ftmd-bench: bench/bench.c $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/support.h $(SRV_LIB) $(LIB)
+$(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(SRV_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver -Itests/unit $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) $(TEST_LIBS) -pthread -o $@
 
@@ -135,7 +135,7 @@ FUZZ_BIN     := $(patsubst fuzz/%.c,$(FUZZ_BUILD)/%,$(wildcard fuzz/fuzz_*.c))
 fuzz-build: $(FUZZ_BIN)
 
 # fuzz_http links the server too; fuzz_api only the library.
-$(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c $(LIB_SRC) $(wildcard core/*.h api/*.h)
+$(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c tests/unit/json_finite.h $(LIB_SRC) $(wildcard core/*.h api/*.h)
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) $(LIB_CFLAGS) $< $(LIB_SRC) $(LIB_LIBS) -o $@
 

@@ -17,6 +17,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "../tests/unit/json_finite.h"
 
 static void fail(const char *why, const ftmd_api_answer *a)
 {
@@ -29,33 +30,6 @@ static void fail(const char *why, const ftmd_api_answer *a)
 static int allowed_status(int s)
 {
     return s == 200 || s == 400 || s == 404 || s == 422 || s == 503;
-}
-
-/* 1 when every number in v, at any depth, is finite. */
-static int all_finite(const json_t *v)
-{
-    const char *k;
-    const json_t *m;
-    size_t i;
-    switch (json_typeof(v)) {
-    case JSON_REAL:
-    case JSON_INTEGER:
-        return isfinite(json_number_value(v));
-    case JSON_OBJECT:
-        json_object_foreach((json_t *)v, k, m) {
-            if (!all_finite(m))
-                return 0;
-        }
-        return 1;
-    case JSON_ARRAY:
-        json_array_foreach(v, i, m) {
-            if (!all_finite(m))
-                return 0;
-        }
-        return 1;
-    default:
-        return 1;
-    }
 }
 
 static void check_answer(const ftmd_api_answer *a)
@@ -72,7 +46,7 @@ static void check_answer(const ftmd_api_answer *a)
     json_t *root = json_loadb(a->body, a->length, 0, &e);
     if (!json_is_object(root))
         fail("body is not one JSON object", a);
-    if (!all_finite(root))
+    if (!json_all_finite(root))
         fail("body holds a non-finite number", a);
     if (a->status != 200 &&
         !json_is_integer(json_object_get(root, "status")))

@@ -10,6 +10,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "json_finite.h"
 #include "support.h"
 
 #define PI 3.14159265358979323846
@@ -847,6 +848,7 @@ static void test_random_systems_never_give_nan(void **state)
         if (!root)
             fail_msg("not JSON (%s): %s", e.text, a.body);
         if (a.status == 200) {
+            assert_true(json_all_finite(root));
             check_numbers(json_object_get(root, "mu_limit"), 20, 1);
             if (k % 2) {
                 check_numbers(json_object_get(root, "y1"), 20, 0);

@@ -12,30 +12,10 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "json_finite.h"
 #include "support.h"
 
 /* ------------------------------------------------------------- helpers */
-
-static int all_finite(json_t *v)
-{
-    const char *k;
-    json_t *m;
-    size_t i;
-    if (json_is_number(v))
-        return isfinite(json_number_value(v));
-    if (json_is_object(v)) {
-        json_object_foreach(v, k, m) {
-            if (!all_finite(m))
-                return 0;
-        }
-    } else if (json_is_array(v)) {
-        json_array_foreach(v, i, m) {
-            if (!all_finite(m))
-                return 0;
-        }
-    }
-    return 1;
-}
 
 /* Runs endpoint on body; fails unless the answer is a 200 with only finite
  * numbers or a 422 problem with a field.  Returns the parsed body; *status
@@ -49,7 +29,7 @@ static json_t *sound(const char *endpoint, const char *body, int *status)
     if (!json_is_object(root))
         fail_msg("%s %s: answer is not a JSON object: %s", endpoint, body,
                  a.body);
-    if (a.status == 200 && !all_finite(root))
+    if (a.status == 200 && !json_all_finite(root))
         fail_msg("%s %s: non-finite number in %s", endpoint, body, a.body);
     const char *field = json_string_value(json_object_get(root, "field"));
     if (a.status != 200 && (a.status != 422 || !field || field[0] != '/'))
