@@ -3,18 +3,53 @@
 
 CC      ?= cc
 BUILD   ?= build
-PKGS    := libmicrohttpd jansson nlopt cmocka
 VERSION := $(shell sed -n 's/^\#define FTMD_VERSION_STRING "\(.*\)"/\1/p' core/ftmd.h)
 
-ifneq ($(filter clean,$(MAKECMDGOALS)),clean)
-ifneq ($(shell pkg-config --exists $(PKGS) 2>/dev/null && echo ok),ok)
-$(info ftmd: dependencies missing, running scripts/install-deps)
-DEPS_LOG := $(shell scripts/install-deps 1>&2; echo $$?)
-ifneq ($(DEPS_LOG),0)
-$(error scripts/install-deps failed)
+# ---- Debian packages (the lists are in scripts/install-deps) ----------------
+# `make deps` installs what building and running the server needs; `make
+# test-deps` adds the test toolchain and the npm packages of package-lock.json.
+# Every goal but those in DEPS_FREE does it by itself, once per build
+# directory: the stamp is an included makefile, and after make has remade one
+# it reads this file again from the top, so the pkg-config calls below see the
+# packages just installed.  Goals that build the unit tests need the test
+# toolchain, any other only the runtime list.  make remakes included makefiles
+# even under -n, -q and -t: there the stamp is left out.
+DEPS_FREE  := clean help deps test-deps fresh-check uninstall
+DEPS_TEST  := all test fuzz fuzz-build $(BUILD)/tests/%
+DEPS_GOALS := $(filter-out $(DEPS_FREE),$(or $(MAKECMDGOALS),all))
+DEPS_DRY   := $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS))))
+ifneq ($(DEPS_GOALS),)
+ifeq ($(strip $(DEPS_DRY)),)
+include $(BUILD)/.deps-$(if $(filter $(DEPS_TEST),$(DEPS_GOALS)),test,run).mk
 endif
 endif
-endif
+$(BUILD)/.deps-%.mk: scripts/install-deps
+	scripts/install-deps $*
+	@mkdir -p $(@D) && echo '# scripts/install-deps $* had nothing left to install' >$@
+NPM_CI := npm ci --no-audit --no-fund
+node_modules/.package-lock.json: package-lock.json
+	$(NPM_CI)
+test: node_modules/.package-lock.json
+.PHONY: deps test-deps fresh-check help
+deps:
+	scripts/install-deps run
+test-deps:
+	scripts/install-deps test
+	$(NPM_CI)
+# A bare Debian 12 root (debootstrap) runs the README's two commands on a
+# clone of HEAD (scripts/fresh-debian-check; as root, takes many minutes).
+fresh-check:
+	scripts/fresh-debian-check
+help:
+	@echo 'make run          build and serve http://127.0.0.1:8080/ (installs what is missing)'
+	@echo 'make test         every test suite (installs the test toolchain if missing)'
+	@echo 'make              the library, the programs and the unit tests, in $(BUILD)/'
+	@echo 'make deps         the Debian packages that make run needs'
+	@echo 'make test-deps    the Debian packages and npm packages that make test needs'
+	@echo 'make fresh-check  the README commands on a bare Debian 12 (debootstrap; root)'
+	@echo 'make bench | fuzz | install | uninstall | clean'
+.DEFAULT_GOAL := all
+# -----------------------------------------------------------------------------
 
 CFLAGS  ?= -O2
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -g -Icore -Iapi
