@@ -18,9 +18,13 @@ DEPS_FREE  := clean help deps test-deps fresh-check uninstall
 DEPS_TEST  := all test fuzz fuzz-build $(BUILD)/tests/%
 DEPS_GOALS := $(filter-out $(DEPS_FREE),$(or $(MAKECMDGOALS),all))
 DEPS_DRY   := $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS))))
+DEPS_STAMP := $(BUILD)/.deps-$(if $(filter $(DEPS_TEST),$(DEPS_GOALS)),test,run).mk
 ifneq ($(DEPS_GOALS),)
 ifeq ($(strip $(DEPS_DRY)),)
-include $(BUILD)/.deps-$(if $(filter $(DEPS_TEST),$(DEPS_GOALS)),test,run).mk
+ifeq ($(wildcard $(DEPS_STAMP)),)
+$(info ftmd: checking the Debian packages first; until then pkg-config may be missing)
+endif
+include $(DEPS_STAMP)
 endif
 endif
 $(BUILD)/.deps-%.mk: scripts/install-deps
