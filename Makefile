@@ -72,7 +72,7 @@ $(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c server/assets.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Iserver -c $< -o $@
 
-$(BUILD)/ftmd: cli/ftmd.c $(LIB)
+$(BUILD)/ftmd: cli/main.c $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
 
 $(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(LIB)

@@ -6,57 +6,60 @@
 #include "api.h"
 #include "request.h"
 
-static const ftmd_endpoint endpoints[] = {
+static const fapi_endpoint endpoints[] = {
     {.name = "response",
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"mu\":0.3,\"fe\":1},"
                 "\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":201}}",
-     .parse = ftmd_response_parse,
-     .run = ftmd_response_run},
+     .parse = fapi_response_parse,
+     .run = fapi_response_run},
     {.name = "limit-friction",
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"fe\":1},"
                 "\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":101}}",
-     .parse = ftmd_limit_parse,
-     .run = ftmd_limit_run},
+     .parse = fapi_limit_parse,
+     .run = fapi_limit_run},
     {.name = "design",
      .example = "{\"r\":0.1,\"fe\":1,\"xi1\":0.01,"
                 "\"criterion\":\"equal-resonance\"}",
-     .parse = ftmd_design_parse,
-     .run = ftmd_design_run},
+     .parse = fapi_design_parse,
+     .run = fapi_design_run},
     {.name = "inverse-design",
      .example = "{\"fe\":1,\"ya\":5,\"xi1\":0.01}",
-     .parse = ftmd_inverse_parse,
-     .run = ftmd_inverse_run},
+     .parse = fapi_inverse_parse,
+     .run = fapi_inverse_run},
     {.name = "simulate",
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"mu\":0.3,\"fe\":1},\"omega\":0.9,"
                 "\"record_periods\":2,\"samples_per_period\":32}",
-     .parse = ftmd_simulate_parse,
-     .run = ftmd_simulate_run},
+     .parse = fapi_simulate_parse,
+     .run = fapi_simulate_run},
 };
 
 #define ENDPOINTS (sizeof endpoints / sizeof endpoints[0])
 
-struct ftmd_api_request {
-    const ftmd_endpoint *endpoint;
+struct fapi_request {
+    const fapi_endpoint *endpoint;
     char *key;
-    ftmd_input in;
+    fapi_input in;
 };
 
-size_t ftmd_api_endpoint_count(void) { return ENDPOINTS; }
+size_t fapi_endpoint_count(void)
+{
+    return ENDPOINTS;
+}
 
-const char *ftmd_api_endpoint_name(size_t i)
+const char *fapi_endpoint_name(size_t i)
 {
     return i < ENDPOINTS ? endpoints[i].name : NULL;
 }
 
-const char *ftmd_api_endpoint_example(size_t i)
+const char *fapi_endpoint_example(size_t i)
 {
     return i < ENDPOINTS ? endpoints[i].example : NULL;
 }
 
-static const ftmd_endpoint *find_endpoint(const char *name)
+static const fapi_endpoint *find_endpoint(const char *name)
 {
     for (size_t i = 0; name && i < ENDPOINTS; i++)
         if (!strcmp(name, endpoints[i].name))
@@ -64,14 +67,14 @@ static const ftmd_endpoint *find_endpoint(const char *name)
     return NULL;
 }
 
-static int not_found(const char *name, ftmd_fault *f)
+static int not_found(const char *name, fapi_fault *f)
 {
     char list[256];
     size_t n = 0;
     for (size_t i = 0; i < ENDPOINTS && n < sizeof list; i++)
         n += (size_t)snprintf(list + n, sizeof list - n, "%s%s",
                               i ? ", " : "", endpoints[i].name);
-    return ftmd_fault_set(f, FTMD_PROBLEM_NOT_FOUND, NULL,
+    return fapi_fault_set(f, FAPI_PROBLEM_NOT_FOUND, NULL,
                           "no endpoint \"%.64s\"; the endpoints are: %s",
                           name ? name : "", list);
 }
@@ -79,7 +82,7 @@ static int not_found(const char *name, ftmd_fault *f)
 /* Decodes body into an object: 400 for text that is not JSON, 422 for JSON
  * that is not an object.  Integers are decoded as reals so that no number
  * overflows; members that must be integral are checked as such. */
-static json_t *decode(const char *body, size_t length, ftmd_fault *f)
+static json_t *decode(const char *body, size_t length, fapi_fault *f)
 {
     json_error_t e;
     json_t *root = json_loadb(body ? body : "", body ? length : 0,
@@ -87,13 +90,13 @@ static json_t *decode(const char *body, size_t length, ftmd_fault *f)
                                   JSON_DECODE_INT_AS_REAL,
                               &e);
     if (!root) {
-        ftmd_fault_set(f, FTMD_PROBLEM_NOT_JSON, NULL,
+        fapi_fault_set(f, FAPI_PROBLEM_NOT_JSON, NULL,
                        "not JSON: line %d, column %d: %s", e.line, e.column,
                        e.text);
         return NULL;
     }
     if (!json_is_object(root)) {
-        ftmd_fault_set(f, FTMD_PROBLEM_INVALID_FIELD, NULL,
+        fapi_fault_set(f, FAPI_PROBLEM_INVALID_FIELD, NULL,
                        "the request must be a JSON object");
         json_decref(root);
         return NULL;
@@ -119,13 +122,12 @@ static char *canonical_key(const char *endpoint, const json_t *echo)
     return key;
 }
 
-ftmd_api_request *ftmd_api_request_new(const char *endpoint, const char *body,
-                                       size_t length,
-                                       ftmd_api_answer *refusal)
+fapi_request *fapi_request_new(const char *endpoint, const char *body,
+                               size_t length, fapi_answer *refusal)
 {
-    ftmd_fault fault;
-    const ftmd_endpoint *ep = find_endpoint(endpoint);
-    ftmd_api_request *req = NULL;
+    fapi_fault fault;
+    const fapi_endpoint *ep = find_endpoint(endpoint);
+    fapi_request *req = NULL;
     json_t *root = NULL;
     if (!ep) {
         not_found(endpoint, &fault);
@@ -135,7 +137,7 @@ ftmd_api_request *ftmd_api_request_new(const char *endpoint, const char *body,
         goto refuse;
     req = calloc(1, sizeof *req);
     if (!req || !(req->in.echo = json_object())) {
-        ftmd_fault_set(&fault, FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+        fapi_fault_set(&fault, FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                        "out of memory while reading the request");
         goto refuse;
     }
@@ -143,7 +145,7 @@ ftmd_api_request *ftmd_api_request_new(const char *endpoint, const char *body,
     if (ep->parse(root, &req->in, &fault))
         goto refuse;
     if (!(req->key = canonical_key(ep->name, req->in.echo))) {
-        ftmd_fault_set(&fault, FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+        fapi_fault_set(&fault, FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                        "out of memory while reading the request");
         goto refuse;
     }
@@ -151,25 +153,26 @@ ftmd_api_request *ftmd_api_request_new(const char *endpoint, const char *body,
     return req;
 refuse:
     json_decref(root);
-    ftmd_api_request_free(req);
-    ftmd_fault_answer(&fault, refusal);
+    fapi_request_free(req);
+    fapi_fault_answer(&fault, refusal);
     return NULL;
 }
 
-const char *ftmd_api_request_key(const ftmd_api_request *req)
+const char *fapi_request_key(const fapi_request *req)
 {
     return req->key;
 }
 
-void ftmd_api_request_run(const ftmd_api_request *req, ftmd_api_answer *out)
+void fapi_request_run(const fapi_request *req, const fapi_context *ctx,
+                      fapi_answer *out)
 {
-    ftmd_out o;
-    if (ftmd_out_init(&o) == 0)
-        req->endpoint->run(&req->in, &o);
-    ftmd_out_finish(&o, out);
+    fapi_out o;
+    if (fapi_out_init(&o) == 0)
+        req->endpoint->run(&req->in, ctx, &o);
+    fapi_out_finish(&o, out);
 }
 
-void ftmd_api_request_free(ftmd_api_request *req)
+void fapi_request_free(fapi_request *req)
 {
     if (!req)
         return;
@@ -179,12 +182,12 @@ void ftmd_api_request_free(ftmd_api_request *req)
     free(req);
 }
 
-void ftmd_api_handle(const char *endpoint, const char *body, size_t length,
-                     ftmd_api_answer *out)
+void fapi_handle(const char *endpoint, const char *body, size_t length,
+                 const fapi_context *ctx, fapi_answer *out)
 {
-    ftmd_api_request *req = ftmd_api_request_new(endpoint, body, length, out);
+    fapi_request *req = fapi_request_new(endpoint, body, length, out);
     if (!req)
         return;
-    ftmd_api_request_run(req, out);
-    ftmd_api_request_free(req);
+    fapi_request_run(req, ctx, out);
+    fapi_request_free(req);
 }

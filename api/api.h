@@ -12,8 +12,8 @@
  * run only on a miss.  Every function is reentrant; a parsed request is
  * immutable and may be run from several threads at once.
  */
-#ifndef FTMD_API_H
-#define FTMD_API_H
+#ifndef FAPI_H
+#define FAPI_H
 
 #include <stddef.h>
 
@@ -21,72 +21,80 @@
 extern "C" {
 #endif
 
+/* What the caller lends a computation: the api has no policy of its own on
+ * processes or threads, so the transport decides (the server next to its
+ * computation slots, the CLI for its one request). */
+typedef struct {
+    unsigned threads; /* >= 1: threads a sweep may use */
+} fapi_context;
+
 /* A parsed, validated request with defaults filled.  Opaque. */
-typedef struct ftmd_api_request ftmd_api_request;
+typedef struct fapi_request fapi_request;
 
 /* status: 200, or the problem's status.  body: NUL-terminated JSON ending in
- * "\n", length bytes without the NUL; owned, free with ftmd_api_answer_free. */
+ * "\n", length bytes without the NUL; owned, free with fapi_answer_free. */
 typedef struct {
     int status;
     char *body;
     size_t length;
-} ftmd_api_answer;
+} fapi_answer;
 
 /* Parses and validates body (length bytes, need not be NUL-terminated) for
  * endpoint.  On refusal returns NULL and fills *refusal with the problem. */
-ftmd_api_request *ftmd_api_request_new(const char *endpoint, const char *body,
-                                       size_t length,
-                                       ftmd_api_answer *refusal);
+fapi_request *fapi_request_new(const char *endpoint, const char *body,
+                               size_t length, fapi_answer *refusal);
 
 /* Canonical key: endpoint + "\n" + the normalized request with defaults
  * filled (sorted keys, compact, every number a real).  Requests that differ
  * only in key order, whitespace or 1 vs 1.0 have the same key.  Borrowed:
  * valid until the request is freed. */
-const char *ftmd_api_request_key(const ftmd_api_request *req);
+const char *fapi_request_key(const fapi_request *req);
 
-/* Computes the answer: 200, or a 422/500/503 problem. */
-void ftmd_api_request_run(const ftmd_api_request *req, ftmd_api_answer *out);
+/* Computes the answer with the resources of ctx: 200, or a 422/500/503
+ * problem. */
+void fapi_request_run(const fapi_request *req, const fapi_context *ctx,
+                      fapi_answer *out);
 
-void ftmd_api_request_free(ftmd_api_request *req);
+void fapi_request_free(fapi_request *req);
 
-/* ftmd_api_request_new + ftmd_api_request_run + ftmd_api_request_free. */
-void ftmd_api_handle(const char *endpoint, const char *body, size_t length,
-                     ftmd_api_answer *out);
+/* fapi_request_new + fapi_request_run + fapi_request_free. */
+void fapi_handle(const char *endpoint, const char *body, size_t length,
+                 const fapi_context *ctx, fapi_answer *out);
 
-void ftmd_api_answer_free(ftmd_api_answer *a);
+void fapi_answer_free(fapi_answer *a);
 
 /* 1 when the answer is a problem: content type application/problem+json
  * rather than application/json. */
-int ftmd_api_is_problem(const ftmd_api_answer *a);
+int fapi_is_problem(const fapi_answer *a);
 
 /* The endpoints, in a fixed order, each with a one-line example request
  * (the same as examples/<name>.json). */
-size_t ftmd_api_endpoint_count(void);
-const char *ftmd_api_endpoint_name(size_t i);
-const char *ftmd_api_endpoint_example(size_t i);
+size_t fapi_endpoint_count(void);
+const char *fapi_endpoint_name(size_t i);
+const char *fapi_endpoint_example(size_t i);
 
 /* Problem types (docs/api.md, "Problems").  The last ones are never produced
  * by this module; they exist so that a transport answers in the same form. */
 typedef enum {
-    FTMD_PROBLEM_NOT_JSON,       /* 400 */
-    FTMD_PROBLEM_INVALID_FIELD,  /* 422 */
-    FTMD_PROBLEM_NO_SOLUTION,    /* 422 */
-    FTMD_PROBLEM_UNBOUNDED,      /* 422 */
-    FTMD_PROBLEM_TOO_LARGE,      /* 422: a compute limit */
-    FTMD_PROBLEM_NOT_FOUND,      /* 404 */
-    FTMD_PROBLEM_INTERNAL,       /* 500: a bug, e.g. a non-finite result */
-    FTMD_PROBLEM_OUT_OF_MEMORY,  /* 503 */
-    FTMD_PROBLEM_OVER_BUDGET,    /* 503 */
-    FTMD_PROBLEM_SHUTTING_DOWN,  /* 503 */
-    FTMD_PROBLEM_METHOD,         /* 405: HTTP method not allowed */
-    FTMD_PROBLEM_BODY_TOO_LARGE  /* 413: request body over the limit */
-} ftmd_api_problem_type;
+    FAPI_PROBLEM_NOT_JSON,      /* 400 */
+    FAPI_PROBLEM_INVALID_FIELD, /* 422 */
+    FAPI_PROBLEM_NO_SOLUTION,   /* 422 */
+    FAPI_PROBLEM_UNBOUNDED,     /* 422 */
+    FAPI_PROBLEM_TOO_LARGE,     /* 422: a compute limit */
+    FAPI_PROBLEM_NOT_FOUND,     /* 404 */
+    FAPI_PROBLEM_INTERNAL,      /* 500: a bug, e.g. a non-finite result */
+    FAPI_PROBLEM_OUT_OF_MEMORY, /* 503 */
+    FAPI_PROBLEM_OVER_BUDGET,   /* 503 */
+    FAPI_PROBLEM_SHUTTING_DOWN, /* 503 */
+    FAPI_PROBLEM_METHOD,        /* 405: HTTP method not allowed */
+    FAPI_PROBLEM_BODY_TOO_LARGE /* 413: request body over the limit */
+} fapi_problem_type;
 
 /* Fills *out with a problem answer; field (a JSON Pointer) may be NULL. */
-void ftmd_api_problem(ftmd_api_problem_type type, const char *field,
-                      const char *detail, ftmd_api_answer *out);
+void fapi_problem(fapi_problem_type type, const char *field, const char *detail,
+                  fapi_answer *out);
 
 #ifdef __cplusplus
 }
 #endif
-#endif /* FTMD_API_H */
+#endif /* FAPI_H */

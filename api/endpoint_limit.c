@@ -7,54 +7,55 @@
 static const char *const members[] = {"system", "physical", "omega",
                                       "frequency_hz", NULL};
 
-int ftmd_limit_parse(json_t *root, ftmd_input *in, ftmd_fault *fault)
+int fapi_limit_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    ftmd_fields top;
-    if (ftmd_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
-        ftmd_input_system(&top, in, FTMD_OPTIONAL) ||
-        ftmd_input_frequencies(&top, in))
+    fapi_fields top;
+    if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
+        fapi_input_system(&top, in, FAPI_OPTIONAL) ||
+        fapi_input_frequencies(&top, in))
         return -1;
     return 0;
 }
 
 /* {"omega": θ, "mu_limit": μ_lim(θ)} (+ frequency_hz) appended to list. */
-static void emit_resonance(ftmd_out *o, json_t *list, double theta,
-                           double mu_limit, const ftmd_input *in)
+static void emit_resonance(fapi_out *o, json_t *list, double theta,
+                           double mu_limit, const fapi_input *in)
 {
-    json_t *r = ftmd_out_append_object(o, list);
-    ftmd_out_number(o, r, "omega", theta, FTMD_FINITE);
+    json_t *r = fapi_out_append_object(o, list);
+    fapi_out_number(o, r, "omega", theta, FAPI_FINITE);
     if (in->physical)
-        ftmd_out_number(o, r, "frequency_hz", theta * ftmd_input_hz(in),
-                        FTMD_FINITE);
-    ftmd_out_number(o, r, "mu_limit", mu_limit, FTMD_NULL_IF_INFINITE);
+        fapi_out_number(o, r, "frequency_hz", theta * fapi_input_hz(in),
+                        FAPI_FINITE);
+    fapi_out_number(o, r, "mu_limit", mu_limit, FAPI_NULL_IF_INFINITE);
 }
 
-static void emit_resonances(ftmd_out *o, const ftmd_input *in)
+static void emit_resonances(fapi_out *o, const fapi_input *in)
 {
     ftmd_resonances res;
     json_t *list;
     ftmd_resonances_compute(&in->sys, &res);
-    json_t *obj = ftmd_out_object(o, o->root, "resonances");
-    ftmd_out_number(o, obj, "stuck", res.theta_stuck, FTMD_FINITE);
+    json_t *obj = fapi_out_object(o, o->root, "resonances");
+    fapi_out_number(o, obj, "stuck", res.theta_stuck, FAPI_FINITE);
     if (in->physical)
-        ftmd_out_number(o, obj, "stuck_frequency_hz",
-                        res.theta_stuck * ftmd_input_hz(in), FTMD_FINITE);
-    ftmd_out_set(o, obj, "undamped", list = json_array());
+        fapi_out_number(o, obj, "stuck_frequency_hz",
+                        res.theta_stuck * fapi_input_hz(in), FAPI_FINITE);
+    fapi_out_set(o, obj, "undamped", list = json_array());
     for (int i = 0; i < 2; i++)
         emit_resonance(o, list, res.theta[i], res.mu_limit[i], in);
     if (res.has_damped) {
-        ftmd_out_set(o, obj, "damped", list = json_array());
+        fapi_out_set(o, obj, "damped", list = json_array());
         for (int i = 0; i < 2; i++)
             emit_resonance(o, list, res.theta_d[i], res.mu_limit_d[i], in);
     }
 }
 
-void ftmd_limit_run(const ftmd_input *in, ftmd_out *o)
+void fapi_limit_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
 {
+    (void)ctx; /* no sweep: needs no threads */
     double *mu = malloc(2 * in->n * sizeof *mu);
     ftmd_regime *regime = malloc(in->n * sizeof *regime);
     if (!mu || !regime) {
-        ftmd_out_no_memory(o);
+        fapi_out_no_memory(o);
     } else {
         double *margin = mu + in->n;
         for (size_t i = 0; i < in->n; i++) {
@@ -62,14 +63,14 @@ void ftmd_limit_run(const ftmd_input *in, ftmd_out *o)
             margin[i] = ftmd_friction_margin(&in->sys, in->omega[i]);
             regime[i] = in->sys.mu >= mu[i] ? FTMD_STICK : FTMD_SLIP;
         }
-        ftmd_out_inputs(o, in);
-        ftmd_out_frequencies(o, in);
-        ftmd_out_numbers(o, o->root, "mu_limit", mu, in->n, sizeof *mu, 1,
-                         FTMD_NULL_IF_INFINITE);
+        fapi_out_inputs(o, in);
+        fapi_out_frequencies(o, in);
+        fapi_out_numbers(o, o->root, "mu_limit", mu, in->n, sizeof *mu, 1,
+                         FAPI_NULL_IF_INFINITE);
         if (in->has_mu) {
-            ftmd_out_numbers(o, o->root, "friction_margin", margin, in->n,
-                             sizeof *margin, 1, FTMD_NULL_IF_INFINITE);
-            ftmd_out_regimes(o, o->root, "regime", regime, in->n,
+            fapi_out_numbers(o, o->root, "friction_margin", margin, in->n,
+                             sizeof *margin, 1, FAPI_NULL_IF_INFINITE);
+            fapi_out_regimes(o, o->root, "regime", regime, in->n,
                              sizeof *regime);
         }
         emit_resonances(o, in);

@@ -9,87 +9,89 @@ static const char *const members[] = {
     "system",  "physical",       "omega",              "frequency_hz",
     "periods", "record_periods", "samples_per_period", NULL};
 
-int ftmd_simulate_parse(json_t *root, ftmd_input *in, ftmd_fault *fault)
+int fapi_simulate_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
     ftmd_sim_options *opt = &in->u.sim, def;
-    ftmd_fields top;
+    fapi_fields top;
     ftmd_sim_options_default(&def);
     *opt = def;
-    if (ftmd_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
-        ftmd_input_system(&top, in, FTMD_REQUIRED) ||
-        ftmd_input_frequency(&top, in) ||
-        ftmd_field_count(&top, "periods", &def.max_periods, 1,
+    if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
+        fapi_input_system(&top, in, FAPI_REQUIRED) ||
+        fapi_input_frequency(&top, in) ||
+        fapi_field_count(&top, "periods", &def.max_periods, 1,
                          FTMD_SIM_MAX_PERIODS, &opt->max_periods) ||
-        ftmd_field_count(&top, "record_periods", &def.record_periods, 1,
+        fapi_field_count(&top, "record_periods", &def.record_periods, 1,
                          FTMD_SIM_MAX_SAMPLES, &opt->record_periods) ||
-        ftmd_field_count(&top, "samples_per_period", &def.samples_per_period,
-                         4, 10000, &opt->samples_per_period))
+        fapi_field_count(&top, "samples_per_period", &def.samples_per_period, 4,
+                         10000, &opt->samples_per_period))
         return -1;
     if (ftmd_simulate_samples(opt) > FTMD_SIM_MAX_SAMPLES) {
-        ftmd_field_fail(&top,
-                        ftmd_field_has(&top, "record_periods")
+        fapi_field_fail(&top,
+                        fapi_field_has(&top, "record_periods")
                             ? "record_periods"
                             : "samples_per_period",
                         "record_periods * samples_per_period must be at most "
                         "%u, not %zu",
                         FTMD_SIM_MAX_SAMPLES, ftmd_simulate_samples(opt));
-        fault->type = FTMD_PROBLEM_TOO_LARGE;
+        fault->type = FAPI_PROBLEM_TOO_LARGE;
         return -1;
     }
     return 0;
 }
 
-static void emit_steady(ftmd_out *o, const ftmd_input *in,
+static void emit_steady(fapi_out *o, const fapi_input *in,
                         const ftmd_steady *st)
 {
-    json_t *s = ftmd_out_object(o, o->root, "steady");
-    ftmd_out_number(o, s, "y1", st->y1, FTMD_FINITE);
-    ftmd_out_number(o, s, "y2", st->y2, FTMD_FINITE);
+    json_t *s = fapi_out_object(o, o->root, "steady");
+    fapi_out_number(o, s, "y1", st->y1, FAPI_FINITE);
+    fapi_out_number(o, s, "y2", st->y2, FAPI_FINITE);
     if (in->physical) {
-        ftmd_out_number(o, s, "x1", st->y1 * in->length, FTMD_FINITE);
-        ftmd_out_number(o, s, "x2", st->y2 * in->length, FTMD_FINITE);
+        fapi_out_number(o, s, "x1", st->y1 * in->length, FAPI_FINITE);
+        fapi_out_number(o, s, "x2", st->y2 * in->length, FAPI_FINITE);
     }
-    ftmd_out_bool(o, s, "converged", st->converged);
-    ftmd_out_integer(o, s, "periods", st->periods);
-    ftmd_out_string(o, s, "regime", ftmd_regime_name(st->regime));
-    json_t *e = ftmd_out_object(o, o->root, "events");
-    ftmd_out_integer(o, e, "stick", (json_int_t)st->stick_events);
-    ftmd_out_integer(o, e, "slip", (json_int_t)st->slip_events);
+    fapi_out_bool(o, s, "converged", st->converged);
+    fapi_out_integer(o, s, "periods", st->periods);
+    fapi_out_string(o, s, "regime", fapi_regime_name(st->regime));
+    json_t *e = fapi_out_object(o, o->root, "events");
+    fapi_out_integer(o, e, "stick", (json_int_t)st->stick_events);
+    fapi_out_integer(o, e, "slip", (json_int_t)st->slip_events);
 }
 
-void ftmd_simulate_run(const ftmd_input *in, ftmd_out *o)
+void fapi_simulate_run(const fapi_input *in, const fapi_context *ctx,
+                       fapi_out *o)
 {
+    (void)ctx; /* no sweep: needs no threads */
     const ftmd_sim_options *opt = &in->u.sim;
     size_t n = ftmd_simulate_samples(opt), st = sizeof(ftmd_sample);
     ftmd_sample *x = malloc(n * sizeof *x);
     ftmd_steady steady;
     ftmd_error err;
     if (!x) {
-        ftmd_out_no_memory(o);
+        fapi_out_no_memory(o);
     } else if (ftmd_simulate(&in->sys, in->omega[0], opt, x, &steady, &err)) {
-        ftmd_core_fault(in, &err, ftmd_out_refusal(o));
+        fapi_core_fault(in, &err, fapi_out_refusal(o));
     } else {
-        ftmd_out_inputs(o, in);
-        ftmd_out_number(o, o->root, "omega", in->omega[0], FTMD_FINITE);
+        fapi_out_inputs(o, in);
+        fapi_out_number(o, o->root, "omega", in->omega[0], FAPI_FINITE);
         if (in->physical)
-            ftmd_out_number(o, o->root, "frequency_hz",
-                            in->omega[0] * ftmd_input_hz(in), FTMD_FINITE);
-        ftmd_out_integer(o, o->root, "periods", opt->max_periods);
-        ftmd_out_integer(o, o->root, "record_periods", opt->record_periods);
-        ftmd_out_integer(o, o->root, "samples_per_period",
+            fapi_out_number(o, o->root, "frequency_hz",
+                            in->omega[0] * fapi_input_hz(in), FAPI_FINITE);
+        fapi_out_integer(o, o->root, "periods", opt->max_periods);
+        fapi_out_integer(o, o->root, "record_periods", opt->record_periods);
+        fapi_out_integer(o, o->root, "samples_per_period",
                          opt->samples_per_period);
-        ftmd_out_numbers(o, o->root, "t", &x->t, n, st, 1, FTMD_FINITE);
-        ftmd_out_numbers(o, o->root, "y1", &x->y1, n, st, 1, FTMD_FINITE);
-        ftmd_out_numbers(o, o->root, "y2", &x->y2, n, st, 1, FTMD_FINITE);
+        fapi_out_numbers(o, o->root, "t", &x->t, n, st, 1, FAPI_FINITE);
+        fapi_out_numbers(o, o->root, "y1", &x->y1, n, st, 1, FAPI_FINITE);
+        fapi_out_numbers(o, o->root, "y2", &x->y2, n, st, 1, FAPI_FINITE);
         if (in->physical) {
-            ftmd_out_numbers(o, o->root, "time_s", &x->t, n, st,
-                             1 / in->omega1, FTMD_FINITE);
-            ftmd_out_numbers(o, o->root, "x1", &x->y1, n, st, in->length,
-                             FTMD_FINITE);
-            ftmd_out_numbers(o, o->root, "x2", &x->y2, n, st, in->length,
-                             FTMD_FINITE);
+            fapi_out_numbers(o, o->root, "time_s", &x->t, n, st, 1 / in->omega1,
+                             FAPI_FINITE);
+            fapi_out_numbers(o, o->root, "x1", &x->y1, n, st, in->length,
+                             FAPI_FINITE);
+            fapi_out_numbers(o, o->root, "x2", &x->y2, n, st, in->length,
+                             FAPI_FINITE);
         }
-        ftmd_out_regimes(o, o->root, "regime", &x->regime, n, st);
+        fapi_out_regimes(o, o->root, "regime", &x->regime, n, st);
         emit_steady(o, in, &steady);
     }
     free(x);

@@ -6,7 +6,7 @@
 
 #include "fields.h"
 
-void ftmd_pointer(char *dst, size_t cap, const char *base, const char *name)
+void fapi_pointer(char *dst, size_t cap, const char *base, const char *name)
 {
     size_t n = (size_t)snprintf(dst, cap, "%s/", base);
     for (const char *c = name; *c && n + 3 < cap; c++) {
@@ -37,7 +37,7 @@ static const char *type_name(const json_t *v)
 }
 
 static int is_listed(const char *key, const char *const *known,
-                     const ftmd_number_spec *spec)
+                     const fapi_number_spec *spec)
 {
     for (; known && *known; known++)
         if (!strcmp(key, *known))
@@ -50,7 +50,7 @@ static int is_listed(const char *key, const char *const *known,
 
 /* "a, b, c" of the allowed members, for the detail of an unknown one. */
 static void list_members(char *dst, size_t cap, const char *const *known,
-                         const ftmd_number_spec *spec)
+                         const fapi_number_spec *spec)
 {
     size_t n = 0;
     dst[0] = '\0';
@@ -61,9 +61,9 @@ static void list_members(char *dst, size_t cap, const char *const *known,
         n += (size_t)snprintf(dst + n, cap - n, "%s%s", n ? ", " : "", *known);
 }
 
-int ftmd_fields_open(ftmd_fields *f, json_t *obj, const char *path,
+int fapi_fields_open(fapi_fields *f, json_t *obj, const char *path,
                      json_t *echo, const char *const *known,
-                     const ftmd_number_spec *spec, ftmd_fault *fault)
+                     const fapi_number_spec *spec, fapi_fault *fault)
 {
     const char *key;
     json_t *value;
@@ -72,46 +72,45 @@ int ftmd_fields_open(ftmd_fields *f, json_t *obj, const char *path,
     f->fault = fault;
     snprintf(f->path, sizeof f->path, "%s", path);
     if (!json_is_object(obj))
-        return ftmd_fault_set(fault, FTMD_PROBLEM_INVALID_FIELD,
+        return fapi_fault_set(fault, FAPI_PROBLEM_INVALID_FIELD,
                               *path ? path : NULL, "must be an object, not %s",
                               type_name(obj));
     json_object_foreach(obj, key, value) {
         if (!is_listed(key, known, spec)) {
             char allowed[256];
             list_members(allowed, sizeof allowed, known, spec);
-            return ftmd_field_fail(f, key,
-                                   "unknown member \"%.64s\"; allowed: %s",
-                                   key, allowed);
+            return fapi_field_fail(
+                f, key, "unknown member \"%.64s\"; allowed: %s", key, allowed);
         }
     }
     return 0;
 }
 
-int ftmd_fields_child(ftmd_fields *parent, const char *name,
-                      const char *const *known, const ftmd_number_spec *spec,
-                      ftmd_fields *child)
+int fapi_fields_child(fapi_fields *parent, const char *name,
+                      const char *const *known, const fapi_number_spec *spec,
+                      fapi_fields *child)
 {
     char path[sizeof parent->path];
     json_t *echo = json_object();
     if (!echo || json_object_set_new(parent->echo, name, echo))
-        return ftmd_fault_set(parent->fault, FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+        return fapi_fault_set(parent->fault, FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                               "out of memory while reading the request");
-    ftmd_pointer(path, sizeof path, parent->path, name);
-    return ftmd_fields_open(child, json_object_get(parent->obj, name), path,
+    fapi_pointer(path, sizeof path, parent->path, name);
+    return fapi_fields_open(child, json_object_get(parent->obj, name), path,
                             echo, known, spec, parent->fault);
 }
 
-int ftmd_field_has(const ftmd_fields *f, const char *name)
+int fapi_field_has(const fapi_fields *f, const char *name)
 {
     return json_object_get(f->obj, name) != NULL;
 }
 
-int ftmd_field_fail(ftmd_fields *f, const char *name, const char *fmt, ...)
+int fapi_field_fail(fapi_fields *f, const char *name, const char *fmt, ...)
 {
     char path[sizeof f->path + 64];
     va_list ap;
-    ftmd_pointer(path, sizeof path, f->path, name);
-    f->fault->type = FTMD_PROBLEM_INVALID_FIELD;
+    fapi_pointer(path, sizeof path, f->path, name);
+    f->fault->type = FAPI_PROBLEM_INVALID_FIELD;
     snprintf(f->fault->field, sizeof f->fault->field, "%s", path);
     va_start(ap, fmt);
     vsnprintf(f->fault->detail, sizeof f->fault->detail, fmt, ap);
@@ -119,50 +118,50 @@ int ftmd_field_fail(ftmd_fields *f, const char *name, const char *fmt, ...)
     return -1;
 }
 
-int ftmd_field_echo(ftmd_fields *f, const char *name, json_t *value)
+int fapi_field_echo(fapi_fields *f, const char *name, json_t *value)
 {
     if (!value || json_object_set_new(f->echo, name, value))
-        return ftmd_fault_set(f->fault, FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+        return fapi_fault_set(f->fault, FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                               "out of memory while reading the request");
     return 0;
 }
 
 /* The member name, or NULL when it is absent; refuses null and non-numbers
  * with what is allowed. */
-static int get_number(ftmd_fields *f, const char *name, const char *allowed,
+static int get_number(fapi_fields *f, const char *name, const char *allowed,
                       int required, double *out, int *present)
 {
     json_t *v = json_object_get(f->obj, name);
     *present = v != NULL;
     if (!v)
-        return required ? ftmd_field_fail(f, name, "missing; must be %s",
-                                          allowed)
-                        : 0;
+        return required
+                   ? fapi_field_fail(f, name, "missing; must be %s", allowed)
+                   : 0;
     if (!json_is_number(v))
-        return ftmd_field_fail(f, name, "must be %s, not %s", allowed,
+        return fapi_field_fail(f, name, "must be %s, not %s", allowed,
                                type_name(v));
     *out = json_number_value(v);
     if (!isfinite(*out)) /* jansson refuses such text; kept as a guard */
-        return ftmd_field_fail(f, name, "must be %s, not a non-finite number",
+        return fapi_field_fail(f, name, "must be %s, not a non-finite number",
                                allowed);
     return 0;
 }
 
-static int read_number(ftmd_fields *f, const char *name, ftmd_presence pres,
+static int read_number(fapi_fields *f, const char *name, fapi_presence pres,
                        double def, const char *allowed, double *out)
 {
     int present;
-    if (get_number(f, name, allowed, pres == FTMD_REQUIRED, out, &present))
+    if (get_number(f, name, allowed, pres == FAPI_REQUIRED, out, &present))
         return -1;
     if (!present) {
-        if (pres == FTMD_OPTIONAL)
+        if (pres == FAPI_OPTIONAL)
             return 0;
         *out = def;
     }
-    return ftmd_field_echo(f, name, json_real(*out));
+    return fapi_field_echo(f, name, json_real(*out));
 }
 
-int ftmd_fields_numbers(ftmd_fields *f, const ftmd_number_spec *spec,
+int fapi_fields_numbers(fapi_fields *f, const fapi_number_spec *spec,
                         void *dest)
 {
     for (; spec->name; spec++)
@@ -173,44 +172,44 @@ int ftmd_fields_numbers(ftmd_fields *f, const ftmd_number_spec *spec,
     return 0;
 }
 
-static int in_range(double x, const ftmd_range *r)
+static int in_range(double x, const fapi_range *r)
 {
     return (r->lo_open ? x > r->lo : x >= r->lo) &&
            (r->hi_open ? x < r->hi : x <= r->hi);
 }
 
-int ftmd_field_number(ftmd_fields *f, const char *name, const double *def,
-                      const ftmd_range *range, double *out)
+int fapi_field_number(fapi_fields *f, const char *name, const double *def,
+                      const fapi_range *range, double *out)
 {
     char allowed[96] = "a number";
     if (range)
         snprintf(allowed, sizeof allowed, "a number in %c%g, %g%c",
                  range->lo_open ? '(' : '[', range->lo, range->hi,
                  range->hi_open ? ')' : ']');
-    if (read_number(f, name, def ? FTMD_DEFAULT : FTMD_REQUIRED,
-                    def ? *def : 0, allowed, out))
+    if (read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED, def ? *def : 0,
+                    allowed, out))
         return -1;
     if (range && !in_range(*out, range))
-        return ftmd_field_fail(f, name, "must be %s, not %g", allowed, *out);
+        return fapi_field_fail(f, name, "must be %s, not %g", allowed, *out);
     return 0;
 }
 
-int ftmd_field_count(ftmd_fields *f, const char *name, const unsigned *def,
+int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
                      unsigned lo, unsigned hi, unsigned *out)
 {
     char allowed[64];
     double x;
     snprintf(allowed, sizeof allowed, "an integer in [%u, %u]", lo, hi);
-    if (read_number(f, name, def ? FTMD_DEFAULT : FTMD_REQUIRED,
-                    def ? *def : 0, allowed, &x))
+    if (read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED, def ? *def : 0,
+                    allowed, &x))
         return -1;
     if (!(x >= lo && x <= hi && x == floor(x)))
-        return ftmd_field_fail(f, name, "must be %s, not %g", allowed, x);
+        return fapi_field_fail(f, name, "must be %s, not %g", allowed, x);
     *out = (unsigned)x;
     return 0;
 }
 
-int ftmd_field_choice(ftmd_fields *f, const char *name,
+int fapi_field_choice(fapi_fields *f, const char *name,
                       const char *const *choices, int def, int *out)
 {
     json_t *v = json_object_get(f->obj, name);
@@ -225,14 +224,14 @@ int ftmd_field_choice(ftmd_fields *f, const char *name,
         const char *s = json_string_value(v);
         int i = 0;
         if (!s)
-            return ftmd_field_fail(f, name, "must be %s, not %s", allowed,
+            return fapi_field_fail(f, name, "must be %s, not %s", allowed,
                                    type_name(v));
         for (; choices[i] && strcmp(s, choices[i]); i++)
             ;
         if (!choices[i])
-            return ftmd_field_fail(f, name, "must be %s, not \"%.64s\"",
+            return fapi_field_fail(f, name, "must be %s, not \"%.64s\"",
                                    allowed, s);
         *out = i;
     }
-    return ftmd_field_echo(f, name, json_string(choices[*out]));
+    return fapi_field_echo(f, name, json_string(choices[*out]));
 }

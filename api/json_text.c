@@ -44,7 +44,7 @@ static size_t real_touch_up(char *buf, size_t n)
 
 static size_t real_reference(char *buf, double v)
 {
-    int n = snprintf(buf, FTMD_JSON_REAL_MAX - 3, "%.*g", DIGITS, v);
+    int n = snprintf(buf, FAPI_JSON_REAL_MAX - 3, "%.*g", DIGITS, v);
     return real_touch_up(buf, (size_t)n);
 }
 
@@ -139,7 +139,7 @@ static const char two_digits[] =
     "6061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-size_t ftmd_json_real(char *buf, double v)
+size_t fapi_json_real(char *buf, double v)
 {
     uint64_t n;
     int x10;
@@ -157,7 +157,7 @@ size_t ftmd_json_real(char *buf, double v)
     return sign + real_layout(buf + sign, d, x10);
 }
 #else
-size_t ftmd_json_real(char *buf, double v)
+size_t fapi_json_real(char *buf, double v)
 {
     return real_reference(buf, v);
 }
@@ -244,7 +244,7 @@ static void text_string(text_buf *b, const char *s, size_t n)
 
 static void text_value(text_buf *b, const json_t *v)
 {
-    char num[FTMD_JSON_REAL_MAX];
+    char num[FAPI_JSON_REAL_MAX];
     switch (json_typeof(v)) {
     case JSON_OBJECT: {
         const char *key;
@@ -285,7 +285,7 @@ static void text_value(text_buf *b, const json_t *v)
                                   json_integer_value(v)));
         break;
     case JSON_REAL: /* finite: jansson makes no other real */
-        text_put(b, num, ftmd_json_real(num, json_real_value(v)));
+        text_put(b, num, fapi_json_real(num, json_real_value(v)));
         break;
     case JSON_TRUE: text_put(b, "true", 4); break;
     case JSON_FALSE: text_put(b, "false", 5); break;
@@ -293,7 +293,7 @@ static void text_value(text_buf *b, const json_t *v)
     }
 }
 
-char *ftmd_json_text(const json_t *root, const json_t *const *verbatim,
+char *fapi_json_text(const json_t *root, const json_t *const *verbatim,
                      size_t n_verbatim, size_t *length)
 {
     text_buf b = {.verbatim = verbatim, .n_verbatim = n_verbatim};

@@ -1,4 +1,4 @@
-/* RFC 9457 problems and the serialisation every answer goes through. */
+/* RFC 9457 problems (docs/api.md, "Problems"). */
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,34 +12,32 @@ typedef struct {
     const char *title;
 } problem_kind;
 
-/* Indexed by ftmd_api_problem_type. */
+/* Indexed by fapi_problem_type. */
 static const problem_kind kinds[] = {
-    [FTMD_PROBLEM_NOT_JSON] = {400, "/problems/not-json", "Body is not JSON"},
-    [FTMD_PROBLEM_INVALID_FIELD] = {422, "/problems/invalid-field",
+    [FAPI_PROBLEM_NOT_JSON] = {400, "/problems/not-json", "Body is not JSON"},
+    [FAPI_PROBLEM_INVALID_FIELD] = {422, "/problems/invalid-field",
                                     "Invalid field"},
-    [FTMD_PROBLEM_NO_SOLUTION] = {422, "/problems/no-solution",
-                                  "No solution"},
-    [FTMD_PROBLEM_UNBOUNDED] = {422, "/problems/unbounded",
+    [FAPI_PROBLEM_NO_SOLUTION] = {422, "/problems/no-solution", "No solution"},
+    [FAPI_PROBLEM_UNBOUNDED] = {422, "/problems/unbounded",
                                 "Unbounded response"},
-    [FTMD_PROBLEM_TOO_LARGE] = {422, "/problems/too-large",
+    [FAPI_PROBLEM_TOO_LARGE] = {422, "/problems/too-large",
                                 "Request exceeds a limit"},
-    [FTMD_PROBLEM_NOT_FOUND] = {404, "/problems/not-found",
-                                "No such endpoint"},
-    [FTMD_PROBLEM_INTERNAL] = {500, "/problems/internal", "Internal error"},
-    [FTMD_PROBLEM_OUT_OF_MEMORY] = {503, "/problems/out-of-memory",
+    [FAPI_PROBLEM_NOT_FOUND] = {404, "/problems/not-found", "No such endpoint"},
+    [FAPI_PROBLEM_INTERNAL] = {500, "/problems/internal", "Internal error"},
+    [FAPI_PROBLEM_OUT_OF_MEMORY] = {503, "/problems/out-of-memory",
                                     "Out of memory"},
-    [FTMD_PROBLEM_OVER_BUDGET] = {503, "/problems/over-budget",
+    [FAPI_PROBLEM_OVER_BUDGET] = {503, "/problems/over-budget",
                                   "Over the compute budget"},
-    [FTMD_PROBLEM_SHUTTING_DOWN] = {503, "/problems/shutting-down",
+    [FAPI_PROBLEM_SHUTTING_DOWN] = {503, "/problems/shutting-down",
                                     "Shutting down"},
-    [FTMD_PROBLEM_METHOD] = {405, "/problems/method-not-allowed",
+    [FAPI_PROBLEM_METHOD] = {405, "/problems/method-not-allowed",
                              "Method not allowed"},
-    [FTMD_PROBLEM_BODY_TOO_LARGE] = {413, "/problems/body-too-large",
+    [FAPI_PROBLEM_BODY_TOO_LARGE] = {413, "/problems/body-too-large",
                                      "Body too large"},
 };
 
-int ftmd_fault_set(ftmd_fault *f, ftmd_api_problem_type type,
-                   const char *field, const char *fmt, ...)
+int fapi_fault_set(fapi_fault *f, fapi_problem_type type, const char *field,
+                   const char *fmt, ...)
 {
     va_list ap;
     f->type = type;
@@ -50,21 +48,26 @@ int ftmd_fault_set(ftmd_fault *f, ftmd_api_problem_type type,
     return -1;
 }
 
-ftmd_api_problem_type ftmd_fault_type_of(ftmd_status code)
+fapi_problem_type fapi_fault_type_of(ftmd_status code)
 {
     switch (code) {
-    case FTMD_EINVAL: return FTMD_PROBLEM_INVALID_FIELD;
-    case FTMD_ENOSOLUTION: return FTMD_PROBLEM_NO_SOLUTION;
-    case FTMD_EUNBOUNDED: return FTMD_PROBLEM_UNBOUNDED;
-    case FTMD_ELIMIT: return FTMD_PROBLEM_TOO_LARGE;
-    case FTMD_ENOMEM: return FTMD_PROBLEM_OUT_OF_MEMORY;
+    case FTMD_EINVAL:
+        return FAPI_PROBLEM_INVALID_FIELD;
+    case FTMD_ENOSOLUTION:
+        return FAPI_PROBLEM_NO_SOLUTION;
+    case FTMD_EUNBOUNDED:
+        return FAPI_PROBLEM_UNBOUNDED;
+    case FTMD_ELIMIT:
+        return FAPI_PROBLEM_TOO_LARGE;
+    case FTMD_ENOMEM:
+        return FAPI_PROBLEM_OUT_OF_MEMORY;
     case FTMD_OK: break;
     }
-    return FTMD_PROBLEM_INTERNAL; /* FTMD_OK is not a refusal */
+    return FAPI_PROBLEM_INTERNAL; /* FTMD_OK is not a refusal */
 }
 
-void ftmd_api_problem(ftmd_api_problem_type type, const char *field,
-                      const char *detail, ftmd_api_answer *out)
+void fapi_problem(fapi_problem_type type, const char *field, const char *detail,
+                  fapi_answer *out)
 {
     const problem_kind *k = &kinds[type];
     json_t *p = json_object();
@@ -82,53 +85,15 @@ void ftmd_api_problem(ftmd_api_problem_type type, const char *field,
             p = NULL;
         }
     }
-    if (!p && type != FTMD_PROBLEM_OUT_OF_MEMORY) {
-        ftmd_api_problem(FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
-                         "out of memory while answering", out);
+    if (!p && type != FAPI_PROBLEM_OUT_OF_MEMORY) {
+        fapi_problem(FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
+                     "out of memory while answering", out);
         return;
     }
-    ftmd_answer_json(p, k->status, out);
+    fapi_answer_json(p, k->status, out);
 }
 
-void ftmd_fault_answer(const ftmd_fault *f, ftmd_api_answer *out)
+void fapi_fault_answer(const fapi_fault *f, fapi_answer *out)
 {
-    ftmd_api_problem(f->type, f->field, f->detail, out);
+    fapi_problem(f->type, f->field, f->detail, out);
 }
-
-void ftmd_answer_json(json_t *root, int status, ftmd_api_answer *out)
-{
-    char *text = root ? json_dumps(root, JSON_COMPACT | JSON_REAL_PRECISION(12))
-                      : NULL;
-    json_decref(root);
-    size_t n = text ? strlen(text) : 0;
-    char *body = text ? realloc(text, n + 2) : NULL;
-    if (!body) {
-        /* Last resort, without allocating through jansson: a constant 503. */
-        static const char oom[] =
-            "{\"type\":\"/problems/out-of-memory\",\"title\":\"Out of memory\","
-            "\"status\":503,\"detail\":\"out of memory while answering\"}\n";
-        free(text);
-        out->status = 503;
-        out->body = malloc(sizeof oom);
-        out->length = out->body ? sizeof oom - 1 : 0;
-        if (out->body)
-            memcpy(out->body, oom, sizeof oom);
-        return;
-    }
-    body[n] = '\n';
-    body[n + 1] = '\0';
-    out->status = status;
-    out->body = body;
-    out->length = n + 1;
-}
-
-void ftmd_api_answer_free(ftmd_api_answer *a)
-{
-    if (!a)
-        return;
-    free(a->body);
-    a->body = NULL;
-    a->length = 0;
-}
-
-int ftmd_api_is_problem(const ftmd_api_answer *a) { return a->status != 200; }

@@ -1,7 +1,8 @@
-/* The parsed form of a request, shared by the entry point (api.c), the input
- * readers (inputs.c) and the endpoints (endpoint_*.c). */
-#ifndef FTMD_API_REQUEST_H
-#define FTMD_API_REQUEST_H
+/* The parsed form of a request, shared by the entry point (api.c), the
+ * readers, fault mapping and answer writers (readers.c, fault.c, writers.c)
+ * and the endpoints (endpoint_*.c). */
+#ifndef FAPI_REQUEST_H
+#define FAPI_REQUEST_H
 
 #include <jansson.h>
 
@@ -10,26 +11,26 @@
 #include "ftmd.h"
 
 /* Frequencies above this many are refused (too-large). */
-#define FTMD_API_MAX_POINTS 100000u
+#define FAPI_MAX_POINTS 100000u
 
 /* The numeric members several endpoints read, by kind, so that what each
  * kind allows (and says it allows) is written once.  The nondimensional ones
  * are read into member M of struct T; the SI ones into member M of an
  * ftmd_physical (or of a struct that begins with one). */
-#define FTMD_SPEC_POSITIVE(T, M) \
-    FTMD_NUMBER(T, M, FTMD_REQUIRED, "a number > 0")
-#define FTMD_SPEC_DAMPING_RATIO(T, M) \
-    FTMD_NUMBER(T, M, FTMD_DEFAULT, "a number in [0, 1)")
-#define FTMD_SPEC_MASS(M) \
-    FTMD_NUMBER(ftmd_physical, M, FTMD_REQUIRED, "a mass > 0 in kg")
-#define FTMD_SPEC_STIFFNESS(M) \
-    FTMD_NUMBER(ftmd_physical, M, FTMD_REQUIRED, "a stiffness > 0 in N/m")
-#define FTMD_SPEC_DAMPING(M) \
-    FTMD_NUMBER(ftmd_physical, M, FTMD_DEFAULT, "a damping >= 0 in N s/m")
-#define FTMD_SPEC_NORMAL_FORCE \
-    FTMD_NUMBER(ftmd_physical, normal_force, FTMD_REQUIRED, "a force > 0 in N")
-#define FTMD_SPEC_FORCE                              \
-    FTMD_NUMBER(ftmd_physical, force, FTMD_REQUIRED, \
+#define FAPI_SPEC_POSITIVE(T, M)                                               \
+    FAPI_NUMBER(T, M, FAPI_REQUIRED, "a number > 0")
+#define FAPI_SPEC_DAMPING_RATIO(T, M)                                          \
+    FAPI_NUMBER(T, M, FAPI_DEFAULT, "a number in [0, 1)")
+#define FAPI_SPEC_MASS(M)                                                      \
+    FAPI_NUMBER(ftmd_physical, M, FAPI_REQUIRED, "a mass > 0 in kg")
+#define FAPI_SPEC_STIFFNESS(M)                                                 \
+    FAPI_NUMBER(ftmd_physical, M, FAPI_REQUIRED, "a stiffness > 0 in N/m")
+#define FAPI_SPEC_DAMPING(M)                                                   \
+    FAPI_NUMBER(ftmd_physical, M, FAPI_DEFAULT, "a damping >= 0 in N s/m")
+#define FAPI_SPEC_NORMAL_FORCE                                                 \
+    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED, "a force > 0 in N")
+#define FAPI_SPEC_FORCE                                                        \
+    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED,                           \
                 "a force amplitude > 0 in N")
 
 /* Everything an endpoint may need, validated, with defaults filled. */
@@ -57,64 +58,70 @@ typedef struct {
         } inverse;                    /* inverse-design */
         ftmd_sim_options sim;         /* simulate */
     } u;
-} ftmd_input;
+} fapi_input;
 
 typedef struct {
     const char *name;
     const char *example; /* one-line request, as examples/<name>.json */
     /* Validates root into in (echoing into in->echo); -1 with *fault. */
-    int (*parse)(json_t *root, ftmd_input *in, ftmd_fault *fault);
-    /* Computes the answer into out (failures recorded there). */
-    void (*run)(const ftmd_input *in, ftmd_out *out);
-} ftmd_endpoint;
+    int (*parse)(json_t *root, fapi_input *in, fapi_fault *fault);
+    /* Computes the answer into out (failures recorded there) with the
+     * caller's resources ctx. */
+    void (*run)(const fapi_input *in, const fapi_context *ctx, fapi_out *out);
+} fapi_endpoint;
 
-/* ---- inputs.c: readers shared by several endpoints */
+/* ---- readers.c: inputs shared by several endpoints */
 
 /* Sets in from an SI system (converted and validated by the core). */
-int ftmd_input_physical(ftmd_input *in, const ftmd_physical *p,
-                        ftmd_fault *fault);
+int fapi_input_physical(fapi_input *in, const ftmd_physical *p,
+                        fapi_fault *fault);
 /* Reads "system" or "physical" (exactly one) of top into in. */
-int ftmd_input_system(ftmd_fields *top, ftmd_input *in, ftmd_presence mu);
+int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu);
 /* Reads "omega" or "frequency_hz": an array or {from, to, points}. */
-int ftmd_input_frequencies(ftmd_fields *top, ftmd_input *in);
+int fapi_input_frequencies(fapi_fields *top, fapi_input *in);
 /* Reads one frequency number, "omega" or "frequency_hz", into in->omega[0]. */
-int ftmd_input_frequency(ftmd_fields *top, ftmd_input *in);
+int fapi_input_frequency(fapi_fields *top, fapi_input *in);
+/* Hz per unit of nondimensional frequency, ω1/(2π). */
+double fapi_input_hz(const fapi_input *in);
+
+/* ---- fault.c: refusals at the request's pointers */
 
 /* Converts a core refusal into a problem whose field is the JSON Pointer of
  * the request member the core's field name stands for.  Returns -1. */
-int ftmd_core_fault(const ftmd_input *in, const ftmd_error *err,
-                    ftmd_fault *f);
-
+int fapi_core_fault(const fapi_input *in, const ftmd_error *err, fapi_fault *f);
 /* Marks the answer refused; the caller fills the returned fault. */
-ftmd_fault *ftmd_out_refusal(ftmd_out *o);
+fapi_fault *fapi_out_refusal(fapi_out *o);
+/* The pointer of frequency i: "/omega/3" when listed, else "/omega". */
+void fapi_input_frequency_pointer(const fapi_input *in, size_t i, char *dst,
+                                  size_t cap);
 
-/* Hz per unit of nondimensional frequency, ω1/(2π). */
-double ftmd_input_hz(const ftmd_input *in);
+/* ---- writers.c: answer members shared by several endpoints */
 
 /* Echo of the inputs every system endpoint answers with: "system" and, for
  * an SI request, "physical". */
-void ftmd_out_inputs(ftmd_out *o, const ftmd_input *in);
-
+void fapi_out_inputs(fapi_out *o, const fapi_input *in);
 /* "omega" and, for an SI request, "frequency_hz" of in->omega. */
-void ftmd_out_frequencies(ftmd_out *o, const ftmd_input *in);
+void fapi_out_frequencies(fapi_out *o, const fapi_input *in);
 /* obj[key] = {omega, y1} and, for an SI request, frequency_hz and x1. */
-void ftmd_out_peak(ftmd_out *o, json_t *obj, const char *key,
-                   const ftmd_peak *peak, const ftmd_input *in);
-/* The pointer of frequency i: "/omega/3" when listed, else "/omega". */
-void ftmd_input_frequency_pointer(const ftmd_input *in, size_t i, char *dst,
-                                  size_t cap);
+void fapi_out_peak(fapi_out *o, json_t *obj, const char *key,
+                   const ftmd_peak *peak, const fapi_input *in);
 
 /* ---- endpoint_*.c */
 
-int ftmd_response_parse(json_t *root, ftmd_input *in, ftmd_fault *fault);
-void ftmd_response_run(const ftmd_input *in, ftmd_out *out);
-int ftmd_limit_parse(json_t *root, ftmd_input *in, ftmd_fault *fault);
-void ftmd_limit_run(const ftmd_input *in, ftmd_out *out);
-int ftmd_design_parse(json_t *root, ftmd_input *in, ftmd_fault *fault);
-void ftmd_design_run(const ftmd_input *in, ftmd_out *out);
-int ftmd_inverse_parse(json_t *root, ftmd_input *in, ftmd_fault *fault);
-void ftmd_inverse_run(const ftmd_input *in, ftmd_out *out);
-int ftmd_simulate_parse(json_t *root, ftmd_input *in, ftmd_fault *fault);
-void ftmd_simulate_run(const ftmd_input *in, ftmd_out *out);
+int fapi_response_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_response_run(const fapi_input *in, const fapi_context *ctx,
+                       fapi_out *out);
+int fapi_limit_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_limit_run(const fapi_input *in, const fapi_context *ctx,
+                    fapi_out *out);
+int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_design_run(const fapi_input *in, const fapi_context *ctx,
+                     fapi_out *out);
+int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
+                      fapi_out *out);
+int fapi_simulate_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_simulate_run(const fapi_input *in, const fapi_context *ctx,
+                       fapi_out *out);
 
 #endif

@@ -1,87 +1,9 @@
 /* Optimum design (physics.md §4): the paper's equal-resonance criterion and a
  * min-max design that minimises the actual equivalent-damping peak. */
-#include <float.h>
 #include <math.h>
 #include <nlopt.h>
 
 #include "design_internal.h"
-
-/* ------------------------------------------------------- root finding */
-
-/* Brent's method on [a, b] with f(a), f(b) of opposite signs: inverse
- * quadratic or secant steps, falling back to bisection whenever they do not
- * shrink the bracket fast enough.  NaN when f leaves its domain inside. */
-static double brent_root(ftmd_scalar_fn f, void *ctx, double a, double b,
-                         double fa, double fb)
-{
-    double c = b, fc = fb, d = b - a, e = d;
-    for (int iter = 0; iter < 200; iter++) {
-        if ((fb > 0) == (fc > 0)) {
-            c = a, fc = fa;
-            d = e = b - a;
-        }
-        if (fabs(fc) < fabs(fb)) {
-            a = b, b = c, c = a;
-            fa = fb, fb = fc, fc = fa;
-        }
-        double tol = 2 * DBL_EPSILON * fabs(b) + 0.5e-12 * fabs(b);
-        double m = 0.5 * (c - b);
-        if (fabs(m) <= tol || fb == 0)
-            return b;
-        if (fabs(e) >= tol && fabs(fa) > fabs(fb)) {
-            double s = fb / fa, p, q;
-            if (a == c) {
-                p = 2 * m * s, q = 1 - s;
-            } else {
-                double qa = fa / fc, rb = fb / fc;
-                p = s * (2 * m * qa * (qa - rb) - (b - a) * (rb - 1));
-                q = (qa - 1) * (rb - 1) * (s - 1);
-            }
-            if (p > 0)
-                q = -q;
-            else
-                p = -p;
-            if (2 * p < fmin(3 * m * q - fabs(tol * q), fabs(e * q))) {
-                e = d, d = p / q;
-            } else {
-                d = e = m;
-            }
-        } else {
-            d = e = m;
-        }
-        a = b, fa = fb;
-        b += fabs(d) > tol ? d : (m > 0 ? tol : -tol);
-        fb = f(b, ctx);
-        if (isnan(fb))
-            return NAN;
-    }
-    return b;
-}
-
-/* A refined point is a root only if f is small there compared with the
- * bracket's ends: a jump of f (a branch that ends) also changes sign. */
-#define ROOT_RESIDUAL 1e-6
-
-size_t ftmd_roots_log_scan(ftmd_scalar_fn f, void *ctx, double lo, double hi,
-                           int points, double *roots, size_t max)
-{
-    size_t n = 0;
-    double x0 = lo, f0 = f(lo, ctx);
-    for (int i = 1; i < points && n < max; i++) {
-        double x1 = lo * pow(hi / lo, (double)i / (points - 1));
-        double f1 = f(x1, ctx);
-        if (f1 == 0) {
-            roots[n++] = x1;
-        } else if ((f0 < 0 && f1 > 0) || (f0 > 0 && f1 < 0)) {
-            double x = brent_root(f, ctx, x0, x1, f0, f1);
-            double fx = isnan(x) ? NAN : f(x, ctx);
-            if (fabs(fx) <= ROOT_RESIDUAL * fmax(fabs(f0), fabs(f1)))
-                roots[n++] = x;
-        }
-        x0 = x1, f0 = f1;
-    }
-    return n;
-}
 
 /* ------------------------------------------------ equal resonance */
 
@@ -96,7 +18,7 @@ size_t ftmd_roots_log_scan(ftmd_scalar_fn f, void *ctx, double lo, double hi,
 #define TUNING_SCAN_MAX 1e2
 #define TUNING_SCAN_POINTS 800
 
-ftmd_design ftmd_equal_resonance_undamped(double r, double fe)
+ftmd_design ftmdi_equal_resonance_undamped(double r, double fe)
 {
     ftmd_design d = {.omega_a = 1 / sqrt(1 + r),
                      .mu = fe * sqrt(r / (1 + r)),
@@ -135,11 +57,11 @@ static double tuning_limit(double r, double xi1)
     return t2 > 1 ? sqrt(t2 * (t2 - 1) / ((1 + r) * t2 - 1)) : 0;
 }
 
-size_t ftmd_equal_resonance_tunings(double r, double xi1, double fe,
-                                    ftmd_design *d, size_t max)
+size_t ftmdi_equal_resonance_tunings(double r, double xi1, double fe,
+                                     ftmd_design *d, size_t max)
 {
     if (xi1 == 0) {
-        d[0] = ftmd_equal_resonance_undamped(r, fe);
+        d[0] = ftmdi_equal_resonance_undamped(r, fe);
         return 1;
     }
     ftmd_system base = {.r = r, .xi1 = xi1, .fe = fe};
@@ -149,8 +71,8 @@ size_t ftmd_equal_resonance_tunings(double r, double xi1, double fe,
         max = FTMD_MAX_ROOTS;
     if (hi <= TUNING_SCAN_MIN)
         return 0;
-    size_t n = ftmd_roots_log_scan(resonance_mismatch, &base, TUNING_SCAN_MIN,
-                                   hi, TUNING_SCAN_POINTS, wa, max);
+    size_t n = ftmdi_roots_log_scan(resonance_mismatch, &base, TUNING_SCAN_MIN,
+                                    hi, TUNING_SCAN_POINTS, wa, max);
     for (size_t i = 0; i < n; i++) {
         ftmd_system s = rayleigh_system(&base, wa[i]);
         ftmd_resonances res;
@@ -161,7 +83,7 @@ size_t ftmd_equal_resonance_tunings(double r, double xi1, double fe,
     return n;
 }
 
-double ftmd_uncontrolled_peak(double fe, double xi1)
+double ftmdi_uncontrolled_peak(double fe, double xi1)
 {
     if (xi1 == 0)
         return INFINITY;
@@ -172,7 +94,7 @@ double ftmd_uncontrolled_peak(double fe, double xi1)
     return fe / (2 * xi1 * sqrt(1 - xi1 * xi1));
 }
 
-void ftmd_design_peak(const ftmd_system *s, ftmd_design *d)
+void ftmdi_design_peak(const ftmd_system *s, ftmd_design *d)
 {
     ftmd_system x = *s;
     x.omega_a = d->omega_a, x.mu = d->mu, x.xi2 = d->xi2;
@@ -297,9 +219,9 @@ static ftmd_status minmax_optimize(nlopt_opt opt, minmax_problem *p,
     return FTMD_OK;
 }
 
-ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
-                               size_t n, ftmd_design *out, int *evaluations,
-                               ftmd_error *err)
+ftmd_status ftmdi_minmax_design(const ftmd_system *s, const ftmd_design *start,
+                                size_t n, ftmd_design *out, int *evaluations,
+                                ftmd_error *err)
 {
     const double lo[2] = {MINMAX_TUNING_LO, 0};
     const double hi[2] = {MINMAX_TUNING_HI, MINMAX_FRICTION_HI};
@@ -310,7 +232,7 @@ ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
      * stop early because their smooth models do not fit the kinks. */
     nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, 2);
     if (!opt)
-        return ftmd_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
+        return ftmdi_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
     nlopt_set_min_objective(opt, minmax_objective, &p);
     nlopt_set_lower_bounds(opt, lo);
     nlopt_set_upper_bounds(opt, hi);
@@ -319,28 +241,27 @@ ftmd_status ftmd_minmax_design(const ftmd_system *s, const ftmd_design *start,
     nlopt_destroy(opt);
     *evaluations += p.evaluations;
     if (st)
-        return ftmd_fail(err, st, "", "out of memory (NLopt)");
+        return ftmdi_fail(err, st, "", "out of memory (NLopt)");
     if (!(best.f < MINMAX_UNBOUNDED))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "",
-                         "no min-max design with a bounded response was found "
-                         "(omega_a sqrt(1+r) in [%g, %g], mu/fe in [0, %g])",
-                         MINMAX_TUNING_LO, MINMAX_TUNING_HI,
-                         MINMAX_FRICTION_HI);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "",
+                          "no min-max design with a bounded response was found "
+                          "(omega_a sqrt(1+r) in [%g, %g], mu/fe in [0, %g])",
+                          MINMAX_TUNING_LO, MINMAX_TUNING_HI,
+                          MINMAX_FRICTION_HI);
     ftmd_system d = minmax_system(&p, best.x);
     *out = (ftmd_design){.omega_a = d.omega_a, .mu = d.mu, .xi2 = d.xi2};
-    ftmd_design_peak(s, out);
+    ftmdi_design_peak(s, out);
     return FTMD_OK;
 }
 
 /* ------------------------------------------------------------ requests */
 
-ftmd_status ftmd_design_inputs_validate(ftmd_criterion c, double r,
-                                        double xi1, double xi2, double fe,
-                                        ftmd_error *err)
+ftmd_status ftmdi_design_inputs_validate(ftmd_criterion c, double r, double xi1,
+                                         double xi2, double fe, ftmd_error *err)
 {
     if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX)
-        return ftmd_fail(err, FTMD_EINVAL, "criterion",
-                         "criterion must be equal-resonance or minmax");
+        return ftmdi_fail(err, FTMD_EINVAL, "criterion",
+                          "criterion must be equal-resonance or minmax");
     /* The ranges are the system's, checked as one (ωa = 1 and μ = 0 stand
      * in for the unknowns).  ξ2 is an input of min-max only; equal
      * resonance derives it. */
@@ -353,44 +274,43 @@ ftmd_status ftmd_design_inputs_validate(ftmd_criterion c, double r,
  * also the lowest damped equal-resonance root when it exists. */
 static size_t minmax_starts(const ftmd_system *s, ftmd_design *start)
 {
-    start[0] = ftmd_equal_resonance_undamped(s->r, s->fe);
+    start[0] = ftmdi_equal_resonance_undamped(s->r, s->fe);
     if (s->xi1 == 0)
         return 1;
-    return 1 + (ftmd_equal_resonance_tunings(s->r, s->xi1, s->fe, start + 1,
-                                             1) > 0);
+    return 1 + (ftmdi_equal_resonance_tunings(s->r, s->xi1, s->fe, start + 1,
+                                              1) > 0);
 }
 
 ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
                                 ftmd_design_result *out, ftmd_error *err)
 {
-    ftmd_status st = ftmd_design_inputs_validate(req->criterion, req->r,
-                                                 req->xi1, req->xi2, req->fe,
-                                                 err);
+    ftmd_status st = ftmdi_design_inputs_validate(
+        req->criterion, req->r, req->xi1, req->xi2, req->fe, err);
     if (st)
         return st;
     ftmd_system s = {.r = req->r, .xi1 = req->xi1, .xi2 = req->xi2,
                      .fe = req->fe};
     out->n = 0;
     out->evaluations = 0;
-    out->y1_uncontrolled_peak = ftmd_uncontrolled_peak(s.fe, s.xi1);
+    out->y1_uncontrolled_peak = ftmdi_uncontrolled_peak(s.fe, s.xi1);
     if (req->criterion == FTMD_MINMAX) {
         ftmd_design start[2];
         size_t n = minmax_starts(&s, start);
-        st = ftmd_minmax_design(&s, start, n, &out->design[0],
-                                &out->evaluations, err);
+        st = ftmdi_minmax_design(&s, start, n, &out->design[0],
+                                 &out->evaluations, err);
         out->n = st == FTMD_OK;
         return st;
     }
-    out->n = ftmd_equal_resonance_tunings(s.r, s.xi1, s.fe, out->design,
-                                          FTMD_MAX_ROOTS);
+    out->n = ftmdi_equal_resonance_tunings(s.r, s.xi1, s.fe, out->design,
+                                           FTMD_MAX_ROOTS);
     if (out->n == 0)
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "xi1",
-                         "the equal-resonance criterion has no solution at "
-                         "xi1 = %g, r = %g (it holds only for low damping: "
-                         "modal damping below 1/sqrt(2)); use criterion "
-                         "minmax",
-                         s.xi1, s.r);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "xi1",
+                          "the equal-resonance criterion has no solution at "
+                          "xi1 = %g, r = %g (it holds only for low damping: "
+                          "modal damping below 1/sqrt(2)); use criterion "
+                          "minmax",
+                          s.xi1, s.r);
     for (size_t i = 0; i < out->n; i++)
-        ftmd_design_peak(&s, &out->design[i]);
+        ftmdi_design_peak(&s, &out->design[i]);
     return FTMD_OK;
 }

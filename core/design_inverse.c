@@ -19,11 +19,11 @@ typedef struct {
 static ftmd_status validate_inverse(const ftmd_inverse_request *q,
                                     ftmd_error *err)
 {
-    ftmd_status st = ftmd_design_inputs_validate(q->criterion, 1, q->xi1,
-                                                 q->xi2, q->fe, err);
+    ftmd_status st = ftmdi_design_inputs_validate(q->criterion, 1, q->xi1,
+                                                  q->xi2, q->fe, err);
     if (st)
         return st;
-    return ftmd_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err);
+    return ftmdi_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err);
 }
 
 /* Refusals common to every criterion: the amplitude tends to fe as ω → 0
@@ -31,17 +31,17 @@ static ftmd_status validate_inverse(const ftmd_inverse_request *q,
  * stays within ya. */
 static ftmd_status check_reachable(const inverse_problem *p, ftmd_error *err)
 {
-    double y0 = ftmd_uncontrolled_peak(p->fe, p->xi1);
+    double y0 = ftmdi_uncontrolled_peak(p->fe, p->xi1);
     if (p->ya >= y0)
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "no absorber is needed: ya = %g is at or above the "
-                         "peak of the primary alone (%g)",
-                         p->ya, y0);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "no absorber is needed: ya = %g is at or above the "
+                          "peak of the primary alone (%g)",
+                          p->ya, y0);
     if (p->ya <= p->fe)
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "ya = %g must exceed fe = %g, the static deflection, "
-                         "which no absorber reduces",
-                         p->ya, p->fe);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "ya = %g must exceed fe = %g, the static deflection, "
+                          "which no absorber reduces",
+                          p->ya, p->fe);
     return FTMD_OK;
 }
 
@@ -50,7 +50,7 @@ static void add_design(const inverse_problem *p, double r, ftmd_design d,
                        ftmd_inverse_result *out)
 {
     ftmd_system s = {.r = r, .xi1 = p->xi1, .fe = p->fe};
-    ftmd_design_peak(&s, &d);
+    ftmdi_design_peak(&s, &d);
     out->design[out->n++] = (ftmd_inverse_design){
         .r = r, .omega_a = d.omega_a, .mu = d.mu, .xi2 = d.xi2,
         .peak = d.peak};
@@ -64,16 +64,16 @@ static ftmd_status inverse_undamped(const inverse_problem *p,
                                     ftmd_inverse_result *out, ftmd_error *err)
 {
     if (!(p->ya > 2 * p->fe))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "the undamped equal-resonance design needs "
-                         "ya > 2 fe (Eq 24): ya = %g, fe = %g",
-                         p->ya, p->fe);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "the undamped equal-resonance design needs "
+                          "ya > 2 fe (Eq 24): ya = %g, fe = %g",
+                          p->ya, p->fe);
     double r = p->fe * p->fe / (p->ya * (p->ya - 2 * p->fe));
     ftmd_system s = {.r = r, .omega_a = 1, .fe = p->fe};
     if (ftmd_system_validate(&s, NULL))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "ya = %g needs a mass ratio r = %g, out of range",
-                         p->ya, r);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "ya = %g needs a mass ratio r = %g, out of range",
+                          p->ya, r);
     ftmd_design d = {.omega_a = 1 / sqrt(1 + r),
                      .mu = r * (p->ya - p->fe) / (1 + r), .xi2 = 0};
     add_design(p, r, d, out);
@@ -103,7 +103,7 @@ static double inverse_mismatch(double r, void *ctx)
 {
     const inverse_problem *p = ctx;
     ftmd_design d;
-    if (!ftmd_equal_resonance_tunings(r, p->xi1, p->fe, &d, 1))
+    if (!ftmdi_equal_resonance_tunings(r, p->xi1, p->fe, &d, 1))
         return NAN;
     return d.mu - ya_friction(p, r);
 }
@@ -112,17 +112,17 @@ static ftmd_status inverse_damped(inverse_problem *p,
                                   ftmd_inverse_result *out, ftmd_error *err)
 {
     double r[FTMD_MAX_ROOTS];
-    size_t n = ftmd_roots_log_scan(inverse_mismatch, p, INVERSE_R_MIN,
-                                   INVERSE_R_MAX, INVERSE_R_POINTS, r,
-                                   FTMD_MAX_ROOTS);
+    size_t n =
+        ftmdi_roots_log_scan(inverse_mismatch, p, INVERSE_R_MIN, INVERSE_R_MAX,
+                             INVERSE_R_POINTS, r, FTMD_MAX_ROOTS);
     if (n == 0)
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "no equal-resonance design with r in [%g, %g] keeps "
-                         "the stuck amplitude at ya = %g (xi1 = %g)",
-                         INVERSE_R_MIN, INVERSE_R_MAX, p->ya, p->xi1);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "no equal-resonance design with r in [%g, %g] keeps "
+                          "the stuck amplitude at ya = %g (xi1 = %g)",
+                          INVERSE_R_MIN, INVERSE_R_MAX, p->ya, p->xi1);
     for (size_t i = 0; i < n; i++) {
         ftmd_design d;
-        ftmd_equal_resonance_tunings(r[i], p->xi1, p->fe, &d, 1);
+        ftmdi_equal_resonance_tunings(r[i], p->xi1, p->fe, &d, 1);
         add_design(p, r[i], d, out);
     }
     return FTMD_OK;
@@ -142,7 +142,7 @@ static ftmd_status minmax_at(const inverse_problem *p, double r,
     ftmd_design warm = *start;
     warm.omega_a *= sqrt((1 + r_from) / (1 + r));
     warm.mu *= sqrt(r * (1 + r_from) / (r_from * (1 + r)));
-    return ftmd_minmax_design(&s, &warm, 1, d, evaluations, err);
+    return ftmdi_minmax_design(&s, &warm, 1, d, evaluations, err);
 }
 
 /* Bisection in log r between a mass ratio whose min-max peak exceeds ya and
@@ -152,16 +152,16 @@ static ftmd_status inverse_minmax(const inverse_problem *p,
                                   ftmd_inverse_result *out, ftmd_error *err)
 {
     double lo = INVERSE_R_MIN, hi = INVERSE_R_MAX;
-    ftmd_design d_hi = ftmd_equal_resonance_undamped(hi, p->fe), d_lo, d;
+    ftmd_design d_hi = ftmdi_equal_resonance_undamped(hi, p->fe), d_lo, d;
     ftmd_status st = minmax_at(p, hi, &d_hi, hi, &d_hi, &out->evaluations,
                                err);
     if (st)
         return st;
     if (!(d_hi.peak.y1 <= p->ya))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
-                         "ya = %g is out of reach: even r = %g gives a "
-                         "min-max peak of %g",
-                         p->ya, hi, d_hi.peak.y1);
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
+                          "ya = %g is out of reach: even r = %g gives a "
+                          "min-max peak of %g",
+                          p->ya, hi, d_hi.peak.y1);
     if ((st = minmax_at(p, lo, &d_hi, hi, &d_lo, &out->evaluations, err)))
         return st;
     if (d_lo.peak.y1 <= p->ya) {

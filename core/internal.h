@@ -13,19 +13,29 @@
 /* π; M_PI is not in strict C11. */
 #define FTMD_PI 3.14159265358979323846
 
+/* fmax/fmin are library calls (NaN rules); these are for finite values. */
+static inline double ftmdi_max2(double a, double b)
+{
+    return a > b ? a : b;
+}
+static inline double ftmdi_min2(double a, double b)
+{
+    return a < b ? a : b;
+}
+
 /* Fills *err (which may be NULL) and returns code, so that a refusal is one
- * statement: `return ftmd_fail(err, FTMD_EINVAL, "mu", "must be >= 0");`. */
-ftmd_status ftmd_fail(ftmd_error *err, ftmd_status code, const char *field,
-                      const char *fmt, ...) FTMD_PRINTF(4, 5);
+ * statement: `return ftmdi_fail(err, FTMD_EINVAL, "mu", "must be >= 0");`. */
+ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
+                       const char *fmt, ...) FTMD_PRINTF(4, 5);
 
 /* Checks lo <= x <= hi (or lo < x when lo_open), finite; the message names the
  * range in interval notation. */
-ftmd_status ftmd_check_range(double x, double lo, int lo_open, double hi,
-                             int hi_open, const char *field, ftmd_error *err);
+ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
+                              int hi_open, const char *field, ftmd_error *err);
 
 /* The simulator's compute budget (core/simulate.c), shared with the sweep:
  * refuses `steps` integration steps past FTMD_SIM_STEP_BUDGET, naming field. */
-ftmd_status ftmd_sim_check_budget(double steps, const char *field,
-                                  ftmd_error *err);
+ftmd_status ftmdi_sim_check_budget(double steps, const char *field,
+                                   ftmd_error *err);
 
 #endif

@@ -8,8 +8,8 @@
 
 const char *ftmd_version(void) { return FTMD_VERSION_STRING; }
 
-ftmd_status ftmd_fail(ftmd_error *err, ftmd_status code, const char *field,
-                      const char *fmt, ...)
+ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
+                       const char *fmt, ...)
 {
     if (err) {
         va_list ap;
@@ -22,15 +22,15 @@ ftmd_status ftmd_fail(ftmd_error *err, ftmd_status code, const char *field,
     return code;
 }
 
-ftmd_status ftmd_check_range(double x, double lo, int lo_open, double hi,
-                             int hi_open, const char *field, ftmd_error *err)
+ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
+                              int hi_open, const char *field, ftmd_error *err)
 {
     int below = lo_open ? !(x > lo) : !(x >= lo);
     int above = hi_open ? !(x < hi) : !(x <= hi);
     if (!isfinite(x) || below || above)
-        return ftmd_fail(err, FTMD_EINVAL, field,
-                         "%s must be a finite number in %c%g, %g%c", field,
-                         lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
+        return ftmdi_fail(err, FTMD_EINVAL, field,
+                          "%s must be a finite number in %c%g, %g%c", field,
+                          lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
     return FTMD_OK;
 }
 
@@ -52,14 +52,14 @@ static ftmd_status validate_named(const ftmd_system *s,
                                   ftmd_error *err)
 {
     ftmd_status st;
-    if ((st = ftmd_check_range(s->r, FTMD_MIN_RATIO, 0, FTMD_MAX_RATIO, 0,
-                               n->r, err)) ||
-        (st = ftmd_check_range(s->omega_a, 0, 1, FTMD_MAX_RATIO, 0, n->omega_a,
-                               err)) ||
-        (st = ftmd_check_range(s->xi1, 0, 0, 1, 1, n->xi1, err)) ||
-        (st = ftmd_check_range(s->xi2, 0, 0, 1, 1, n->xi2, err)) ||
-        (st = ftmd_check_range(s->mu, 0, 0, FTMD_MAX_RATIO, 0, n->mu, err)) ||
-        (st = ftmd_check_range(s->fe, 0, 1, FTMD_MAX_RATIO, 0, n->fe, err)))
+    if ((st = ftmdi_check_range(s->r, FTMD_MIN_RATIO, 0, FTMD_MAX_RATIO, 0,
+                                n->r, err)) ||
+        (st = ftmdi_check_range(s->omega_a, 0, 1, FTMD_MAX_RATIO, 0, n->omega_a,
+                                err)) ||
+        (st = ftmdi_check_range(s->xi1, 0, 0, 1, 1, n->xi1, err)) ||
+        (st = ftmdi_check_range(s->xi2, 0, 0, 1, 1, n->xi2, err)) ||
+        (st = ftmdi_check_range(s->mu, 0, 0, FTMD_MAX_RATIO, 0, n->mu, err)) ||
+        (st = ftmdi_check_range(s->fe, 0, 1, FTMD_MAX_RATIO, 0, n->fe, err)))
         return st;
     return FTMD_OK;
 }
@@ -73,16 +73,16 @@ ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err)
 {
     const double big = HUGE_VAL;
     ftmd_status st;
-    if ((st = ftmd_check_range(p->m1, 0, 1, big, 1, "m1", err)) ||
-        (st = ftmd_check_range(p->k1, 0, 1, big, 1, "k1", err)) ||
-        (st = ftmd_check_range(p->c1, 0, 0, big, 1, "c1", err)) ||
-        (st = ftmd_check_range(p->m2, 0, 1, big, 1, "m2", err)) ||
-        (st = ftmd_check_range(p->k2, 0, 1, big, 1, "k2", err)) ||
-        (st = ftmd_check_range(p->c2, 0, 0, big, 1, "c2", err)) ||
-        (st = ftmd_check_range(p->mu, 0, 0, FTMD_MAX_RATIO, 0, "mu", err)) ||
-        (st = ftmd_check_range(p->normal_force, 0, 1, big, 1, "normal_force",
-                               err)) ||
-        (st = ftmd_check_range(p->force, 0, 1, big, 1, "force", err)))
+    if ((st = ftmdi_check_range(p->m1, 0, 1, big, 1, "m1", err)) ||
+        (st = ftmdi_check_range(p->k1, 0, 1, big, 1, "k1", err)) ||
+        (st = ftmdi_check_range(p->c1, 0, 0, big, 1, "c1", err)) ||
+        (st = ftmdi_check_range(p->m2, 0, 1, big, 1, "m2", err)) ||
+        (st = ftmdi_check_range(p->k2, 0, 1, big, 1, "k2", err)) ||
+        (st = ftmdi_check_range(p->c2, 0, 0, big, 1, "c2", err)) ||
+        (st = ftmdi_check_range(p->mu, 0, 0, FTMD_MAX_RATIO, 0, "mu", err)) ||
+        (st = ftmdi_check_range(p->normal_force, 0, 1, big, 1, "normal_force",
+                                err)) ||
+        (st = ftmdi_check_range(p->force, 0, 1, big, 1, "force", err)))
         return st;
     return FTMD_OK;
 }
@@ -131,6 +131,6 @@ void ftmd_system_to_physical(const ftmd_system *s, double m1, double k1,
 ftmd_status ftmd_omega_validate(double omega, const char *field,
                                 ftmd_error *err)
 {
-    return ftmd_check_range(omega, FTMD_OMEGA_MIN, 0, FTMD_OMEGA_MAX, 0, field,
-                            err);
+    return ftmdi_check_range(omega, FTMD_OMEGA_MIN, 0, FTMD_OMEGA_MAX, 0, field,
+                             err);
 }

@@ -2,19 +2,10 @@
  * limit friction coefficient and the resonances (§4). */
 #include <math.h>
 #include <stdio.h>
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
 
 #include "internal.h"
-
-/* The helpers of the batch kernel are always inlined: GCC does not inline
- * into a function compiled with other options (the kernel's) otherwise. */
-#if defined(__GNUC__)
-#define FTMD_INLINE static inline __attribute__((always_inline))
-#else
-#define FTMD_INLINE static inline
-#endif
+#include "scalar.h"
+#include "vector.h"
 
 /* |x + iy|.  hypot() guards against an overflow that the validated ranges
  * cannot reach, and costs a third of a response point. */
@@ -173,63 +164,6 @@ typedef struct {
     long long unbounded[RESPONSE_BLOCK];
 } response_block;
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define FTMD_VECTOR_KERNEL                                                  \
-    __attribute__((target_clones("avx512f", "avx2", "default"),             \
-                   optimize("O3", "no-trapping-math", "fp-contract=off")))
-#else
-#define FTMD_VECTOR_KERNEL
-#endif
-
-/* x[i] = √x[i] for i < n (x holds RESPONSE_BLOCK values).  The sqrt
- * instructions need no errno check: x86-64 has SSE2, and AVX or AVX-512
- * are used when the CPU has them. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target("avx512f"))) static void sqrt_all_avx512(double *x,
-                                                               size_t n)
-{
-    size_t i = 0;
-    for (; i + 8 <= n; i += 8)
-        _mm512_storeu_pd(x + i, _mm512_sqrt_pd(_mm512_loadu_pd(x + i)));
-    for (; i < n; i++)
-        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
-}
-
-__attribute__((target("avx"))) static void sqrt_all_avx(double *x, size_t n)
-{
-    size_t i = 0;
-    for (; i + 4 <= n; i += 4)
-        _mm256_storeu_pd(x + i, _mm256_sqrt_pd(_mm256_loadu_pd(x + i)));
-    for (; i < n; i++)
-        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
-}
-#endif
-
-static void sqrt_all(double *x, size_t n)
-{
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-    if (n < 4) /* a lone point: not worth the dispatch */
-        ;
-    else if (__builtin_cpu_supports("avx512f")) {
-        sqrt_all_avx512(x, n);
-        return;
-    } else if (__builtin_cpu_supports("avx")) {
-        sqrt_all_avx(x, n);
-        return;
-    }
-#endif
-#if defined(__SSE2__)
-    size_t i = 0;
-    for (; i + 2 <= n; i += 2)
-        _mm_storeu_pd(x + i, _mm_sqrt_pd(_mm_loadu_pd(x + i)));
-    if (i < n)
-        x[i] = _mm_cvtsd_f64(_mm_sqrt_pd(_mm_set_sd(x[i])));
-#else
-    for (size_t i = 0; i < n; i++)
-        x[i] = sqrt(x[i]);
-#endif
-}
-
 FTMD_VECTOR_KERNEL
 static void response_block_at(const ftmd_system *s,
                               const double *restrict omega, size_t n,
@@ -246,9 +180,9 @@ static void response_block_at(const ftmd_system *s,
         p->a[i] = q.a, p->b[i] = q.b, p->c[i] = q.c, p->disc[i] = q.disc;
         p->qr[i] = t.qr, p->di[i] = t.di, p->k[i] = t.k;
     }
-    sqrt_all(p->stuck, n);
-    sqrt_all(p->primary, n);
-    sqrt_all(p->disc, n);
+    ftmdi_sqrt_all(p->stuck, n);
+    ftmdi_sqrt_all(p->primary, n);
+    ftmdi_sqrt_all(p->disc, n);
     for (size_t i = 0; i < n; i++) {
         slip_quadratic q = {p->a[i], p->b[i], p->c[i], p->disc[i]};
         double w2 = p->w2[i], ys = sys.fe / p->stuck[i];
@@ -265,8 +199,8 @@ static void response_block_at(const ftmd_system *s,
         p->m1[i] = modulus2(p->qr[i], -dic / w2);
         p->m2[i] = modulus2(sys.omega_a * sys.omega_a, dic); /* D0's real part */
     }
-    sqrt_all(p->m1, n);
-    sqrt_all(p->m2, n);
+    ftmdi_sqrt_all(p->m1, n);
+    ftmdi_sqrt_all(p->m2, n);
     for (size_t i = 0; i < n; i++) {
         double z = p->z[i];
         if (p->slip[i]) {
@@ -319,39 +253,18 @@ ftmd_status ftmd_response_equivalent(const ftmd_system *s, const double *omega,
 {
     size_t i = response_sweep(s, omega, n, out);
     if (i < n)
-        return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
-                         "the response is unbounded at omega[%zu] = %g "
-                         "(no damping at a resonance)",
-                         i, omega[i]);
+        return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
+                          "the response is unbounded at omega[%zu] = %g "
+                          "(no damping at a resonance)",
+                          i, omega[i]);
     return FTMD_OK;
 }
 
-/* |Y1| at omega; +inf when unbounded. */
-static double y1_at(const ftmd_system *s, double omega)
+/* |Y1| at omega (ctx: the system); +inf when unbounded. */
+static double y1_at(double omega, void *ctx)
 {
     ftmd_point p;
-    return ftmd_response_equivalent_point(s, omega, &p) ? HUGE_VAL : p.y1;
-}
-
-/* Golden-section search for the maximum of |Y1| in [lo, hi]; never returns
- * less than the best end point, so a kink cannot make it worse than the grid. */
-static ftmd_peak golden_max(const ftmd_system *s, double lo, double hi)
-{
-    const double g = 0.6180339887498949;
-    double a = lo, b = hi;
-    double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    double f1 = y1_at(s, x1), f2 = y1_at(s, x2);
-    while (b - a > 1e-12 * b && isfinite(f1) && isfinite(f2)) {
-        if (f1 < f2) {
-            a = x1, x1 = x2, f1 = f2;
-            x2 = a + g * (b - a), f2 = y1_at(s, x2);
-        } else {
-            b = x2, x2 = x1, f2 = f1;
-            x1 = b - g * (b - a), f1 = y1_at(s, x1);
-        }
-    }
-    ftmd_peak p = f1 >= f2 ? (ftmd_peak){x1, f1} : (ftmd_peak){x2, f2};
-    return p;
+    return ftmd_response_equivalent_point(ctx, omega, &p) ? HUGE_VAL : p.y1;
 }
 
 ftmd_status ftmd_peak_refine(const ftmd_system *s, const double *omega,
@@ -366,9 +279,12 @@ ftmd_status ftmd_peak_refine(const ftmd_system *s, const double *omega,
             continue;
         ftmd_peak p = {omega[i], y1[i]};
         if (i > 0 && i + 1 < n) {
-            ftmd_peak g = golden_max(s, omega[i - 1], omega[i + 1]);
-            if (g.y1 > p.y1)
-                p = g;
+            /* The search never leaves the bracket and ends on its best
+             * probe; a kink can only make it no better than the grid. */
+            double y, w = ftmdi_golden_max(y1_at, (void *)s, omega[i - 1],
+                                           omega[i + 1], &y);
+            if (y > p.y1)
+                p = (ftmd_peak){w, y};
         }
         if (p.y1 > peak->y1)
             *peak = p;

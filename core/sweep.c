@@ -85,8 +85,8 @@ static ftmd_status sweep_check(const ftmd_system *s, const double *omega,
                                ftmd_error *err)
 {
     if (n > 0 && (!omega || !out || !converged))
-        return ftmd_fail(err, FTMD_EINVAL, "omega",
-                         "omega, out and converged must hold n entries");
+        return ftmdi_fail(err, FTMD_EINVAL, "omega",
+                          "omega, out and converged must hold n entries");
     ftmd_status code = s ? ftmd_system_validate(s, err) : FTMD_OK;
     if (code)
         return code;
@@ -94,7 +94,7 @@ static ftmd_status sweep_check(const ftmd_system *s, const double *omega,
     for (size_t i = 0; s && i < n; i++)
         if (ftmd_omega_validate(omega[i], "omega", NULL) == FTMD_OK)
             total += (double)ftmd_simulate_steps(s, omega[i]) * opt->max_periods;
-    return ftmd_sim_check_budget(total, "omega", err);
+    return ftmdi_sim_check_budget(total, "omega", err);
 }
 
 /* Copies the failure of the lowest index into err, naming the index. */
@@ -111,8 +111,8 @@ static ftmd_status sweep_report(const sweep_worker *w, size_t nw,
         return first->code;
     *err = first->err;
     if (strcmp(err->field, "omega") == 0)
-        ftmd_fail(err, first->code, "omega", "omega[%zu]: %s", first->failed,
-                  first->err.text);
+        ftmdi_fail(err, first->code, "omega", "omega[%zu]: %s", first->failed,
+                   first->err.text);
     return first->code;
 }
 

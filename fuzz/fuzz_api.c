@@ -1,4 +1,4 @@
-/* libFuzzer target: the api entry point, ftmd_api_handle, with arbitrary
+/* libFuzzer target: the api entry point, fapi_handle, with arbitrary
  * bytes.  The first byte chooses the endpoint (one more value than there are
  * endpoints stands for an unknown name); the rest is the request body.
  *
@@ -19,7 +19,7 @@
 #include "api.h"
 #include "../tests/unit/json_finite.h"
 
-static void fail(const char *why, const ftmd_api_answer *a)
+static void fail(const char *why, const fapi_answer *a)
 {
     fprintf(stderr, "fuzz_api: %s (status %d): %.*s\n", why, a->status,
             a->body ? (int)(a->length < 2000 ? a->length : 2000) : 0,
@@ -32,7 +32,7 @@ static int allowed_status(int s)
     return s == 200 || s == 400 || s == 404 || s == 422 || s == 503;
 }
 
-static void check_answer(const ftmd_api_answer *a)
+static void check_answer(const fapi_answer *a)
 {
     if (!allowed_status(a->status))
         fail("status outside the documented set", a);
@@ -40,7 +40,7 @@ static void check_answer(const ftmd_api_answer *a)
         a->body[a->length - 1] != '\n')
         fail("body is not NUL-terminated text of length bytes ending in \\n",
              a);
-    if (ftmd_api_is_problem(a) != (a->status != 200))
+    if (fapi_is_problem(a) != (a->status != 200))
         fail("problem flag disagrees with the status", a);
     json_error_t e;
     json_t *root = json_loadb(a->body, a->length, 0, &e);
@@ -58,13 +58,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1)
         return 0;
-    size_t n = ftmd_api_endpoint_count();
+    size_t n = fapi_endpoint_count();
     size_t pick = data[0] % (n + 1);
     const char *endpoint =
-        pick < n ? ftmd_api_endpoint_name(pick) : "no-such-endpoint";
-    ftmd_api_answer a;
-    ftmd_api_handle(endpoint, (const char *)data + 1, size - 1, &a);
+        pick < n ? fapi_endpoint_name(pick) : "no-such-endpoint";
+    fapi_answer a;
+    const fapi_context ctx = {.threads = 1};
+    fapi_handle(endpoint, (const char *)data + 1, size - 1, &ctx, &a);
     check_answer(&a);
-    ftmd_api_answer_free(&a);
+    fapi_answer_free(&a);
     return 0;
 }

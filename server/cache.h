@@ -1,5 +1,5 @@
 /* The answer cache: an LRU of serialized 200 answers keyed by the canonical
- * form of a request (ftmd_api_request_key), bounded in bytes, safe to use
+ * form of a request (fapi_request_key), bounded in bytes, safe to use
  * from any number of threads at once (one mutex: every operation is a hash
  * lookup and a few pointer moves, far cheaper than the computations it
  * saves). */

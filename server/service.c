@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "api.h"
 #include "assets.h"
@@ -87,21 +88,21 @@ static const ftmd_asset *asset_find(const char *path)
 
 /* ---------------------------------------------------------- replies */
 
-static void reply_answer(ftmd_service_reply *out, ftmd_api_answer *a)
+static void reply_answer(ftmd_service_reply *out, fapi_answer *a)
 {
     out->status = a->status;
-    out->content_type = ftmd_api_is_problem(a) ? "application/problem+json"
-                                               : "application/json";
+    out->content_type =
+        fapi_is_problem(a) ? "application/problem+json" : "application/json";
     out->body = a->body;
     out->length = a->length;
     a->body = NULL;
 }
 
-static void reply_problem(ftmd_service_reply *out, ftmd_api_problem_type type,
+static void reply_problem(ftmd_service_reply *out, fapi_problem_type type,
                           const char *detail)
 {
-    ftmd_api_answer a;
-    ftmd_api_problem(type, NULL, detail, &a);
+    fapi_answer a;
+    fapi_problem(type, NULL, detail, &a);
     reply_answer(out, &a);
 }
 
@@ -111,7 +112,7 @@ static void reply_copy(ftmd_service_reply *out, const char *content_type,
 {
     out->body = malloc(length + 1);
     if (!out->body) {
-        reply_problem(out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
         return;
     }
     memcpy(out->body, data, length);
@@ -142,23 +143,46 @@ static int slot_take(ftmd_service *s)
     return rc;
 }
 
+/* Computations running in this process.  A sweep takes the cores the others
+ * leave, at least one: alone it runs on every core, while as many concurrent
+ * ones as cores take one each, since more busy threads than cores would delay
+ * every light request (/healthz).  The results do not depend on the number
+ * of threads; this only divides the machine. */
+static atomic_uint computing;
+
+static fapi_context context_begin(void)
+{
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    unsigned others = atomic_fetch_add(&computing, 1);
+    fapi_context ctx = {.threads = cores > (long)others + 1
+                                       ? (unsigned)(cores - (long)others)
+                                       : 1};
+    return ctx;
+}
+
+static void context_end(void)
+{
+    atomic_fetch_sub(&computing, 1);
+}
+
 static void compute(ftmd_service *s, const ftmd_service_request *req,
                     const route *r, ftmd_service_reply *out)
 {
     if (req->late) {
-        reply_problem(out, FTMD_PROBLEM_SHUTTING_DOWN,
+        reply_problem(out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "the server is shutting down; retry elsewhere");
         return;
     }
-    ftmd_api_answer a = {0};
-    ftmd_api_request *parsed =
-        ftmd_api_request_new(r->arg, req->body, req->length, &a);
+    fapi_answer a = {0};
+    fapi_request *parsed = fapi_request_new(r->arg, req->body, req->length, &a);
     if (parsed) {
-        const char *key = ftmd_api_request_key(parsed);
+        const char *key = fapi_request_key(parsed);
         if (ftmd_cache_get(s->cache, key, &a.body, &a.length)) {
             a.status = 200;
         } else if (slot_take(s) == 0) {
-            ftmd_api_request_run(parsed, &a);
+            fapi_context ctx = context_begin();
+            fapi_request_run(parsed, &ctx, &a);
+            context_end();
             sem_post(&s->slots);
             if (a.status == 200)
                 ftmd_cache_put(s->cache, key, a.body, a.length);
@@ -167,10 +191,10 @@ static void compute(ftmd_service *s, const ftmd_service_request *req,
             snprintf(detail, sizeof detail,
                      "every computation slot was busy for %u s; retry later",
                      s->slot_wait_s);
-            ftmd_api_problem(FTMD_PROBLEM_OVER_BUDGET, NULL, detail, &a);
+            fapi_problem(FAPI_PROBLEM_OVER_BUDGET, NULL, detail, &a);
             out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
         }
-        ftmd_api_request_free(parsed);
+        fapi_request_free(parsed);
     }
     reply_answer(out, &a);
 }
@@ -203,7 +227,7 @@ static void asset(ftmd_service *s, const ftmd_service_request *req,
     (void)s;
     const ftmd_asset *a = asset_find(r->arg ? r->arg : req->path);
     if (!a) {
-        reply_problem(out, FTMD_PROBLEM_NOT_FOUND, "asset not built in");
+        reply_problem(out, FAPI_PROBLEM_NOT_FOUND, "asset not built in");
         return;
     }
     reply_copy(out, content_type_of(a->path), a->data, a->length);
@@ -221,7 +245,7 @@ static void readyz(ftmd_service *s, const ftmd_service_request *req,
 {
     (void)req, (void)r;
     if (atomic_load(&s->draining))
-        reply_problem(out, FTMD_PROBLEM_SHUTTING_DOWN,
+        reply_problem(out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "draining in-flight requests before exiting");
     else
         reply_text(out, "{\"status\":\"ready\"}\n");
@@ -234,7 +258,7 @@ static void metrics(ftmd_service *s, const ftmd_service_request *req,
     size_t n;
     char *text = ftmd_metrics_render(&s->metrics, s->cache, &n);
     if (!text) {
-        reply_problem(out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
         return;
     }
     out->status = 200;
@@ -340,10 +364,10 @@ void ftmd_service_answer(ftmd_service *s, const ftmd_service_request *req,
         char detail[160];
         snprintf(detail, sizeof detail, "%s takes %s", out->label,
                  allow_of(req->path));
-        reply_problem(out, FTMD_PROBLEM_METHOD, detail);
+        reply_problem(out, FAPI_PROBLEM_METHOD, detail);
         out->allow = allow_of(req->path);
     } else {
-        reply_problem(out, FTMD_PROBLEM_NOT_FOUND, "no such path");
+        reply_problem(out, FAPI_PROBLEM_NOT_FOUND, "no such path");
     }
 }
 
@@ -355,5 +379,5 @@ void ftmd_service_too_large(const char *path, ftmd_service_reply *out)
     char detail[96];
     snprintf(detail, sizeof detail, "the body is over %u bytes",
              FTMD_SERVICE_MAX_BODY);
-    reply_problem(out, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+    reply_problem(out, FAPI_PROBLEM_BODY_TOO_LARGE, detail);
 }

@@ -10,6 +10,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "context.h"
 #include "json_finite.h"
 #include "support.h"
 
@@ -21,20 +22,20 @@
  * problem flag) and that the body is JSON; returns the parsed body. */
 static json_t *call(const char *endpoint, const char *body, int status)
 {
-    ftmd_api_answer a;
+    fapi_answer a;
     json_error_t e;
-    ftmd_api_handle(endpoint, body, strlen(body), &a);
+    fapi_handle(endpoint, body, strlen(body), &test_context, &a);
     if (a.status != status)
         fail_msg("%s %s: status %d, expected %d: %s", endpoint, body,
                  a.status, status, a.body);
     assert_non_null(a.body);
     assert_int_equal(strlen(a.body), a.length);
     assert_true(a.length > 1 && a.body[a.length - 1] == '\n');
-    assert_int_equal(ftmd_api_is_problem(&a), status != 200);
+    assert_int_equal(fapi_is_problem(&a), status != 200);
     json_t *root = json_loadb(a.body, a.length, 0, &e);
     if (!root)
         fail_msg("answer is not JSON (%s): %s", e.text, a.body);
-    ftmd_api_answer_free(&a);
+    fapi_answer_free(&a);
     return root;
 }
 
@@ -720,29 +721,29 @@ static void test_refuses_unknown_endpoint(void **state)
 static void test_problem_for_transports(void **state)
 {
     (void)state;
-    ftmd_api_answer a;
+    fapi_answer a;
     json_error_t e;
-    ftmd_api_problem(FTMD_PROBLEM_OVER_BUDGET, NULL, "busy", &a);
+    fapi_problem(FAPI_PROBLEM_OVER_BUDGET, NULL, "busy", &a);
     assert_int_equal(a.status, 503);
-    assert_true(ftmd_api_is_problem(&a));
+    assert_true(fapi_is_problem(&a));
     json_t *p = json_loads(a.body, 0, &e);
     assert_string_equal(str(p, "type"), "/problems/over-budget");
     assert_string_equal(str(p, "detail"), "busy");
     json_decref(p);
-    ftmd_api_answer_free(&a);
+    fapi_answer_free(&a);
 }
 
 /* ------------------------------------------------------- canonical key */
 
 static char *key_of(const char *endpoint, const char *body)
 {
-    ftmd_api_answer refusal;
-    ftmd_api_request *req =
-        ftmd_api_request_new(endpoint, body, strlen(body), &refusal);
+    fapi_answer refusal;
+    fapi_request *req =
+        fapi_request_new(endpoint, body, strlen(body), &refusal);
     if (!req)
         fail_msg("refused: %s", refusal.body);
-    char *k = strdup(ftmd_api_request_key(req));
-    ftmd_api_request_free(req);
+    char *k = strdup(fapi_request_key(req));
+    fapi_request_free(req);
     return k;
 }
 
@@ -786,16 +787,16 @@ static void test_request_runs_twice_identically(void **state)
 {
     (void)state;
     const char *body = "{\"r\":0.1,\"fe\":1,\"xi1\":0.01}";
-    ftmd_api_answer x, y;
-    ftmd_api_request *req = ftmd_api_request_new("design", body, strlen(body), &x);
+    fapi_answer x, y;
+    fapi_request *req = fapi_request_new("design", body, strlen(body), &x);
     assert_non_null(req);
-    ftmd_api_request_run(req, &x);
-    ftmd_api_request_run(req, &y);
+    fapi_request_run(req, &test_context, &x);
+    fapi_request_run(req, &test_context, &y);
     assert_int_equal(x.status, 200);
     assert_string_equal(x.body, y.body);
-    ftmd_api_answer_free(&x);
-    ftmd_api_answer_free(&y);
-    ftmd_api_request_free(req);
+    fapi_answer_free(&x);
+    fapi_answer_free(&y);
+    fapi_request_free(req);
 }
 
 /* ------------------------------------------------------------ no NaN */
@@ -841,9 +842,9 @@ static void test_random_systems_never_give_nan(void **state)
                                   uniform(&seed, 0.001, 3));
         snprintf(body + n, sizeof body - n, "]}");
         const char *endpoint = k % 2 ? "response" : "limit-friction";
-        ftmd_api_answer a;
+        fapi_answer a;
         json_error_t e;
-        ftmd_api_handle(endpoint, body, strlen(body), &a);
+        fapi_handle(endpoint, body, strlen(body), &test_context, &a);
         json_t *root = json_loadb(a.body, a.length, 0, &e);
         if (!root)
             fail_msg("not JSON (%s): %s", e.text, a.body);
@@ -860,7 +861,7 @@ static void test_random_systems_never_give_nan(void **state)
             fail_msg("%s %s: %s", endpoint, body, a.body);
         }
         json_decref(root);
-        ftmd_api_answer_free(&a);
+        fapi_answer_free(&a);
     }
 }
 

@@ -1,4 +1,4 @@
-/* Numerical edge cases through the api entry point (ftmd_api_handle): the
+/* Numerical edge cases through the api entry point (fapi_handle): the
  * stuck resonance of an undamped primary, no friction, a vanishing mass
  * ratio, damping ratios next to 1, a huge force ratio, and designs that have
  * no solution.  Every answer must be sound (docs/api.md): a 200 whose every
@@ -12,6 +12,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "context.h"
 #include "json_finite.h"
 #include "support.h"
 
@@ -22,9 +23,9 @@
  * gets the status. */
 static json_t *sound(const char *endpoint, const char *body, int *status)
 {
-    ftmd_api_answer a;
+    fapi_answer a;
     json_error_t e;
-    ftmd_api_handle(endpoint, body, strlen(body), &a);
+    fapi_handle(endpoint, body, strlen(body), &test_context, &a);
     json_t *root = json_loadb(a.body, a.length, 0, &e);
     if (!json_is_object(root))
         fail_msg("%s %s: answer is not a JSON object: %s", endpoint, body,
@@ -36,7 +37,7 @@ static json_t *sound(const char *endpoint, const char *body, int *status)
         fail_msg("%s %s: status %d, expected 200 or a 422 with a field: %s",
                  endpoint, body, a.status, a.body);
     *status = a.status;
-    ftmd_api_answer_free(&a);
+    fapi_answer_free(&a);
     return root;
 }
 

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "api.h"
+#include "context.h"
 #include "json_text.h"
 #include "support.h"
 
@@ -21,14 +22,14 @@ static uint64_t next_bits(uint64_t *s)
     return *s * 2685821657736338717ull;
 }
 
-/* Checks ftmd_json_real(v) against jansson on the same real. */
+/* Checks fapi_json_real(v) against jansson on the same real. */
 static void check_real(json_t *j, double v)
 {
-    char mine[FTMD_JSON_REAL_MAX];
+    char mine[FAPI_JSON_REAL_MAX];
     json_real_set(j, v);
     char *ref = json_dumps(j, FLAGS | JSON_ENCODE_ANY);
     assert_non_null(ref);
-    size_t n = ftmd_json_real(mine, v);
+    size_t n = fapi_json_real(mine, v);
     if (strcmp(mine, ref) != 0 || n != strlen(ref))
         fail_msg("%.17g: wrote %s, jansson %s", v, mine, ref);
     free(ref);
@@ -103,7 +104,7 @@ static void check_text(json_t *root)
 {
     char *ref = json_dumps(root, FLAGS);
     size_t n = 0;
-    char *mine = ftmd_json_text(root, NULL, 0, &n);
+    char *mine = fapi_json_text(root, NULL, 0, &n);
     assert_non_null(ref);
     assert_non_null(mine);
     assert_int_equal(n, strlen(ref) + 1);
@@ -135,16 +136,16 @@ static void text_matches_jansson_on_every_kind(void **state)
 static void text_matches_jansson_on_every_answer(void **state)
 {
     (void)state;
-    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++) {
-        const char *ex = ftmd_api_endpoint_example(i);
-        ftmd_api_answer a;
-        ftmd_api_handle(ftmd_api_endpoint_name(i), ex, strlen(ex), &a);
+    for (size_t i = 0; i < fapi_endpoint_count(); i++) {
+        const char *ex = fapi_endpoint_example(i);
+        fapi_answer a;
+        fapi_handle(fapi_endpoint_name(i), ex, strlen(ex), &test_context, &a);
         assert_int_equal(a.status, 200);
         json_t *root = json_loads(a.body, 0, NULL);
         assert_non_null(root);
         check_text(root);
         json_decref(root);
-        ftmd_api_answer_free(&a);
+        fapi_answer_free(&a);
     }
 }
 

@@ -1,12 +1,13 @@
 /* Routing and handlers of the server without HTTP (server/service.c):
  * statuses and Allow from the contract (api-contract.md, "Errors"), the
  * ETag rules of RFC 9110 §13.1.2, draining, and the cache in front of the
- * api layer, whose answer (ftmd_api_handle) is the reference body. */
+ * api layer, whose answer (fapi_handle) is the reference body. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
+#include "context.h"
 #include "service.h"
 #include "support.h"
 
@@ -81,8 +82,8 @@ static void compute_answers_as_the_api_and_caches(void **state)
 {
     ftmd_service *s = *state;
     const char *a = "{\"r\":0.05,\"fe\":0.5}", *b = "{ \"fe\":0.50, \"r\":5e-2 }";
-    ftmd_api_answer want;
-    ftmd_api_handle("design", a, strlen(a), &want);
+    fapi_answer want;
+    fapi_handle("design", a, strlen(a), &test_context, &want);
     ftmd_service_reply r1 = ask(s, "POST", "/design", a, NULL);
     ftmd_service_reply r2 = ask(s, "POST", "/design", b, NULL);
     assert_int_equal(r1.status, 200);
@@ -96,7 +97,7 @@ static void compute_answers_as_the_api_and_caches(void **state)
     ftmd_cache_stats_get(s->cache, &st);
     assert_int_equal(st.hits, 1);
     assert_int_equal(st.misses, 1);
-    ftmd_api_answer_free(&want);
+    fapi_answer_free(&want);
     ftmd_service_reply_free(&r1);
     ftmd_service_reply_free(&r2);
 }

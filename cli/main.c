@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "api.h"
 #include "ftmd.h"
@@ -22,28 +23,26 @@ enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
 static void usage(FILE *to)
 {
-    fprintf(to,
-            "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
-            "(default: stdin)\n"
-            "       ftmd --help | --version\n"
-            "exit status: 0 answered, 1 refused (problem on stdout), "
-            "2 usage error\n");
+    fprintf(to, "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
+                "(default: stdin)\n"
+                "       ftmd --help | --version\n"
+                "exit status: 0 answered, 1 refused (problem on stdout), "
+                "2 usage error\n");
 }
 
 static void help(void)
 {
     usage(stdout);
     printf("\nendpoints, each with an example request:\n");
-    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
-        printf("  %-15s %s\n", ftmd_api_endpoint_name(i),
-               ftmd_api_endpoint_example(i));
+    for (size_t i = 0; i < fapi_endpoint_count(); i++)
+        printf("  %-15s %s\n", fapi_endpoint_name(i), fapi_endpoint_example(i));
     printf("\nreference: docs/api.md\n");
 }
 
 static int known_endpoint(const char *name)
 {
-    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
-        if (!strcmp(name, ftmd_api_endpoint_name(i)))
+    for (size_t i = 0; i < fapi_endpoint_count(); i++)
+        if (!strcmp(name, fapi_endpoint_name(i)))
             return 1;
     return 0;
 }
@@ -51,10 +50,17 @@ static int known_endpoint(const char *name)
 static int unknown_endpoint(const char *name)
 {
     fprintf(stderr, "ftmd: unknown endpoint \"%s\"; the endpoints are:", name);
-    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
-        fprintf(stderr, " %s", ftmd_api_endpoint_name(i));
+    for (size_t i = 0; i < fapi_endpoint_count(); i++)
+        fprintf(stderr, " %s", fapi_endpoint_name(i));
     fprintf(stderr, "\n");
     return EXIT_USAGE;
+}
+
+/* One request per process: its sweep may use every core. */
+static unsigned online_cores(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n > 0 ? (unsigned)n : 1;
 }
 
 /* Reads all of in, up to MAX_REQUEST + 1 bytes (one more tells "too
@@ -92,7 +98,8 @@ static int answer(const char *endpoint, const char *path)
     FILE *in = stdin_input ? stdin : fopen(path, "rb");
     size_t length;
     char *body;
-    ftmd_api_answer a;
+    fapi_answer a;
+    fapi_context ctx = {.threads = online_cores()};
     if (!in) {
         fprintf(stderr, "ftmd: cannot open %s: %s\n", path, strerror(errno));
         return EXIT_USAGE;
@@ -109,14 +116,14 @@ static int answer(const char *endpoint, const char *path)
         char detail[96];
         snprintf(detail, sizeof detail, "the request is over %u bytes",
                  MAX_REQUEST);
-        ftmd_api_problem(FTMD_PROBLEM_BODY_TOO_LARGE, NULL, detail, &a);
+        fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &a);
     } else {
-        ftmd_api_handle(endpoint, body, length, &a);
+        fapi_handle(endpoint, body, length, &ctx, &a);
     }
     free(body);
-    int refused = ftmd_api_is_problem(&a);
+    int refused = fapi_is_problem(&a);
     int written = a.body && fwrite(a.body, 1, a.length, stdout) == a.length;
-    ftmd_api_answer_free(&a);
+    fapi_answer_free(&a);
     if (!written || fflush(stdout)) {
         fprintf(stderr, "ftmd: cannot write the answer\n");
         return EXIT_USAGE;

@@ -1,0 +1,40 @@
+/* Answer members several endpoints share: the echo of the inputs, the
+ * frequencies and a peak. */
+#include "request.h"
+
+void fapi_out_inputs(fapi_out *o, const fapi_input *in)
+{
+    json_t *sys = fapi_out_object(o, o->root, "system");
+    fapi_out_number(o, sys, "r", in->sys.r, FAPI_FINITE);
+    fapi_out_number(o, sys, "omega_a", in->sys.omega_a, FAPI_FINITE);
+    fapi_out_number(o, sys, "xi1", in->sys.xi1, FAPI_FINITE);
+    fapi_out_number(o, sys, "xi2", in->sys.xi2, FAPI_FINITE);
+    if (in->has_mu)
+        fapi_out_number(o, sys, "mu", in->sys.mu, FAPI_FINITE);
+    fapi_out_number(o, sys, "fe", in->sys.fe, FAPI_FINITE);
+    if (in->physical)
+        fapi_out_copy(o, o->root, "physical",
+                      json_object_get(in->echo, "physical"));
+}
+
+void fapi_out_frequencies(fapi_out *o, const fapi_input *in)
+{
+    fapi_out_numbers(o, o->root, "omega", in->omega, in->n, sizeof *in->omega,
+                     1, FAPI_FINITE);
+    if (in->physical)
+        fapi_out_numbers(o, o->root, "frequency_hz", in->omega, in->n,
+                         sizeof *in->omega, fapi_input_hz(in), FAPI_FINITE);
+}
+
+void fapi_out_peak(fapi_out *o, json_t *obj, const char *key,
+                   const ftmd_peak *peak, const fapi_input *in)
+{
+    json_t *p = fapi_out_object(o, obj, key);
+    fapi_out_number(o, p, "omega", peak->omega, FAPI_FINITE);
+    fapi_out_number(o, p, "y1", peak->y1, FAPI_FINITE);
+    if (in->physical) {
+        fapi_out_number(o, p, "frequency_hz", peak->omega * fapi_input_hz(in),
+                        FAPI_FINITE);
+        fapi_out_number(o, p, "x1", peak->y1 * in->length, FAPI_FINITE);
+    }
+}
