@@ -17,7 +17,7 @@ endif
 endif
 
 CFLAGS  ?= -O2
-CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -g -Icore -Iapi
+CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -g
 ifeq ($(WERROR),1)
 CFLAGS  += -Werror
 endif
@@ -27,18 +27,45 @@ CFLAGS  += -fsanitize=address,undefined -fno-sanitize-recover=undefined \
            -fno-omit-frame-pointer
 LDFLAGS += -fsanitize=address,undefined
 endif
+# Header dependencies, written next to each object; those of a program
+# (compiled and linked in one step) under deps/, away from the programs.
+DEPFLAGS := -MMD -MP
+LINK_DEPFLAGS = -MMD -MP -MF $(BUILD)/deps/$(notdir $@).d
 
-LIB_CFLAGS := $(shell pkg-config --cflags jansson nlopt)
-LIB_LIBS   := $(shell pkg-config --libs jansson nlopt) -lm -pthread
-MHD_CFLAGS := $(shell pkg-config --cflags libmicrohttpd)
-MHD_LIBS   := $(shell pkg-config --libs libmicrohttpd)
-TEST_LIBS  := $(shell pkg-config --libs cmocka)
+# The layers, each seeing only what it may use (docs/architecture.md):
+# core/ its own headers and NLopt; api/ adds its headers and jansson; only
+# server/ sees libmicrohttpd.  tests/layers/run.sh proves it.
+NLOPT_CFLAGS   := $(shell pkg-config --cflags nlopt)
+NLOPT_LIBS     := $(shell pkg-config --libs nlopt)
+JANSSON_CFLAGS := $(shell pkg-config --cflags jansson)
+JANSSON_LIBS   := $(shell pkg-config --libs jansson)
+MHD_CFLAGS     := $(shell pkg-config --cflags libmicrohttpd)
+MHD_LIBS       := $(shell pkg-config --libs libmicrohttpd)
+TEST_LIBS      := $(shell pkg-config --libs cmocka)
+CORE_CFLAGS    := -Icore $(NLOPT_CFLAGS)
+API_CFLAGS     := $(CORE_CFLAGS) -Iapi $(JANSSON_CFLAGS)
+SRV_CFLAGS     := $(API_CFLAGS) -Iserver $(MHD_CFLAGS)
+CORE_LIBS      := $(NLOPT_LIBS) -lm -pthread
+API_LIBS       := $(JANSSON_LIBS) $(CORE_LIBS)
 
-LIB_SRC   := $(wildcard core/*.c api/*.c)
-LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+# libftmd, the core: static, and shared as libftmd.so.MAJOR (soname) with
+# only ftmd.h's ftmd_ symbols exported (core/libftmd.map).  Its objects are
+# position-independent so that both come from one build.  The ABI rule is in
+# docs/architecture.md ("Versions").
+MAJOR     := $(firstword $(subst ., ,$(VERSION)))
+CORE_SRC  := $(wildcard core/*.c)
+CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/obj/%.o)
+LIB       := $(BUILD)/libftmd.a
+SONAME    := libftmd.so.$(MAJOR)
+SHLIB     := $(BUILD)/libftmd.so.$(VERSION)
+# The api layer (JSON <-> core, jansson): a library of its own, so that a C
+# user of ftmd.h links no JSON library.
+API_SRC   := $(wildcard api/*.c)
+API_OBJ   := $(API_SRC:%.c=$(BUILD)/obj/%.o)
+API_LIB   := $(BUILD)/libftmd-api.a
+LIB_SRC   := $(CORE_SRC) $(API_SRC)
 TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
-LIB       := $(BUILD)/libftmd.a
 # server/main.c is the program; the other server modules form a library the
 # unit tests link too.
 SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c))
@@ -50,13 +77,32 @@ SRV_OBJ   += $(BUILD)/obj/gen/assets.o
 PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
 .PHONY: all test bench run clean
-all: $(LIB) $(PROGRAMS) $(TEST_BIN)
+all: $(LIB) $(SHLIB) $(PROGRAMS) $(TEST_BIN)
 
-$(BUILD)/obj/%.o: %.c $(wildcard core/*.h api/*.h server/*.h)
+$(BUILD)/obj/core/%.o: core/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -fPIC $(CORE_CFLAGS) -c $< -o $@
 
-$(LIB): $(LIB_OBJ)
+$(BUILD)/obj/api/%.o: api/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(DEPFLAGS) $(API_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj/server/%.o: server/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(DEPFLAGS) $(SRV_CFLAGS) -c $< -o $@
+
+$(LIB): $(CORE_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(SHLIB): $(CORE_OBJ) core/libftmd.map
+	@mkdir -p $(dir $@)
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--version-script=core/libftmd.map \
+	    -Wl,--no-undefined $(LDFLAGS) -o $@ $(CORE_OBJ) $(CORE_LIBS)
+	ln -sf $(notdir $@) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $(BUILD)/libftmd.so
+
+$(API_LIB): $(API_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
@@ -68,25 +114,33 @@ $(BUILD)/gen/assets.c: scripts/embed-assets $(SRV_ASSETS)
 	@mkdir -p $(dir $@)
 	scripts/embed-assets $(SRV_ASSETS) > $@.tmp && mv $@.tmp $@
 
-$(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c server/assets.h
+$(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Iserver -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -Iserver -c $< -o $@
 
-$(BUILD)/ftmd: cli/main.c $(LIB)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
+# The programs and tests link the static libraries.
+$(BUILD)/ftmd: cli/main.c $(API_LIB) $(LIB)
+	@mkdir -p $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(API_CFLAGS) $< $(API_LIB) $(LIB) $(LDFLAGS) $(API_LIBS) -o $@
 
-$(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(LIB)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) -pthread -o $@
+$(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(API_LIB) $(LIB)
+	@mkdir -p $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(SRV_CFLAGS) $< $(SRV_LIB) $(API_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(API_LIBS) -o $@
 
 run: $(BUILD)/ftmd-server
 	$(BUILD)/ftmd-server
 
 $(BUILD)/ftmd-bench: bench/bench.c $(LIB)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
+	@mkdir -p $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(CORE_CFLAGS) $< $(LIB) $(LDFLAGS) $(CORE_LIBS) -o $@
 
-$(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(SRV_LIB) $(LIB)
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver -Itests/unit $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) $(TEST_LIBS) -pthread -o $@
+# Unit tests see every layer (some test the server's modules) and the
+# core's internal headers.
+$(BUILD)/tests/%: tests/unit/%.c $(SRV_LIB) $(API_LIB) $(LIB)
+	@mkdir -p $(dir $@) $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(SRV_CFLAGS) -Itests/unit $< $(SRV_LIB) $(API_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(API_LIBS) $(TEST_LIBS) -o $@
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
 test: all
 	@scripts/run-tests $(BUILD)
@@ -97,20 +151,25 @@ bench: $(BUILD)/ftmd-bench
 clean:
 	rm -rf $(BUILD)
 
-# `make install [PREFIX=/usr/local] [DESTDIR=]`: the programs, the library with
-# its header and pkg-config file (from scripts/ftmd.pc.in), the man pages.
+# `make install [PREFIX=/usr/local] [DESTDIR=]`: the programs, the library
+# (static and shared) with its header and pkg-config file (from
+# scripts/ftmd.pc.in), the man pages.
 PREFIX  ?= /usr/local
 INSTALL_FILES := bin/ftmd bin/ftmd-server include/ftmd.h lib/libftmd.a \
+                 lib/libftmd.so.$(VERSION) lib/$(SONAME) lib/libftmd.so \
                  lib/pkgconfig/ftmd.pc share/man/man1/ftmd.1 \
                  share/man/man8/ftmd-server.8
 .PHONY: install uninstall
-install: $(LIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
+install: $(LIB) $(SHLIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/include \
 	    $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/share/man/man1 \
 	    $(DESTDIR)$(PREFIX)/share/man/man8
 	install -m 755 $(BUILD)/ftmd $(BUILD)/ftmd-server $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 core/ftmd.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
+	ln -sf libftmd.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libftmd.so
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' \
 	    scripts/ftmd.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/ftmd.pc
 	install -m 644 docs/man/ftmd.1 $(DESTDIR)$(PREFIX)/share/man/man1/
@@ -129,7 +188,7 @@ FUZZ_BUILD   := $(BUILD)/fuzz
 FUZZ_CFLAGS  := -std=c11 -D_POSIX_C_SOURCE=200809L -O1 -g -Wall -Wextra \
                 -Werror -fno-omit-frame-pointer \
                 -fsanitize=fuzzer,address,undefined \
-                -fno-sanitize-recover=undefined -Icore -Iapi -Iserver
+                -fno-sanitize-recover=undefined
 FUZZ_BIN     := $(patsubst fuzz/%.c,$(FUZZ_BUILD)/%,$(wildcard fuzz/fuzz_*.c))
 .PHONY: fuzz fuzz-build
 fuzz-build: $(FUZZ_BIN)
@@ -137,13 +196,13 @@ fuzz-build: $(FUZZ_BIN)
 # fuzz_http links the server too; fuzz_api only the library.
 $(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c tests/unit/json_finite.h $(LIB_SRC) $(wildcard core/*.h api/*.h)
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) $(LIB_CFLAGS) $< $(LIB_SRC) $(LIB_LIBS) -o $@
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(API_CFLAGS) $< $(LIB_SRC) $(API_LIBS) -o $@
 
 $(FUZZ_BUILD)/fuzz_http: fuzz/fuzz_http.c $(LIB_SRC) $(SRV_SRC) \
         $(BUILD)/gen/assets.c $(wildcard core/*.h api/*.h server/*.h)
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) $< $(LIB_SRC) \
-	    $(SRV_SRC) $(BUILD)/gen/assets.c $(MHD_LIBS) $(LIB_LIBS) -pthread -o $@
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(SRV_CFLAGS) $< $(LIB_SRC) \
+	    $(SRV_SRC) $(BUILD)/gen/assets.c $(MHD_LIBS) $(API_LIBS) -o $@
 
 fuzz: $(FUZZ_BIN)
 	scripts/run-fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
