@@ -15,7 +15,7 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
         return -1;
     *c = i == 1 ? FTMD_MINMAX : FTMD_EQUAL_RESONANCE;
     if (*c == FTMD_MINMAX)
-        return fapi_field_number(top, "xi2", &none, NULL, xi2);
+        return fapi_field_number(top, "xi2", &none, xi2);
     if (fapi_field_has(top, "xi2"))
         return fapi_field_fail(top, "xi2",
                                "allowed only with criterion \"minmax\": "
@@ -35,17 +35,11 @@ int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
                             fault);
 }
 
-/* Checks r, fe, xi1 and xi2 with the system's ranges (ωa = 1 and μ = 0 stand
- * in for the unknowns), naming the member at fault. */
-int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
-                          double xi2, fapi_fault *fault)
+void fapi_designs_system(fapi_input *in, double r, double fe, double xi1,
+                         double xi2)
 {
-    ftmd_error err;
     in->sys = (ftmd_system){
         .r = r, .omega_a = 1, .xi1 = xi1, .xi2 = xi2, .mu = 0, .fe = fe};
-    if (ftmd_system_validate(&in->sys, &err))
-        return fapi_core_fault(in, &err, fault);
-    return 0;
 }
 
 /* One design's members into obj: (r,) omega_a, mu, xi2, for an SI request

@@ -18,10 +18,11 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
 int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
                           const char *const *flat, fapi_fault *fault);
 
-/* Checks r, fe, xi1 and xi2 with the system's ranges (ωa = 1 and μ = 0 stand
- * in for the unknowns), naming the member at fault. */
-int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
-                          double xi2, fapi_fault *fault);
+/* The system of the answer's SI conversions (ωa = 1 and μ = 0 stand in for
+ * the unknowns).  Not validated: the core's design validates the inputs
+ * once, and its refusal is mapped to the member (fault.c). */
+void fapi_designs_system(fapi_input *in, double r, double fe, double xi1,
+                         double xi2);
 
 /* The design to build (d[0]) at the top level, the others (n >= 1 in all)
  * in "alternatives"; with_r: the designs have their own r (inverse). */

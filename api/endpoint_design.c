@@ -2,14 +2,18 @@
 #include "designs.h"
 
 static const fapi_number_spec design_spec[] = {
-    FAPI_SPEC_POSITIVE(ftmd_design_request, r),
-    FAPI_SPEC_POSITIVE(ftmd_design_request, fe),
-    FAPI_SPEC_DAMPING_RATIO(ftmd_design_request, xi1), FAPI_NUMBERS_END};
+    FAPI_NUMBER(ftmd_design_request, r, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_design_request, fe, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_design_request, xi1, FAPI_DEFAULT), FAPI_NUMBERS_END};
 
 /* k2 and c2 are the unknowns. */
 static const fapi_number_spec design_si_spec[] = {
-    FAPI_SPEC_MASS(m1), FAPI_SPEC_STIFFNESS(k1), FAPI_SPEC_DAMPING(c1),
-    FAPI_SPEC_MASS(m2), FAPI_SPEC_NORMAL_FORCE,  FAPI_SPEC_FORCE,
+    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_physical, m2, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
     FAPI_NUMBERS_END};
 
 int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
@@ -32,8 +36,10 @@ int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
     } else if (fapi_fields_numbers(&top, design_spec, q)) {
         return -1;
     }
-    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2) ||
-           fapi_designs_validate(in, q->r, q->fe, q->xi1, q->xi2, fault);
+    if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2))
+        return -1;
+    fapi_designs_system(in, q->r, q->fe, q->xi1, q->xi2);
+    return 0;
 }
 
 void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)

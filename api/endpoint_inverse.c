@@ -5,9 +5,9 @@
 #include "designs.h"
 
 static const fapi_number_spec inverse_spec[] = {
-    FAPI_SPEC_POSITIVE(ftmd_inverse_request, fe),
-    FAPI_SPEC_POSITIVE(ftmd_inverse_request, ya),
-    FAPI_SPEC_DAMPING_RATIO(ftmd_inverse_request, xi1), FAPI_NUMBERS_END};
+    FAPI_NUMBER(ftmd_inverse_request, fe, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_inverse_request, ya, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_inverse_request, xi1, FAPI_DEFAULT), FAPI_NUMBERS_END};
 
 /* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns.  p
  * comes first so that the SI specs (offsets in an ftmd_physical) apply. */
@@ -19,13 +19,12 @@ typedef struct {
 _Static_assert(offsetof(inverse_si, p) == 0, "inverse_si must begin with p");
 
 static const fapi_number_spec inverse_si_spec[] = {
-    FAPI_SPEC_MASS(m1),
-    FAPI_SPEC_STIFFNESS(k1),
-    FAPI_SPEC_DAMPING(c1),
-    FAPI_SPEC_NORMAL_FORCE,
-    FAPI_SPEC_FORCE,
-    FAPI_NUMBER(inverse_si, max_displacement, FAPI_REQUIRED,
-                "a length > 0 in m"),
+    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
+    FAPI_NUMBER(inverse_si, max_displacement, FAPI_REQUIRED),
     FAPI_NUMBERS_END};
 
 int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
@@ -41,10 +40,9 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         if (fapi_fields_child(&top, "physical", NULL, inverse_si_spec, &f) ||
             fapi_fields_numbers(&f, inverse_si_spec, &si))
             return -1;
-        if (!(si.max_displacement > 0))
-            return fapi_field_fail(&f, "max_displacement",
-                                   "must be a length > 0 in m, not %g",
-                                   si.max_displacement);
+        /* the api's own member: the core sees ya */
+        if (fapi_field_check(&f, "max_displacement", si.max_displacement))
+            return -1;
         si.p.m2 = si.p.m1, si.p.k2 = si.p.k1; /* stand-ins for unknowns */
         if (fapi_input_physical(in, &si.p, fault))
             return -1;
@@ -53,12 +51,11 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         q->ya = si.max_displacement / in->length;
     } else if (fapi_fields_numbers(&top, inverse_spec, q)) {
         return -1;
-    } else if (!(q->ya > 0)) {
-        return fapi_field_fail(&top, "ya", "must be a number > 0, not %g",
-                               q->ya);
     }
-    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2) ||
-           fapi_designs_validate(in, 1, q->fe, q->xi1, q->xi2, fault);
+    if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2))
+        return -1;
+    fapi_designs_system(in, 1, q->fe, q->xi1, q->xi2);
+    return 0;
 }
 
 void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,

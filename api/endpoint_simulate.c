@@ -18,12 +18,12 @@ int fapi_simulate_parse(json_t *root, fapi_input *in, fapi_fault *fault)
     if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
         fapi_input_system(&top, in, FAPI_REQUIRED) ||
         fapi_input_frequency(&top, in) ||
-        fapi_field_count(&top, "periods", &def.max_periods, 1,
-                         FTMD_SIM_MAX_PERIODS, &opt->max_periods) ||
-        fapi_field_count(&top, "record_periods", &def.record_periods, 1,
-                         FTMD_SIM_MAX_SAMPLES, &opt->record_periods) ||
-        fapi_field_count(&top, "samples_per_period", &def.samples_per_period, 4,
-                         10000, &opt->samples_per_period))
+        fapi_field_count(&top, "periods", &def.max_periods,
+                         &opt->max_periods) ||
+        fapi_field_count(&top, "record_periods", &def.record_periods,
+                         &opt->record_periods) ||
+        fapi_field_count(&top, "samples_per_period", &def.samples_per_period,
+                         &opt->samples_per_period))
         return -1;
     if (ftmd_simulate_samples(opt) > FTMD_SIM_MAX_SAMPLES) {
         fapi_field_fail(&top,

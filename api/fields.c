@@ -126,37 +126,27 @@ int fapi_field_echo(fapi_fields *f, const char *name, json_t *value)
     return 0;
 }
 
-/* The member name, or NULL when it is absent; refuses null and non-numbers
- * with what is allowed. */
-static int get_number(fapi_fields *f, const char *name, const char *allowed,
-                      int required, double *out, int *present)
-{
-    json_t *v = json_object_get(f->obj, name);
-    *present = v != NULL;
-    if (!v)
-        return required
-                   ? fapi_field_fail(f, name, "missing; must be %s", allowed)
-                   : 0;
-    if (!json_is_number(v))
-        return fapi_field_fail(f, name, "must be %s, not %s", allowed,
-                               type_name(v));
-    *out = json_number_value(v);
-    if (!isfinite(*out)) /* jansson refuses such text; kept as a guard */
-        return fapi_field_fail(f, name, "must be %s, not a non-finite number",
-                               allowed);
-    return 0;
-}
-
+/* Reads member name, a number (echoed); def when absent unless required.
+ * A refusal states what the member's range allows, whatever was wrong. */
 static int read_number(fapi_fields *f, const char *name, fapi_presence pres,
-                       double def, const char *allowed, double *out)
+                       double def, int integral, double *out)
 {
-    int present;
-    if (get_number(f, name, allowed, pres == FAPI_REQUIRED, out, &present))
-        return -1;
-    if (!present) {
+    char allowed[128];
+    json_t *v = json_object_get(f->obj, name);
+    fapi_range_text(fapi_range_of(name), integral, allowed, sizeof allowed);
+    if (!v) {
+        if (pres == FAPI_REQUIRED)
+            return fapi_field_fail(f, name, "missing; must be %s", allowed);
         if (pres == FAPI_OPTIONAL)
             return 0;
         *out = def;
+    } else if (!json_is_number(v)) {
+        return fapi_field_fail(f, name, "must be %s, not %s", allowed,
+                               type_name(v));
+    } else if (!isfinite(*out = json_number_value(v))) {
+        /* jansson refuses such text; kept as a guard */
+        return fapi_field_fail(f, name, "must be %s, not a non-finite number",
+                               allowed);
     }
     return fapi_field_echo(f, name, json_real(*out));
 }
@@ -165,46 +155,44 @@ int fapi_fields_numbers(fapi_fields *f, const fapi_number_spec *spec,
                         void *dest)
 {
     for (; spec->name; spec++)
-        if (read_number(f, spec->name, spec->presence, spec->def,
-                        spec->allowed,
+        if (read_number(f, spec->name, spec->presence, 0, 0,
                         (double *)((char *)dest + spec->offset)))
             return -1;
     return 0;
 }
 
-static int in_range(double x, const fapi_range *r)
+int fapi_field_number(fapi_fields *f, const char *name, const double *def,
+                      double *out)
 {
-    return (r->lo_open ? x > r->lo : x >= r->lo) &&
-           (r->hi_open ? x < r->hi : x <= r->hi);
+    return read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED,
+                       def ? *def : 0, 0, out);
 }
 
-int fapi_field_number(fapi_fields *f, const char *name, const double *def,
-                      const fapi_range *range, double *out)
+int fapi_field_check(fapi_fields *f, const char *name, double x)
 {
-    char allowed[96] = "a number";
-    if (range)
-        snprintf(allowed, sizeof allowed, "a number in %c%g, %g%c",
-                 range->lo_open ? '(' : '[', range->lo, range->hi,
-                 range->hi_open ? ')' : ']');
-    if (read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED, def ? *def : 0,
-                    allowed, out))
-        return -1;
-    if (range && !in_range(*out, range))
-        return fapi_field_fail(f, name, "must be %s, not %g", allowed, *out);
-    return 0;
+    const ftmd_range *r = fapi_range_of(name);
+    char allowed[128];
+    int below = r->lo_open ? !(x > r->lo) : !(x >= r->lo);
+    int above = r->hi_open ? !(x < r->hi) : !(x <= r->hi);
+    if (!below && !above)
+        return 0;
+    fapi_range_text(r, 0, allowed, sizeof allowed);
+    return fapi_field_fail(f, name, "must be %s, not %g", allowed, x);
 }
 
 int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
-                     unsigned lo, unsigned hi, unsigned *out)
+                     unsigned *out)
 {
-    char allowed[64];
+    const ftmd_range *r = fapi_range_of(name);
+    char allowed[128];
     double x;
-    snprintf(allowed, sizeof allowed, "an integer in [%u, %u]", lo, hi);
     if (read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED, def ? *def : 0,
-                    allowed, &x))
+                    1, &x))
         return -1;
-    if (!(x >= lo && x <= hi && x == floor(x)))
+    if (!(x >= r->lo && x <= r->hi && x == floor(x))) {
+        fapi_range_text(r, 1, allowed, sizeof allowed);
         return fapi_field_fail(f, name, "must be %s, not %g", allowed, x);
+    }
     *out = (unsigned)x;
     return 0;
 }

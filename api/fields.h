@@ -7,6 +7,7 @@
 #include <jansson.h>
 #include <stddef.h>
 
+#include "ftmd.h"
 #include "problem.h"
 
 /* One object of the request being read. */
@@ -23,31 +24,30 @@ typedef enum {
     FAPI_OPTIONAL /* absent: left alone, not echoed */
 } fapi_presence;
 
-/* A numeric member stored as a double at offset in a destination struct. */
+/* A numeric member stored as a double at offset in a destination struct.
+ * Its range is that of its name (fapi_range_of); absent, a default is 0. */
 typedef struct {
     const char *name;
     size_t offset;
     fapi_presence presence;
-    double def;
-    const char *allowed; /* "a number > 0": told when it is missing or wrong */
 } fapi_number_spec;
 
 /* The spec of member M of struct T, read under the name M; a table of them
  * ends with FAPI_NUMBERS_END. */
-#define FAPI_NUMBER(T, M, presence, allowed)                                   \
-    {                                                                          \
-#M, offsetof(T, M), presence, 0, allowed                               \
-    }
-#define FAPI_NUMBERS_END                                                       \
-    {                                                                          \
-        NULL, 0, FAPI_REQUIRED, 0, NULL                                        \
-    }
+// clang-format off
+#define FAPI_NUMBER(T, M, presence) {#M, offsetof(T, M), presence}
+#define FAPI_NUMBERS_END {NULL, 0, FAPI_REQUIRED}
+// clang-format on
 
-/* An interval for members the api checks itself. */
-typedef struct {
-    double lo, hi;
-    int lo_open, hi_open;
-} fapi_range;
+/* The range of a request member: the core's (ftmd_range_of), else the
+ * api's own for the members only it reads (max_displacement).  NULL for a
+ * member without one. */
+const ftmd_range *fapi_range_of(const char *name);
+
+/* What a member of range r accepts, as every refusal of it says: "a finite
+ * number in [1e-09, 1e+06]" (with the unit), "an integer in [1, 100000]"
+ * when integral, "a number" without a range. */
+void fapi_range_text(const ftmd_range *r, int integral, char *dst, size_t cap);
 
 /* RFC 6901: base + "/" + name with "~" and "/" escaped, truncated to cap. */
 void fapi_pointer(char *dst, size_t cap, const char *base, const char *name);
@@ -75,14 +75,19 @@ int fapi_field_fail(fapi_fields *f, const char *name, const char *fmt, ...)
 int fapi_fields_numbers(fapi_fields *f, const fapi_number_spec *spec,
                         void *dest);
 
-/* One number; def is used (and echoed) when absent, required if def is NULL.
- * range, if not NULL, is checked. */
+/* One number; def is used (and echoed) when absent, required if def is
+ * NULL.  Its range is not checked here: the core checks it. */
 int fapi_field_number(fapi_fields *f, const char *name, const double *def,
-                      const fapi_range *range, double *out);
+                      double *out);
 
-/* An integer in [lo, hi]; def as above. */
+/* Refuses x, the value of member name, unless it lies in the member's range
+ * (fapi_range_of): for the few members only the api checks. */
+int fapi_field_check(fapi_fields *f, const char *name, double x);
+
+/* An integer in the range of name (fapi_range_of), checked here since it
+ * is stored as unsigned; def as above. */
 int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
-                     unsigned lo, unsigned hi, unsigned *out);
+                     unsigned *out);
 
 /* A string out of choices (NULL-terminated); *out is its index, def when
  * absent. */

@@ -10,26 +10,30 @@
 #define PI 3.14159265358979323846
 
 static const fapi_number_spec system_spec[] = {
-    FAPI_SPEC_POSITIVE(ftmd_system, r),
-    FAPI_SPEC_POSITIVE(ftmd_system, omega_a),
-    FAPI_SPEC_DAMPING_RATIO(ftmd_system, xi1),
-    FAPI_SPEC_DAMPING_RATIO(ftmd_system, xi2),
-    FAPI_SPEC_POSITIVE(ftmd_system, fe),
+    FAPI_NUMBER(ftmd_system, r, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_system, omega_a, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_system, xi1, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_system, xi2, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_system, fe, FAPI_REQUIRED),
     FAPI_NUMBERS_END};
 
 static const fapi_number_spec physical_spec[] = {
-    FAPI_SPEC_MASS(m1),     FAPI_SPEC_STIFFNESS(k1), FAPI_SPEC_DAMPING(c1),
-    FAPI_SPEC_MASS(m2),     FAPI_SPEC_STIFFNESS(k2), FAPI_SPEC_DAMPING(c2),
-    FAPI_SPEC_NORMAL_FORCE, FAPI_SPEC_FORCE,         FAPI_NUMBERS_END};
+    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_physical, m2, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, k2, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, c2, FAPI_DEFAULT),
+    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
+    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
+    FAPI_NUMBERS_END};
 
 static const char *const mu_member[] = {"mu", NULL};
 
 /* mu, read apart from the rest because limit-friction may leave it out. */
 static int read_mu(fapi_fields *f, double *mu, fapi_presence presence)
 {
-    const fapi_number_spec spec[] = {
-        {"mu", 0, presence, 0, "a friction coefficient >= 0"},
-        FAPI_NUMBERS_END};
+    const fapi_number_spec spec[] = {{"mu", 0, presence}, FAPI_NUMBERS_END};
     *mu = 0; /* a placeholder that validates when mu is left out */
     return fapi_fields_numbers(f, spec, mu);
 }
@@ -166,9 +170,9 @@ static int frequency_range(fapi_fields *top, fapi_input *in)
     fapi_fields f;
     double from, to, points, w0, w1;
     if (fapi_fields_child(top, in->freq_name, members, NULL, &f) ||
-        fapi_field_number(&f, "from", NULL, NULL, &from) ||
-        fapi_field_number(&f, "to", NULL, NULL, &to) ||
-        fapi_field_number(&f, "points", NULL, NULL, &points))
+        fapi_field_number(&f, "from", NULL, &from) ||
+        fapi_field_number(&f, "to", NULL, &to) ||
+        fapi_field_number(&f, "points", NULL, &points))
         return -1;
     char pfrom[96], pto[96];
     fapi_pointer(pfrom, sizeof pfrom, f.path, "from");
@@ -221,7 +225,7 @@ int fapi_input_frequency(fapi_fields *top, fapi_input *in)
     char pointer[64];
     double x;
     if (frequency_member(top, in) ||
-        fapi_field_number(top, in->freq_name, NULL, NULL, &x) ||
+        fapi_field_number(top, in->freq_name, NULL, &x) ||
         alloc_omega(in, 1, top->fault))
         return -1;
     fapi_pointer(pointer, sizeof pointer, "", in->freq_name);

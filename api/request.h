@@ -13,26 +13,6 @@
 /* Frequencies above this many are refused (too-large). */
 #define FAPI_MAX_POINTS 100000u
 
-/* The numeric members several endpoints read, by kind, so that what each
- * kind allows (and says it allows) is written once.  The nondimensional ones
- * are read into member M of struct T; the SI ones into member M of an
- * ftmd_physical (or of a struct that begins with one). */
-#define FAPI_SPEC_POSITIVE(T, M)                                               \
-    FAPI_NUMBER(T, M, FAPI_REQUIRED, "a number > 0")
-#define FAPI_SPEC_DAMPING_RATIO(T, M)                                          \
-    FAPI_NUMBER(T, M, FAPI_DEFAULT, "a number in [0, 1)")
-#define FAPI_SPEC_MASS(M)                                                      \
-    FAPI_NUMBER(ftmd_physical, M, FAPI_REQUIRED, "a mass > 0 in kg")
-#define FAPI_SPEC_STIFFNESS(M)                                                 \
-    FAPI_NUMBER(ftmd_physical, M, FAPI_REQUIRED, "a stiffness > 0 in N/m")
-#define FAPI_SPEC_DAMPING(M)                                                   \
-    FAPI_NUMBER(ftmd_physical, M, FAPI_DEFAULT, "a damping >= 0 in N s/m")
-#define FAPI_SPEC_NORMAL_FORCE                                                 \
-    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED, "a force > 0 in N")
-#define FAPI_SPEC_FORCE                                                        \
-    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED,                           \
-                "a force amplitude > 0 in N")
-
 /* Everything an endpoint may need, validated, with defaults filled. */
 typedef struct {
     json_t *echo; /* the normalized request (owned by the request) */

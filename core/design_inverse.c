@@ -23,7 +23,7 @@ static ftmd_status validate_inverse(const ftmd_inverse_request *q,
                                                   q->xi2, q->fe, err);
     if (st)
         return st;
-    return ftmdi_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err);
+    return ftmdi_check_param(q->ya, "ya", err);
 }
 
 /* Refusals common to every criterion: the amplitude tends to fe as ω → 0

@@ -69,6 +69,22 @@ typedef struct {
 #define FTMD_OMEGA_MIN 1e-3
 #define FTMD_OMEGA_MAX 1e3
 
+/* The interval a parameter must lie in, finite in any case: lo <= x (lo < x
+ * when lo_open) and x <= hi (x < hi when hi_open); hi may be INFINITY. */
+typedef struct {
+    const char *name; /* "r", "m2", "omega", "periods", ... */
+    double lo, hi;
+    int lo_open, hi_open;
+    const char *unit; /* SI unit ("kg", "N/m", ...), "" when nondimensional */
+} ftmd_range;
+
+/* The one statement of the range the core accepts for a parameter: the
+ * members of ftmd_system and ftmd_physical, "omega", "ya", and the
+ * simulation options "periods", "record_periods", "samples_per_period" and
+ * "tolerance".  NULL for any other name.  Every validation of the core
+ * checks against these, and its refusals quote them. */
+const ftmd_range *ftmd_range_of(const char *name);
+
 /* Returns FTMD_OK or FTMD_EINVAL with the field and its range in err. */
 ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err);
 ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err);

@@ -33,6 +33,13 @@ ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
 ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
                               int hi_open, const char *field, ftmd_error *err);
 
+/* Whether x lies in r (and is finite). */
+int ftmdi_in_range(double x, const ftmd_range *r);
+
+/* Checks x against the range of parameter param (ftmd_range_of), which
+ * names the field in the refusal. */
+ftmd_status ftmdi_check_param(double x, const char *param, ftmd_error *err);
+
 /* The simulator's compute budget (core/simulate.c), shared with the sweep:
  * refuses `steps` integration steps past FTMD_SIM_STEP_BUDGET, naming field. */
 ftmd_status ftmdi_sim_check_budget(double steps, const char *field,

@@ -22,69 +22,144 @@ ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
     return code;
 }
 
-ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
-                              int hi_open, const char *field, ftmd_error *err)
-{
-    int below = lo_open ? !(x > lo) : !(x >= lo);
-    int above = hi_open ? !(x < hi) : !(x <= hi);
-    if (!isfinite(x) || below || above)
-        return ftmdi_fail(err, FTMD_EINVAL, field,
-                          "%s must be a finite number in %c%g, %g%c", field,
-                          lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
-    return FTMD_OK;
-}
-
 /* Lower bound of r: below it the friction term c/r overflows. */
 #define FTMD_MIN_RATIO 1e-9
 
-/* Field names of one parameter set, so SI refusals name the SI field. */
-typedef struct {
-    const char *r, *omega_a, *xi1, *xi2, *mu, *fe;
-} system_field_names;
+/* Every range the core checks, one line each (ftmd_range_of). */
+static const ftmd_range ranges[] = {
+    {"r", FTMD_MIN_RATIO, FTMD_MAX_RATIO, 0, 0, ""},
+    {"omega_a", 0, FTMD_MAX_RATIO, 1, 0, ""},
+    {"xi1", 0, 1, 0, 1, ""},
+    {"xi2", 0, 1, 0, 1, ""},
+    {"mu", 0, FTMD_MAX_RATIO, 0, 0, ""},
+    {"fe", 0, FTMD_MAX_RATIO, 1, 0, ""},
+    {"ya", 0, FTMD_MAX_RATIO, 1, 0, ""},
+    {"omega", FTMD_OMEGA_MIN, FTMD_OMEGA_MAX, 0, 0, ""},
+    {"m1", 0, INFINITY, 1, 1, "kg"},
+    {"k1", 0, INFINITY, 1, 1, "N/m"},
+    {"c1", 0, INFINITY, 0, 1, "N s/m"},
+    {"m2", 0, INFINITY, 1, 1, "kg"},
+    {"k2", 0, INFINITY, 1, 1, "N/m"},
+    {"c2", 0, INFINITY, 0, 1, "N s/m"},
+    {"normal_force", 0, INFINITY, 1, 1, "N"},
+    {"force", 0, INFINITY, 1, 1, "N"},
+    {"periods", 1, FTMD_SIM_MAX_PERIODS, 0, 0, ""},
+    {"record_periods", 1, FTMD_SIM_MAX_SAMPLES, 0, 0, ""},
+    {"samples_per_period", 4, 10000, 0, 0, ""},
+    {"tolerance", 0, 0.1, 1, 0, ""},
+};
 
-static const system_field_names nondimensional_names = {
-    "r", "omega_a", "xi1", "xi2", "mu", "fe"};
-static const system_field_names physical_names = {
-    "m2", "k2", "c1", "c2", "mu", "force"};
-
-static ftmd_status validate_named(const ftmd_system *s,
-                                  const system_field_names *n,
-                                  ftmd_error *err)
+const ftmd_range *ftmd_range_of(const char *name)
 {
-    ftmd_status st;
-    if ((st = ftmdi_check_range(s->r, FTMD_MIN_RATIO, 0, FTMD_MAX_RATIO, 0,
-                                n->r, err)) ||
-        (st = ftmdi_check_range(s->omega_a, 0, 1, FTMD_MAX_RATIO, 0, n->omega_a,
-                                err)) ||
-        (st = ftmdi_check_range(s->xi1, 0, 0, 1, 1, n->xi1, err)) ||
-        (st = ftmdi_check_range(s->xi2, 0, 0, 1, 1, n->xi2, err)) ||
-        (st = ftmdi_check_range(s->mu, 0, 0, FTMD_MAX_RATIO, 0, n->mu, err)) ||
-        (st = ftmdi_check_range(s->fe, 0, 1, FTMD_MAX_RATIO, 0, n->fe, err)))
-        return st;
-    return FTMD_OK;
+    for (size_t i = 0; name && i < sizeof ranges / sizeof *ranges; i++)
+        if (!strcmp(name, ranges[i].name))
+            return &ranges[i];
+    return NULL;
+}
+
+int ftmdi_in_range(double x, const ftmd_range *r)
+{
+    int below = r->lo_open ? !(x > r->lo) : !(x >= r->lo);
+    int above = r->hi_open ? !(x < r->hi) : !(x <= r->hi);
+    return isfinite(x) && !below && !above;
+}
+
+/* "must be a finite number in [lo, hi]", then the unit, as refusals say. */
+static ftmd_status refuse_range(const ftmd_range *r, const char *field,
+                                ftmd_error *err)
+{
+    return ftmdi_fail(err, FTMD_EINVAL, field,
+                      "%s must be a finite number in %c%g, %g%c%s%s", field,
+                      r->lo_open ? '(' : '[', r->lo, r->hi,
+                      r->hi_open ? ')' : ']', *r->unit ? " " : "", r->unit);
+}
+
+ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
+                              int hi_open, const char *field, ftmd_error *err)
+{
+    ftmd_range r = {field, lo, hi, lo_open, hi_open, ""};
+    return ftmdi_in_range(x, &r) ? FTMD_OK : refuse_range(&r, field, err);
+}
+
+ftmd_status ftmdi_check_param(double x, const char *param, ftmd_error *err)
+{
+    const ftmd_range *r = ftmd_range_of(param);
+    return ftmdi_in_range(x, r) ? FTMD_OK : refuse_range(r, param, err);
+}
+
+/* The nondimensional parameters of a system, in validation order. */
+enum { SYSTEM_PARAMS = 6 };
+static const char *const system_params[SYSTEM_PARAMS] = {
+    "r", "omega_a", "xi1", "xi2", "mu", "fe"};
+
+static double system_value(const ftmd_system *s, size_t i)
+{
+    const double v[SYSTEM_PARAMS] = {s->r,   s->omega_a, s->xi1,
+                                     s->xi2, s->mu,      s->fe};
+    return v[i];
 }
 
 ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err)
 {
-    return validate_named(s, &nondimensional_names, err);
+    ftmd_status st = FTMD_OK;
+    for (size_t i = 0; i < SYSTEM_PARAMS && !st; i++)
+        st = ftmdi_check_param(system_value(s, i), system_params[i], err);
+    return st;
 }
 
 ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err)
 {
-    const double big = HUGE_VAL;
-    ftmd_status st;
-    if ((st = ftmdi_check_range(p->m1, 0, 1, big, 1, "m1", err)) ||
-        (st = ftmdi_check_range(p->k1, 0, 1, big, 1, "k1", err)) ||
-        (st = ftmdi_check_range(p->c1, 0, 0, big, 1, "c1", err)) ||
-        (st = ftmdi_check_range(p->m2, 0, 1, big, 1, "m2", err)) ||
-        (st = ftmdi_check_range(p->k2, 0, 1, big, 1, "k2", err)) ||
-        (st = ftmdi_check_range(p->c2, 0, 0, big, 1, "c2", err)) ||
-        (st = ftmdi_check_range(p->mu, 0, 0, FTMD_MAX_RATIO, 0, "mu", err)) ||
-        (st = ftmdi_check_range(p->normal_force, 0, 1, big, 1, "normal_force",
-                                err)) ||
-        (st = ftmdi_check_range(p->force, 0, 1, big, 1, "force", err)))
-        return st;
-    return FTMD_OK;
+    static const char *const names[] = {
+        "m1", "k1", "c1", "m2", "k2", "c2", "mu", "normal_force", "force"};
+    const double v[] = {p->m1, p->k1, p->c1,           p->m2,   p->k2,
+                        p->c2, p->mu, p->normal_force, p->force};
+    ftmd_status st = FTMD_OK;
+    for (size_t i = 0; i < sizeof v / sizeof *v && !st; i++)
+        st = ftmdi_check_param(v[i], names[i], err);
+    return st;
+}
+
+/* The SI member that sets each nondimensional parameter (system_params
+ * order) and how: SI = factor · (nondimensional)^power, the factor from
+ * the other members (si_factor), so that a refusal states the SI member's
+ * own range, in SI units, for this system. */
+static const struct {
+    const char *name, *relation;
+    int power;
+} si_alias[SYSTEM_PARAMS] = {
+    {"m2", "r = m2/m1", 1},
+    {"k2", "omega_a = sqrt(k2/m2)/sqrt(k1/m1)", 2},
+    {"c1", "xi1 = c1/(2 sqrt(k1 m1))", 1},
+    {"c2", "xi2 = c2/(2 sqrt(k2 m2))", 1},
+    {"mu", "mu", 1},
+    {"force", "fe = force/normal_force", 1},
+};
+
+static double si_factor(const ftmd_physical *p, size_t i)
+{
+    const double f[SYSTEM_PARAMS] = {p->m1,
+                                     p->k1 * p->m2 / p->m1,
+                                     2 * sqrt(p->k1 * p->m1),
+                                     2 * sqrt(p->k2 * p->m2),
+                                     1,
+                                     p->normal_force};
+    return f[i];
+}
+
+static ftmd_status si_refusal(const ftmd_physical *p, size_t i, double si,
+                              ftmd_error *err)
+{
+    const ftmd_range *r = ftmd_range_of(system_params[i]);
+    const char *name = si_alias[i].name;
+    int power = si_alias[i].power;
+    double f = si_factor(p, i);
+    char lo = r->lo_open ? '(' : '[', hi = r->hi_open ? ')' : ']';
+    return ftmdi_fail(err, FTMD_EINVAL, name,
+                      "%s must be a finite number in %c%g, %g%c %s here "
+                      "(%s in %c%g, %g%c), not %g",
+                      name, lo, f * pow(r->lo, power), f * pow(r->hi, power),
+                      hi, ftmd_range_of(name)->unit, si_alias[i].relation, lo,
+                      r->lo, r->hi, hi, si);
 }
 
 double ftmd_physical_omega1(const ftmd_physical *p)
@@ -110,7 +185,13 @@ ftmd_status ftmd_physical_to_system(const ftmd_physical *p, ftmd_system *s,
     s->xi2 = p->c2 / (2 * p->m2 * w2);
     s->mu = p->mu;
     s->fe = p->force / p->normal_force;
-    return validate_named(s, &physical_names, err);
+    const double si[SYSTEM_PARAMS] = {p->m2, p->k2, p->c1,
+                                      p->c2, p->mu, p->force};
+    for (size_t i = 0; i < SYSTEM_PARAMS; i++)
+        if (!ftmdi_in_range(system_value(s, i),
+                            ftmd_range_of(system_params[i])))
+            return si_refusal(p, i, si[i], err);
+    return FTMD_OK;
 }
 
 void ftmd_system_to_physical(const ftmd_system *s, double m1, double k1,
@@ -131,6 +212,6 @@ void ftmd_system_to_physical(const ftmd_system *s, double m1, double k1,
 ftmd_status ftmd_omega_validate(double omega, const char *field,
                                 ftmd_error *err)
 {
-    return ftmdi_check_range(omega, FTMD_OMEGA_MIN, 0, FTMD_OMEGA_MAX, 0, field,
-                             err);
+    const ftmd_range *r = ftmd_range_of("omega");
+    return ftmdi_in_range(omega, r) ? FTMD_OK : refuse_range(r, field, err);
 }

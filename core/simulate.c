@@ -25,28 +25,30 @@ size_t ftmd_simulate_samples(const ftmd_sim_options *opt)
     return (size_t)opt->record_periods * opt->samples_per_period;
 }
 
+/* An integer option against its range (ftmd_range_of). */
+static ftmd_status check_count(unsigned x, const char *param, ftmd_error *err)
+{
+    const ftmd_range *r = ftmd_range_of(param);
+    if (x >= r->lo && x <= r->hi)
+        return FTMD_OK;
+    return ftmdi_fail(err, FTMD_EINVAL, param,
+                      "%s must be an integer in [%g, %g]", param, r->lo, r->hi);
+}
+
 static ftmd_status options_validate(const ftmd_sim_options *opt, int record,
                                     ftmd_error *err)
 {
-    if (opt->max_periods < 1 || opt->max_periods > FTMD_SIM_MAX_PERIODS)
-        return ftmdi_fail(err, FTMD_EINVAL, "periods",
-                          "periods must be an integer in [1, %u]",
-                          FTMD_SIM_MAX_PERIODS);
-    if (record && opt->record_periods < 1)
-        return ftmdi_fail(err, FTMD_EINVAL, "record_periods",
-                          "record_periods must be an integer >= 1");
-    if (opt->samples_per_period < 4 || opt->samples_per_period > 10000)
-        return ftmdi_fail(
-            err, FTMD_EINVAL, "samples_per_period",
-            "samples_per_period must be an integer in [4, 10000]");
+    ftmd_status st;
+    if ((st = check_count(opt->max_periods, "periods", err)) ||
+        (record &&
+         (st = check_count(opt->record_periods, "record_periods", err))) ||
+        (st = check_count(opt->samples_per_period, "samples_per_period", err)))
+        return st;
     if (record && ftmd_simulate_samples(opt) > FTMD_SIM_MAX_SAMPLES)
         return ftmdi_fail(err, FTMD_EINVAL, "record_periods",
                           "record_periods * samples_per_period must be <= %u",
                           FTMD_SIM_MAX_SAMPLES);
-    if (!(opt->tolerance > 0 && opt->tolerance <= 0.1))
-        return ftmdi_fail(err, FTMD_EINVAL, "tolerance",
-                          "tolerance must be a finite number in (0, 0.1]");
-    return FTMD_OK;
+    return ftmdi_check_param(opt->tolerance, "tolerance", err);
 }
 
 /* Integrates the recorded periods on a grid that is a multiple of the sample
