@@ -71,13 +71,15 @@ TEST_BIN  := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c))
 SRV_OBJ   := $(SRV_SRC:%.c=$(BUILD)/obj/%.o)
 SRV_LIB   := $(BUILD)/libftmd-server.a
-# Files the server serves, embedded in it as C arrays (server/assets.h).
-SRV_ASSETS := api/openapi.json $(wildcard web/*)
+# Files the server serves, embedded in it as C arrays (server/assets.h); the
+# OpenAPI document is the generated one (ftmd-openapi, below).
+OPENAPI    := $(BUILD)/gen/openapi.json
+SRV_ASSETS := $(OPENAPI) $(wildcard web/*)
 SRV_OBJ   += $(BUILD)/obj/gen/assets.o
-PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
+PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-openapi $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
 .PHONY: all test bench run clean
-all: $(LIB) $(SHLIB) $(PROGRAMS) $(TEST_BIN)
+all: $(LIB) $(SHLIB) $(PROGRAMS) $(TEST_BIN) $(OPENAPI)
 
 $(BUILD)/obj/core/%.o: core/%.c
 	@mkdir -p $(dir $@)
@@ -126,6 +128,21 @@ $(BUILD)/ftmd: cli/main.c $(API_LIB) $(LIB)
 $(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(API_LIB) $(LIB)
 	@mkdir -p $(BUILD)/deps
 	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(SRV_CFLAGS) $< $(SRV_LIB) $(API_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(API_LIBS) -o $@
+
+# The OpenAPI document: the template completed from the code's tables
+# (api/gen/openapi.c).  `make openapi` refreshes the committed copy, which
+# tests/openapi/run.sh compares with the generated one.
+$(BUILD)/ftmd-openapi: api/gen/openapi.c $(API_LIB) $(LIB)
+	@mkdir -p $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(API_CFLAGS) $< $(API_LIB) $(LIB) $(LDFLAGS) $(API_LIBS) -o $@
+
+$(OPENAPI): api/openapi.in.json $(BUILD)/ftmd-openapi
+	@mkdir -p $(dir $@)
+	$(BUILD)/ftmd-openapi api/openapi.in.json > $@.tmp && mv $@.tmp $@
+
+.PHONY: openapi
+openapi: $(OPENAPI)
+	cp $(OPENAPI) api/openapi.json
 
 run: $(BUILD)/ftmd-server
 	$(BUILD)/ftmd-server

@@ -7,6 +7,7 @@
 #   tests/hostile/gen-fields.sh > tests/hostile/fields.txt
 # Needs jq.
 set -euo pipefail -f # -f: no globbing of [0.5] and {}
+HERE=$(cd "$(dirname "$0")" && pwd)
 
 # Valid requests, one per endpoint and form; each mutation changes one
 # member.  Physical systems use m1 = k1 = 1 (ω1 = 1 rad/s, x_s = N/k1 = 1 m),
@@ -35,10 +36,12 @@ declare -A base=(
 #   V=TYPE (that problem type at POINTER) or V>PTR (invalid-field at PTR:
 #   an SI member out of range is blamed on the one that sets the derived
 #   parameter, docs/api.md "physical").
-# Ranges are docs/api.md's: r [1e-9, 1e6], omega_a (0, 1e6], xi [0, 1),
-# mu [0, 1e6], fe (0, 1e6], ya (0, 1e6], SI quantities > 0 (dampings >= 0),
-# frequencies [1e-3, 1e3] nondimensional, periods [1, 100000],
-# record_periods [1, 100000], samples_per_period [4, 10000].
+# Besides the BAD values written here, every member with a range gets the
+# values just outside it, read from api/openapi.json, which is generated
+# from the core's range table (core/params.c): a bound refused as such
+# (exclusive), half a positive minimum or the minimum less one, twice the
+# maximum (not for a member whose excess is another problem, V=TYPE).  A
+# range changed in that table moves these cases with it.
 spec='
 response /system/r req 0 -1 1e-10 1.5e6 1e308 -1e308
 response /system/omega_a req 0 -0.5 1.5e6 1e308
@@ -109,14 +112,37 @@ mutation() { # NAME VARIANT POINTER TYPE FIELD VALUE|-
         "$1" "$2" "$3" "$4" "$5" "$del" "$v"
 }
 
+# The values just outside the range of member NAME in api/openapi.json
+# (nothing for a member without one).
+outside() { # NAME
+    jq -r --arg n "$1" '
+        [.. | objects | .properties? // empty | .[$n]? // empty
+         | select(.type == "number" or .type == "integer")] | first // {}
+        | [ (if .exclusiveMinimum != null then .exclusiveMinimum
+             elif .minimum != null then
+                 (if .minimum > 0 then .minimum / 2 else .minimum - 1 end)
+             else empty end),
+            (if .exclusiveMaximum != null then .exclusiveMaximum
+             elif .maximum != null then .maximum * 2 else empty end) ]
+        | map(tostring) | join(" ")' "$HERE/../../api/openapi.json"
+}
+
 mutations() {
-    local variant ptr kind bad slug values v type field i
+    local variant ptr kind bad slug values v type field i name extra
     while read -r variant ptr kind bad; do
         [ -n "$variant" ] || continue
         slug=${ptr#/} slug=${slug//\//.}
+        name=${ptr##*/}
+        case $name in [0-9]*) name=${ptr%/*} name=${name##*/} ;; esac
+        extra=""
+        # A member whose excess has a problem type of its own keeps its cases.
+        case " $bad" in *=*) name="" ;; esac
+        for v in $(outside "$name"); do
+            case " $bad " in *" $v "* | *" $v>"* | *" $v="*) ;; *) extra="$extra $v" ;; esac
+        done
         case $kind in
         str | none) values=$wrong_string ;;
-        *) values="$wrong_number $bad" ;;
+        *) values="$wrong_number $bad$extra" ;;
         esac
         if [ "$kind" = req ]; then
             mutation "$variant:$slug:missing" "$variant" "$ptr" invalid-field "$ptr" -
