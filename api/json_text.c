@@ -19,8 +19,9 @@
 
 #define DIGITS 12
 
-/* jansson's touch-ups of "%.12g" (jsonp_dtostr): ".0" for an integral
- * mantissa without exponent; exponent without '+' and leading zeros. */
+/* The format's touch-ups of "%.12g": ".0" for an integral mantissa without
+ * exponent (the text stays a JSON real); exponent without '+' and leading
+ * zeros. */
 static size_t real_touch_up(char *buf, size_t n)
 {
     char *e = strchr(buf, 'e');
@@ -94,7 +95,7 @@ static int real_digits(double x, uint64_t *digits, int *exp10)
     return 1;
 }
 
-/* "%.12g" of the digits d[0..11] (exponent x10), with jansson's touch-ups. */
+/* "%.12g" of the digits d[0..11] (exponent x10), with the touch-ups. */
 static size_t real_layout(char *buf, const char *d, int x10)
 {
     int last = DIGITS - 1; /* last significant digit after stripping zeros */
@@ -211,8 +212,9 @@ static void text_put(text_buf *b, const char *s, size_t n)
 
 static void text_char(text_buf *b, char c) { text_put(b, &c, 1); }
 
-/* jansson's escaping without JSON_ENSURE_ASCII or JSON_ESCAPE_SLASH: '"',
- * '\\' and control characters; other bytes (valid UTF-8) as they are. */
+/* RFC 8259's required escapes only: '"', '\\' and control characters; other
+ * bytes (valid UTF-8: jansson refuses to build any other string) as they
+ * are. */
 static void text_string(text_buf *b, const char *s, size_t n)
 {
     text_char(b, '"');

@@ -1,9 +1,9 @@
-/* Compact JSON text of an answer, byte for byte what jansson's
- * json_dumps(root, JSON_COMPACT | JSON_REAL_PRECISION(12)) writes, in a
- * fraction of its time: jansson formats every real through snprintf("%.12g"),
- * which was three quarters of an uncached 501-point response (profile in
- * docs/BENCHMARKS.md).  Numbers keep the documented 12 significant digits
- * (docs/api.md), correctly rounded. */
+/* The one JSON writer of every body, answers and problems alike: compact
+ * text in the number format docs/api.md ("Numbers") documents, owned by the
+ * project so that no library upgrade changes an answer.  jansson only
+ * decodes requests and builds the trees written here.  Numbers are fast:
+ * "%.12g" through snprintf was three quarters of an uncached 501-point
+ * response (docs/BENCHMARKS.md); see json_text.c. */
 #ifndef FAPI_JSON_TEXT_H
 #define FAPI_JSON_TEXT_H
 
@@ -15,9 +15,10 @@
  * ("-1.23456789012e-308"). */
 #define FAPI_JSON_REAL_MAX 32
 
-/* Writes v (finite) as jansson writes a real at precision 12: "%.12g", then
- * ".0" appended when there is neither a '.' nor an 'e', and the exponent
- * without '+' and leading zeros ("1e20", "2.5e-7").  Returns the length. */
+/* Writes v (finite) in the documented format: "%.12g" (12 significant
+ * digits, correctly rounded), then ".0" appended when there is neither a '.'
+ * nor an 'e', and the exponent without '+' and leading zeros ("1e20",
+ * "2.5e-7", "100.0").  Returns the length. */
 size_t fapi_json_real(char *buf, double v);
 
 /* The text of root followed by "\n" and a NUL, in a new malloc'd buffer
