@@ -273,6 +273,30 @@ ftmd_status ftmd_response_time_domain_parallel(const ftmd_system *s,
 
 #define FTMD_SWEEP_MAX_THREADS 64u
 
+/* ------------------------------------------ exact periodic steady state */
+
+/* The stable T-periodic motion of the exact stick-slip system at one forcing
+ * frequency (physics.md §6), by shooting on the one-period map. */
+typedef struct {
+    double y1;  /* max |y1(t)| over one period */
+    double y2;  /* half the peak-to-peak of y2(t) (a stuck absorber may hold
+                   any offset, which max |y2| would depend on) */
+    ftmd_regime regime; /* FTMD_SLIP if the contact slips in the period */
+    int converged; /* 1: a periodic motion was found, its Floquet multipliers
+                      within the unit circle (neutral ones, of an undamped
+                      motion, count as stable); 0: none found, y1 and y2
+                      are those of the last period integrated */
+    double multiplier; /* largest |Floquet multiplier| (the neutral offset
+                          of a stuck motion left out); NAN when none */
+    unsigned periods;  /* forcing periods integrated (0: closed form) */
+} ftmd_periodic;
+
+/* Periods one steady state may integrate, at most (Newton and transient). */
+#define FTMD_PERIODIC_MAX_PERIODS 400u
+
+ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
+                                 ftmd_periodic *out, ftmd_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -20,9 +20,11 @@
  * regime switched, and the rest of the step integrated in the new regime. */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
+#include "sim_period.h"
 
 /* Components of the augmented state. */
 enum { X_Y1, X_V1, X_Y2, X_V2, X_C, X_S, X_F, X_N };
@@ -819,4 +821,69 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     if (steady)
         *steady = out;
     return FTMD_OK;
+}
+
+/* ------------------------------------- one period from any state (internal) */
+
+struct ftmdi_sim {
+    sim_model md;
+};
+
+ftmdi_sim *ftmdi_sim_create(const ftmd_system *s, double omega,
+                            ftmd_error *err)
+{
+    ftmdi_sim *sim = malloc(sizeof *sim);
+    if (!sim) {
+        ftmd_fail(err, FTMD_ENOMEM, "", "out of memory");
+        return NULL;
+    }
+    model_init(&sim->md, s, omega);
+    unsigned steps = model_steps_needed(&sim->md);
+    if (!steps) {
+        free(sim);
+        ftmd_fail(err, FTMD_ELIMIT, "omega",
+                  "the system's fastest motion needs more than %u time steps "
+                  "per forcing period at omega = %g",
+                  SIM_MAX_STEPS, omega);
+        return NULL;
+    }
+    model_set_steps(&sim->md, steps);
+    return sim;
+}
+
+void ftmdi_sim_free(ftmdi_sim *sim) { free(sim); }
+
+unsigned ftmdi_sim_steps(const ftmdi_sim *sim) { return sim->md.steps; }
+
+/* The regime a state at phase 0 is in: slipping when z' != 0 (in its
+ * direction), else stuck if the contact can transmit the force it must. */
+static void state_from_orbit(const sim_model *md, const double *x4,
+                             sim_state *st)
+{
+    memset(st, 0, sizeof *st);
+    memcpy(st->x, x4, 4 * sizeof *x4);
+    st->x[X_C] = md->fe;
+    double dz = x4[X_V1] - x4[X_V2];
+    if (md->mu == 0 || dz != 0) {
+        enter_slip(st, md->mu, dz < 0 ? -1 : 1);
+        return;
+    }
+    double g = dot7(md->force, st->x);
+    if (fabs(g) <= md->mu) {
+        st->regime = FTMD_STICK;
+        st->z0 = x4[X_Y1] - x4[X_Y2];
+    } else {
+        enter_slip(st, md->mu, g > 0 ? 1 : -1);
+    }
+}
+
+void ftmdi_sim_period(const ftmdi_sim *sim, ftmdi_orbit *o)
+{
+    sim_state st;
+    state_from_orbit(&sim->md, o->x, &st);
+    run_period(&sim->md, &st, NULL, 1, 0, 0);
+    memcpy(o->x, st.x, 4 * sizeof *o->x);
+    o->lo1 = st.lo1, o->hi1 = st.hi1, o->lo2 = st.lo2, o->hi2 = st.hi2;
+    o->slipped = st.slipped;
+    o->events = st.stick_events + st.slip_events;
 }
