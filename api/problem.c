@@ -58,6 +58,7 @@ ftmd_api_problem_type ftmd_fault_type_of(ftmd_status code)
     case FTMD_EUNBOUNDED: return FTMD_PROBLEM_UNBOUNDED;
     case FTMD_ELIMIT: return FTMD_PROBLEM_TOO_LARGE;
     case FTMD_ENOMEM: return FTMD_PROBLEM_OUT_OF_MEMORY;
+    case FTMD_ECANCELLED: /* mapped to a problem in the api wiring */
     case FTMD_OK: break;
     }
     return FTMD_PROBLEM_INTERNAL; /* FTMD_OK is not a refusal */

@@ -33,7 +33,8 @@ typedef enum {
     FTMD_ENOSOLUTION, /* the design problem has no solution */
     FTMD_EUNBOUNDED,  /* no damping at a resonance: the amplitude is infinite */
     FTMD_ELIMIT,      /* the request exceeds a compute limit */
-    FTMD_ENOMEM
+    FTMD_ENOMEM,
+    FTMD_ECANCELLED   /* the progress callback asked to stop; no result */
 } ftmd_status;
 
 typedef struct {
@@ -41,6 +42,20 @@ typedef struct {
     char field[32]; /* parameter at fault ("mu", "omega", ...), "" if none */
     char text[200]; /* human-readable reason, naming the allowed range */
 } ftmd_error;
+
+/* ------------------------------------------- progress and cancellation */
+
+/* Called by long computations (exact and robust designs, exact sweeps) from
+ * the computing thread(s), so it must be thread-safe; calls are serialised
+ * and `fraction` never decreases, in [0, 1].  best_peak is the best peak so
+ * far, NAN if none.  A nonzero return asks the computation to stop: it then
+ * returns FTMD_ECANCELLED and writes nothing of its result. */
+typedef int (*ftmd_progress_fn)(void *user, double fraction,
+                                double best_peak);
+typedef struct {
+    ftmd_progress_fn fn; /* may be NULL: no progress, no cancellation */
+    void *user;
+} ftmd_progress;
 
 /* --------------------------------------------------------- the system */
 
@@ -296,6 +311,32 @@ typedef struct {
 
 ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
                                  ftmd_periodic *out, ftmd_error *err);
+
+/* The exact peak: the largest exact steady amplitude of y1 over all forcing
+ * frequencies (both resonances searched, each local maximum refined). */
+typedef struct {
+    double omega, y1;
+    int converged; /* every steady state evaluated for it converged */
+} ftmd_peak_exact;
+
+/* The exact periodic steady state (ftmd_periodic_steady) at n frequencies,
+ * as ftmd_response_time_domain_parallel lays them out: out[i].y1, .y2 and
+ * .regime of the periodic motion, .mu_limit and .y1_uncontrolled as in the
+ * equivalent method, converged[i] its flag.  Each point is independent of
+ * the others and of the thread count (bit for bit).  progress (may be NULL)
+ * is told after each point; a stop returns FTMD_ECANCELLED.  Refused with
+ * FTMD_ELIMIT ("omega") when FTMD_PERIODIC_MAX_PERIODS periods at every
+ * point would exceed FTMD_SIM_STEP_BUDGET. */
+ftmd_status ftmd_response_periodic(const ftmd_system *s, const double *omega,
+                                   size_t n, unsigned threads,
+                                   const ftmd_progress *progress,
+                                   ftmd_point *out, int *converged,
+                                   ftmd_error *err);
+
+/* FTMD_EUNBOUNDED (y1 = INFINITY) when friction cannot bound an undamped
+ * resonance; FTMD_ELIMIT ("system") past the compute budget. */
+ftmd_status ftmd_peak_exact_global(const ftmd_system *s, ftmd_peak_exact *out,
+                                   ftmd_error *err);
 
 #ifdef __cplusplus
 }

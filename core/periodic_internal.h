@@ -22,4 +22,14 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
 /* Worst-case integration steps of one steady state, for budgets. */
 double ftmdi_periodic_cost(const ftmd_system *s, double omega);
 
+/* The frequency band the exact peak is searched in. */
+void ftmdi_peak_band(const ftmd_system *s, double *lo, double *hi);
+
+/* ftmd_peak_exact_global without validation or budget check. */
+ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
+                             ftmd_error *err);
+
+/* Worst-case integration steps of one exact peak, for budgets. */
+double ftmdi_peak_exact_cost(const ftmd_system *s);
+
 #endif
