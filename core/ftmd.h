@@ -215,6 +215,34 @@ typedef struct {
 ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
                                 ftmd_inverse_result *out, ftmd_error *err);
 
+/* ------------------------------------------------- the viscous baseline */
+
+/* A purely viscous absorber (μ = 0) and the peak of |Y1| it leaves; linear,
+ * so the equivalent and exact peaks coincide. */
+typedef struct {
+    double omega_a, xi2;
+    ftmd_peak peak;
+} ftmd_viscous;
+
+typedef struct {
+    double r, omega_a, xi2;
+    ftmd_peak peak;
+} ftmd_viscous_inverse;
+
+/* Den Hartog's tuning for ξ1 = 0: ωa = 1/(1+r), ξ2 = (1+r) √(3r/(8(1+r)³)). */
+void ftmd_viscous_den_hartog(double r, double *omega_a, double *xi2);
+
+/* The best viscous absorber of mass ratio r: (ωa, ξ2) minimising the peak of
+ * |Y1| (Nelder-Mead from Den Hartog's tuning). */
+ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
+                                  ftmd_viscous *out, ftmd_error *err);
+
+/* The smallest r whose best viscous absorber keeps the peak <= ya (to 1e-6
+ * relative in r; out->peak.y1 <= ya).  FTMD_ENOSOLUTION ("ya") when even
+ * r = 10 does not. */
+ftmd_status ftmd_viscous_smallest(double fe, double ya, double xi1,
+                                 ftmd_viscous_inverse *out, ftmd_error *err);
+
 /* ---------------------------------------- exact time-domain simulation */
 
 typedef struct {
