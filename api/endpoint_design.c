@@ -153,9 +153,11 @@ void ftmd_design_run(const ftmd_input *in, ftmd_out *o)
     }
     ftmd_inverse_design d[FTMD_MAX_ROOTS];
     for (size_t i = 0; i < res.n; i++)
-        d[i] = (ftmd_inverse_design){q->r, res.design[i].omega_a,
-                                     res.design[i].mu, res.design[i].xi2,
-                                     res.design[i].peak};
+        d[i] = (ftmd_inverse_design){.r = q->r,
+                                     .omega_a = res.design[i].omega_a,
+                                     .mu = res.design[i].mu,
+                                     .xi2 = res.design[i].xi2,
+                                     .peak = res.design[i].peak};
     emit_head(o, in, q->criterion);
     ftmd_out_number(o, o->root, "r", q->r, FTMD_FINITE);
     ftmd_out_number(o, o->root, "fe", q->fe, FTMD_FINITE);

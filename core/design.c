@@ -4,7 +4,7 @@
 #include <math.h>
 #include <nlopt.h>
 
-#include "design_internal.h"
+#include "design_exact.h"
 
 /* ------------------------------------------------------- root finding */
 
@@ -338,14 +338,17 @@ ftmd_status ftmd_design_inputs_validate(ftmd_criterion c, double r,
                                         double xi1, double xi2, double fe,
                                         ftmd_error *err)
 {
-    if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX)
+    if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX &&
+        c != FTMD_EXACT_MINMAX)
         return ftmd_fail(err, FTMD_EINVAL, "criterion",
-                         "criterion must be equal-resonance or minmax");
+                         "criterion must be equal-resonance, minmax or "
+                         "exact-minmax");
     /* The ranges are the system's, checked as one (ωa = 1 and μ = 0 stand
      * in for the unknowns).  ξ2 is an input of min-max only; equal
      * resonance derives it. */
     ftmd_system s = {.r = r, .omega_a = 1, .xi1 = xi1,
-                     .xi2 = c == FTMD_MINMAX ? xi2 : 0, .mu = 0, .fe = fe};
+                     .xi2 = c == FTMD_EQUAL_RESONANCE ? 0 : xi2, .mu = 0,
+                     .fe = fe};
     return ftmd_system_validate(&s, err);
 }
 
@@ -360,19 +363,27 @@ static size_t minmax_starts(const ftmd_system *s, ftmd_design *start)
                                              1) > 0);
 }
 
-ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
-                                ftmd_design_result *out, ftmd_error *err)
+/* The designs of the request, before ftmdi_design_finish. */
+static ftmd_status design_candidates(const ftmd_design_request *req,
+                                     ftmd_design_result *out,
+                                     ftmd_error *err)
 {
-    ftmd_status st = ftmd_design_inputs_validate(req->criterion, req->r,
-                                                 req->xi1, req->xi2, req->fe,
-                                                 err);
-    if (st)
-        return st;
+    ftmd_status st;
     ftmd_system s = {.r = req->r, .xi1 = req->xi1, .xi2 = req->xi2,
                      .fe = req->fe};
-    out->n = 0;
-    out->evaluations = 0;
-    out->y1_uncontrolled_peak = ftmd_uncontrolled_peak(s.fe, s.xi1);
+    if (ftmdi_needs_search(req->criterion, &req->options)) {
+        ftmdi_problem p = {.r = s.r, .xi1 = s.xi1, .fe = s.fe,
+                           .xi2 = req->options.optimize_xi2 ? 0 : s.xi2,
+                           .exact = req->criterion == FTMD_EXACT_MINMAX,
+                           .opt = req->options};
+        ftmdi_progress pr;
+        ftmdi_progress_init(&pr, &req->options.progress);
+        st = ftmdi_search_design(&p, &pr, 0, 0.9, &out->design[0],
+                                 &out->evaluations, err);
+        ftmdi_progress_destroy(&pr);
+        out->n = st == FTMD_OK;
+        return st;
+    }
     if (req->criterion == FTMD_MINMAX) {
         ftmd_design start[2];
         size_t n = minmax_starts(&s, start);
@@ -392,5 +403,23 @@ ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
                          s.xi1, s.r);
     for (size_t i = 0; i < out->n; i++)
         ftmd_design_peak(&s, &out->design[i]);
+    return FTMD_OK;
+}
+
+ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
+                                ftmd_design_result *out, ftmd_error *err)
+{
+    double xi2 = req->options.optimize_xi2 ? 0 : req->xi2;
+    ftmd_status st = ftmd_design_inputs_validate(req->criterion, req->r,
+                                                 req->xi1, xi2, req->fe, err);
+    if (st || (st = ftmdi_options_validate(req->criterion, req->fe,
+                                           &req->options, err)))
+        return st;
+    ftmd_design_result res = {0};
+    res.y1_uncontrolled_peak = ftmd_uncontrolled_peak(req->fe, req->xi1);
+    if ((st = design_candidates(req, &res, err)) ||
+        (st = ftmdi_design_finish(req, &res, err)))
+        return st;
+    *out = res; /* nothing partial on a refusal or a cancellation */
     return FTMD_OK;
 }

@@ -2,7 +2,7 @@
  * amplitude ya of the primary, the absorber (r, ωa, μ, ξ2). */
 #include <math.h>
 
-#include "design_internal.h"
+#include "design_exact.h"
 
 /* Mass ratios searched by the numerical inverse designs (logarithmic). */
 #define INVERSE_R_MIN 1e-6
@@ -19,9 +19,11 @@ typedef struct {
 static ftmd_status validate_inverse(const ftmd_inverse_request *q,
                                     ftmd_error *err)
 {
+    double xi2 = q->options.optimize_xi2 ? 0 : q->xi2;
     ftmd_status st = ftmd_design_inputs_validate(q->criterion, 1, q->xi1,
-                                                 q->xi2, q->fe, err);
-    if (st)
+                                                 xi2, q->fe, err);
+    if (st || (st = ftmdi_options_validate(q->criterion, q->fe, &q->options,
+                                           err)))
         return st;
     return ftmd_check_range(q->ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err);
 }
@@ -184,20 +186,33 @@ static ftmd_status inverse_minmax(const inverse_problem *p,
     return FTMD_OK;
 }
 
+ftmd_status ftmdi_inverse_candidates(const ftmd_inverse_request *req,
+                                     ftmd_inverse_result *out,
+                                     ftmd_error *err)
+{
+    inverse_problem p = {.fe = req->fe, .ya = req->ya, .xi1 = req->xi1,
+                         .xi2 = req->xi2};
+    ftmd_status st;
+    if ((st = check_reachable(&p, err)))
+        return st;
+    if (ftmdi_needs_search(req->criterion, &req->options))
+        return ftmdi_inverse_search(req, out, err);
+    if (req->criterion == FTMD_MINMAX)
+        return inverse_minmax(&p, out, err);
+    return p.xi1 == 0 ? inverse_undamped(&p, out, err)
+                      : inverse_damped(&p, out, err);
+}
+
 ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
                                 ftmd_inverse_result *out, ftmd_error *err)
 {
     ftmd_status st = validate_inverse(req, err);
     if (st)
         return st;
-    inverse_problem p = {.fe = req->fe, .ya = req->ya, .xi1 = req->xi1,
-                         .xi2 = req->xi2};
-    out->n = 0;
-    out->evaluations = 0;
-    if ((st = check_reachable(&p, err)))
+    ftmd_inverse_result res = {0};
+    if ((st = ftmdi_inverse_candidates(req, &res, err)) ||
+        (st = ftmdi_inverse_finish(req, &res, err)))
         return st;
-    if (req->criterion == FTMD_MINMAX)
-        return inverse_minmax(&p, out, err);
-    return p.xi1 == 0 ? inverse_undamped(&p, out, err)
-                      : inverse_damped(&p, out, err);
+    *out = res; /* nothing partial on a refusal or a cancellation */
+    return FTMD_OK;
 }

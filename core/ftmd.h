@@ -164,56 +164,27 @@ typedef struct {
 
 void ftmd_resonances_compute(const ftmd_system *s, ftmd_resonances *out);
 
-/* ------------------------------------------------------------ design */
+/* ------------------------------------------------- exact designs: types */
 
-typedef enum {
-    FTMD_EQUAL_RESONANCE = 0, /* the paper's: μ_lim equal at both resonances */
-    FTMD_MINMAX = 1           /* minimise the peak of |Y1(ω)| over (ωa, μ) */
-} ftmd_criterion;
-
-#define FTMD_MAX_ROOTS 8
-
+/* The exact peak: the largest exact steady amplitude of y1 over all forcing
+ * frequencies (both resonances searched, each local maximum refined). */
 typedef struct {
-    double r, fe, xi1;
-    double xi2; /* minmax only; equal-resonance sets ξ2 = ξ1 ωa (Eq 27) */
-    ftmd_criterion criterion;
-} ftmd_design_request;
+    double omega, y1;
+    int converged; /* every steady state evaluated for it converged */
+} ftmd_peak_exact;
 
+/* Robustness of a design to the force level (physics.md §6): the exact
+ * amplification peak/fe at the force levels it was checked at, both ends of
+ * the range included, and the worst level refined between its neighbours. */
+#define FTMD_ROBUST_LEVELS 9
 typedef struct {
-    double omega_a, mu, xi2;
-    ftmd_peak peak; /* equivalent-damping peak of this design */
-} ftmd_design;
-
-typedef struct {
-    size_t n;                           /* designs found, >= 1 on success */
-    ftmd_design design[FTMD_MAX_ROOTS]; /* design[0] is the one to build:
-                                           lowest ωa for equal-resonance */
-    double y1_uncontrolled_peak;        /* INFINITY when xi1 = 0 */
-    int evaluations;                    /* objective evaluations (minmax) */
-} ftmd_design_result;
-
-ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
-                                ftmd_design_result *out, ftmd_error *err);
-
-typedef struct {
-    double fe, ya, xi1;
-    double xi2; /* minmax only */
-    ftmd_criterion criterion;
-} ftmd_inverse_request;
-
-typedef struct {
-    double r, omega_a, mu, xi2;
-    ftmd_peak peak; /* achieved equivalent-damping peak */
-} ftmd_inverse_design;
-
-typedef struct {
-    size_t n; /* designs found; design[0] has the smallest r */
-    ftmd_inverse_design design[FTMD_MAX_ROOTS];
-    int evaluations;
-} ftmd_inverse_result;
-
-ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
-                                ftmd_inverse_result *out, ftmd_error *err);
+    size_t n;                                /* 0: no force range */
+    double fe[FTMD_ROBUST_LEVELS];           /* ascending, the ends included */
+    double amplification[FTMD_ROBUST_LEVELS];
+    double worst_fe, worst_amplification;    /* the refined worst level */
+    double worst_peak; /* max over the range of peak = fe * amplification */
+    int converged;     /* every exact peak behind it converged */
+} ftmd_robustness;
 
 /* ------------------------------------------------- the viscous baseline */
 
@@ -242,6 +213,82 @@ ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
  * r = 10 does not. */
 ftmd_status ftmd_viscous_smallest(double fe, double ya, double xi1,
                                  ftmd_viscous_inverse *out, ftmd_error *err);
+
+/* ------------------------------------------------------------ design */
+
+typedef enum {
+    FTMD_EQUAL_RESONANCE = 0, /* the paper's: μ_lim equal at both resonances */
+    FTMD_MINMAX = 1,          /* minimise the peak of |Y1(ω)| over (ωa, μ) */
+    FTMD_EXACT_MINMAX = 2     /* minimise the exact peak (physics.md §6) */
+} ftmd_criterion;
+
+#define FTMD_MAX_ROOTS 8
+
+/* Options shared by design and inverse design (zero = the defaults). */
+typedef struct {
+    int optimize_xi2;   /* minmax, exact-minmax: ξ2 a third design variable
+                           in [0, 1) (hybrid friction + viscous absorber) */
+    double fe_lo, fe_hi; /* force range, fe_lo <= fe <= fe_hi (0, 0: fe
+                            alone): minmax and exact-minmax minimise the
+                            worst peak/fe over it; their inverse designs keep
+                            the peak <= ya at every force in it */
+    unsigned threads;   /* threads the exact designs may use (0, 1: one) */
+    ftmd_progress progress; /* exact and ranged designs report to it */
+} ftmd_design_options;
+
+typedef struct {
+    double r, fe, xi1;
+    double xi2; /* minmax only; equal-resonance sets ξ2 = ξ1 ωa (Eq 27) */
+    ftmd_criterion criterion;
+    ftmd_design_options options;
+} ftmd_design_request;
+
+typedef struct {
+    double omega_a, mu, xi2;
+    ftmd_peak peak;             /* equivalent-damping peak of this design */
+    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe */
+    ftmd_robustness robustness; /* n = 0 without a force range */
+} ftmd_design;
+
+typedef struct {
+    size_t n;                           /* designs found, >= 1 on success */
+    ftmd_design design[FTMD_MAX_ROOTS]; /* design[0] is the one to build:
+                                           lowest ωa for equal-resonance */
+    double y1_uncontrolled_peak;        /* INFINITY when xi1 = 0 */
+    int evaluations;                    /* objective evaluations (minmax) */
+    ftmd_viscous viscous_baseline;      /* best μ = 0 absorber, same r */
+} ftmd_design_result;
+
+ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
+                                ftmd_design_result *out, ftmd_error *err);
+
+typedef struct {
+    double fe, ya, xi1;
+    double xi2; /* minmax only */
+    ftmd_criterion criterion;
+    ftmd_design_options options;
+} ftmd_inverse_request;
+
+typedef struct {
+    double r, omega_a, mu, xi2;
+    ftmd_peak peak; /* achieved equivalent-damping peak */
+    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe */
+    ftmd_robustness robustness; /* n = 0 without a force range */
+    int meets_target; /* peak_exact.y1 <= ya (with a range: the exact peak
+                         at every force level checked, the worst refined) */
+} ftmd_inverse_design;
+
+typedef struct {
+    size_t n; /* designs found; design[0] has the smallest r */
+    ftmd_inverse_design design[FTMD_MAX_ROOTS];
+    int evaluations;
+    ftmd_viscous_inverse viscous_baseline; /* smallest μ = 0 absorber meeting
+                                              ya (at fe_hi with a range) */
+    int has_viscous_baseline; /* 0 when no viscous absorber meets ya */
+} ftmd_inverse_result;
+
+ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
+                                ftmd_inverse_result *out, ftmd_error *err);
 
 /* ---------------------------------------- exact time-domain simulation */
 
@@ -339,13 +386,6 @@ typedef struct {
 
 ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
                                  ftmd_periodic *out, ftmd_error *err);
-
-/* The exact peak: the largest exact steady amplitude of y1 over all forcing
- * frequencies (both resonances searched, each local maximum refined). */
-typedef struct {
-    double omega, y1;
-    int converged; /* every steady state evaluated for it converged */
-} ftmd_peak_exact;
 
 /* The exact periodic steady state (ftmd_periodic_steady) at n frequencies,
  * as ftmd_response_time_domain_parallel lays them out: out[i].y1, .y2 and
