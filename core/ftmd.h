@@ -372,10 +372,14 @@ typedef struct {
     double y2;  /* half the peak-to-peak of y2(t) (a stuck absorber may hold
                    any offset, which max |y2| would depend on) */
     ftmd_regime regime; /* FTMD_SLIP if the contact slips in the period */
-    int converged; /* 1: a periodic motion was found, its Floquet multipliers
-                      within the unit circle (neutral ones, of an undamped
-                      motion, count as stable); 0: none found, y1 and y2
-                      are those of the last period integrated */
+    int converged; /* 1: the amplitude is steady: a periodic motion was
+                      found (periodic = 1), or at the edge of sticking the
+                      contact micro-slips and the amplitude stayed within
+                      1e-7 over 60 periods (periodic = 0); 0: neither, y1
+                      and y2 are those of the last period integrated */
+    int periodic;  /* a T-periodic motion was found with its Floquet
+                      multipliers within the unit circle (neutral ones, of
+                      an undamped motion, count as stable) */
     double multiplier; /* largest |Floquet multiplier| (the neutral offset
                           of a stuck motion left out); NAN when none */
     unsigned periods;  /* forcing periods integrated (0: closed form) */

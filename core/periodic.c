@@ -15,7 +15,10 @@
  * phasors.  The largest Floquet multiplier |λ|max of DP must be <= 1 (the
  * motion is stable); if Newton fails or finds an unstable orbit, the map is
  * iterated (a transient from the equivalent start) and Newton resumed from
- * where it settles.  All of it within FTMD_PERIODIC_MAX_PERIODS periods. */
+ * where it settles.  All of it within FTMD_PERIODIC_MAX_PERIODS periods.
+ * At the very edge of sticking (μ a hair below μ_lim) the contact may
+ * micro-slip without settling on a periodic motion; the amplitude is then
+ * steady to ~1e-7 and is answered as converged but not periodic. */
 #include <complex.h>
 #include <math.h>
 #include <string.h>
@@ -29,6 +32,7 @@
 #define PER_SETTLE 1e-4         /* transient close enough to resume Newton */
 #define PER_TRANSIENT_CHUNK 60  /* periods iterated between Newton attempts */
 #define PER_STABLE_MAX (1 + 1e-6) /* neutral (undamped) motion is stable */
+#define PER_AMP_SETTLED 1e-7    /* amplitude spread over a chunk: settled */
 
 typedef struct {
     ftmdi_sim *sim;
@@ -216,7 +220,7 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
     /* Multipliers of the stuck oscillator (1+r) y'' + 2ξ1 y' + y: decay
      * exp(-ξ1/(1+r) T) per period (exact while underdamped, a bound else). */
     *out = (ftmd_periodic){.y1 = amp, .y2 = amp, .regime = FTMD_STICK,
-                           .converged = 1,
+                           .converged = 1, .periodic = 1,
                            .multiplier = exp(-s->xi1 / (1 + s->r) * 2 *
                                              FTMD_PI / omega),
                            .periods = 0};
@@ -227,14 +231,15 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
     return FTMD_OK;
 }
 
-static void orbit_answer(const shooter *sh, int converged, double rho,
-                         ftmd_periodic *out)
+static void orbit_answer(const shooter *sh, int converged, int periodic,
+                         double rho, ftmd_periodic *out)
 {
     const ftmdi_orbit *o = &sh->orbit;
     out->y1 = fmax(fabs(o->lo1), fabs(o->hi1));
     out->y2 = 0.5 * (o->hi2 - o->lo2);
     out->regime = o->slipped ? FTMD_SLIP : FTMD_STICK;
     out->converged = converged;
+    out->periodic = periodic;
     out->multiplier = rho;
     out->periods = sh->periods;
 }
@@ -247,32 +252,46 @@ static int attempt(shooter *sh, double *x, ftmd_periodic *out)
     double rho = spectral_radius(sh->jac);
     if (!(rho <= PER_STABLE_MAX))
         return 0;
-    orbit_answer(sh, 1, rho, out);
+    orbit_answer(sh, 1, 1, rho, out);
     return 1;
 }
 
-/* The transient from x, in chunks, each followed by Newton once settled. */
+/* The transient from x, in chunks, each followed by Newton once settled.
+ * Returns 1 on a stable periodic orbit; 2 when none was found but the
+ * amplitude stayed within PER_AMP_SETTLED over the last chunk of periods
+ * (at the edge of sticking the contact can micro-slip without ever
+ * repeating: the amplitude then wanders by ~1e-8); 0 otherwise. */
 static int transient(shooter *sh, double *x, ftmd_periodic *out)
 {
+    double amp[PER_TRANSIENT_CHUNK]; /* the last periods' amplitudes */
+    unsigned count = 0, since = 0;
+    int tried_settled = 0;
     ftmdi_orbit o;
-    while (sh->periods < FTMD_PERIODIC_MAX_PERIODS) {
-        for (int k = 0; k < PER_TRANSIENT_CHUNK; k++) {
-            if (!shoot(sh, x, &o))
-                return 0;
-            double e = residual(sh, x, o.x);
-            memcpy(x, o.x, sizeof o.x);
-            sh->orbit = o;
-            if (e <= PER_SETTLE)
-                break;
-        }
+    while (shoot(sh, x, &o)) {
+        double e = residual(sh, x, o.x);
+        memcpy(x, o.x, sizeof o.x);
+        sh->orbit = o;
+        amp[count++ % PER_TRANSIENT_CHUNK] = fmax(fabs(o.lo1), fabs(o.hi1));
+        since++;
+        /* Newton once the state nearly repeats, then every chunk. */
+        if (since < PER_TRANSIENT_CHUNK && (e > PER_SETTLE || tried_settled))
+            continue;
+        tried_settled |= e <= PER_SETTLE;
+        since = 0;
         double y[4];
         memcpy(y, x, sizeof y);
         if (attempt(sh, y, out)) {
             memcpy(x, y, sizeof y);
             return 1;
         }
+        sh->orbit = o; /* the transient's period, not Newton's last */
     }
-    return 0;
+    if (count < PER_TRANSIENT_CHUNK)
+        return 0;
+    double lo = HUGE_VAL, hi = 0;
+    for (int k = 0; k < PER_TRANSIENT_CHUNK; k++)
+        lo = fmin(lo, amp[k]), hi = fmax(hi, amp[k]);
+    return hi - lo <= PER_AMP_SETTLED * hi ? 2 : 0;
 }
 
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
@@ -303,16 +322,18 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
     if (!ok) {
         memcpy(x, start, sizeof x);
         ok = transient(&sh, x, out);
+        if (ok == 2)
+            orbit_answer(&sh, 1, 0, NAN, out);
     }
     if (!ok)
-        orbit_answer(&sh, 0, NAN, out);
+        orbit_answer(&sh, 0, 0, NAN, out);
     ftmdi_sim_free(sh.sim);
     if (!ok && !(isfinite(out->y1) && isfinite(out->y2)))
         return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the response diverged at omega = %g", omega);
     if (hint) {
         memcpy(hint->x, x, sizeof x);
-        hint->have = ok;
+        hint->have = ok == 1;
     }
     return FTMD_OK;
 }
