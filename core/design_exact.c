@@ -42,18 +42,18 @@ ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
 {
     int minmax = c == FTMD_MINMAX || c == FTMD_EXACT_MINMAX;
     if (opt->optimize_xi2 && !minmax)
-        return ftmd_fail(err, FTMD_EINVAL, "xi2",
+        return ftmdi_fail(err, FTMD_EINVAL, "xi2",
                          "xi2 \"optimize\" needs criterion minmax or "
                          "exact-minmax");
     if (opt->fe_lo == 0 && opt->fe_hi == 0)
         return FTMD_OK;
     if (!minmax)
-        return ftmd_fail(err, FTMD_EINVAL, "fe_range",
+        return ftmdi_fail(err, FTMD_EINVAL, "fe_range",
                          "a force range needs criterion minmax or "
                          "exact-minmax");
     if (!(opt->fe_lo > 0 && opt->fe_lo <= fe && fe <= opt->fe_hi &&
           opt->fe_hi <= FTMD_MAX_RATIO))
-        return ftmd_fail(err, FTMD_EINVAL, "fe_range",
+        return ftmdi_fail(err, FTMD_EINVAL, "fe_range",
                          "the force range must satisfy 0 < from <= fe <= to "
                          "<= %g (fe = %g)",
                          FTMD_MAX_RATIO, fe);
@@ -282,7 +282,7 @@ ftmd_status ftmdi_search_from(const ftmdi_problem *p, ftmdi_progress *pr,
                                            : EXACT_MAXEVAL_2D};
     sr.opt = nlopt_create(NLOPT_LN_NELDERMEAD, (unsigned)dims(p));
     if (!sr.opt)
-        return ftmd_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
+        return ftmdi_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
     nlopt_set_min_objective(sr.opt, search_objective, &sr);
     nlopt_set_lower_bounds(sr.opt, box_lo);
     nlopt_set_upper_bounds(sr.opt, box_hi);
@@ -308,7 +308,7 @@ ftmd_status ftmdi_search_from(const ftmdi_problem *p, ftmdi_progress *pr,
         return sr.failure;
     }
     if (!(fbest < SEARCH_PENALTY))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "",
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "",
                          "no design with a bounded, converged %s response "
                          "was found",
                          p->exact ? "exact" : "equivalent");
@@ -324,10 +324,10 @@ static ftmd_status equivalent_start(const ftmdi_problem *p, ftmd_design *d,
     ftmd_system s = {.r = p->r, .xi1 = p->xi1, .xi2 = p->xi2, .fe = p->fe};
     ftmd_design start[2];
     size_t n = 1;
-    start[0] = ftmd_equal_resonance_undamped(p->r, p->fe);
+    start[0] = ftmdi_equal_resonance_undamped(p->r, p->fe);
     if (p->xi1 > 0)
-        n += ftmd_equal_resonance_tunings(p->r, p->xi1, p->fe, start + 1, 1);
-    return ftmd_minmax_design(&s, start, n, d, evaluations, err);
+        n += ftmdi_equal_resonance_tunings(p->r, p->xi1, p->fe, start + 1, 1);
+    return ftmdi_minmax_design(&s, start, n, d, evaluations, err);
 }
 
 ftmd_status ftmdi_search_design(const ftmdi_problem *p, ftmdi_progress *pr,
@@ -363,6 +363,6 @@ ftmd_status ftmdi_search_design(const ftmdi_problem *p, ftmdi_progress *pr,
                                 err)))
         return st;
     ftmd_system s = {.r = p->r, .xi1 = p->xi1, .fe = p->fe};
-    ftmd_design_peak(&s, out);
+    ftmdi_design_peak(&s, out);
     return FTMD_OK;
 }

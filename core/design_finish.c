@@ -104,7 +104,7 @@ ftmd_status ftmdi_design_check(const ftmdi_problem *p, ftmd_design *d,
     if (st == FTMD_EUNBOUNDED)
         d->peak_exact = (ftmd_peak_exact){d->peak.omega, INFINITY, 1};
     else if (st)
-        return ftmd_fail(err, st, "", "the exact peak of a design failed");
+        return ftmdi_fail(err, st, "", "the exact peak of a design failed");
     return robustness(p, d, &d->robustness, err);
 }
 
@@ -154,5 +154,5 @@ ftmd_status ftmdi_inverse_finish(const ftmd_inverse_request *req,
     out->has_viscous_baseline = st == FTMD_OK;
     return st == FTMD_OK || st == FTMD_ENOSOLUTION
                ? FTMD_OK
-               : ftmd_fail(err, st, "", "the viscous baseline failed");
+               : ftmdi_fail(err, st, "", "the viscous baseline failed");
 }

@@ -57,7 +57,7 @@ static ftmd_status design_at(inverse_state *is, double r, const trial *from,
     if (!conv)
         out->value = INFINITY;
     ftmd_system s = {.r = r, .xi1 = is->p.xi1, .fe = is->p.fe};
-    ftmd_design_peak(&s, &out->d);
+    ftmdi_design_peak(&s, &out->d);
     return FTMD_OK;
 }
 
@@ -110,7 +110,7 @@ static ftmd_status bracket(inverse_state *is, double ya, trial *lo, trial *hi,
             *lo = t;
         }
     }
-    return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
+    return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                      "no absorber with r in [%g, %g] keeps the exact peak at "
                      "ya = %g",
                      INV_R_MIN, INV_R_MAX, ya);

@@ -120,7 +120,7 @@ ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
     ftmd_peak eq;
     if (s->xi1 == 0 && s->xi2 == 0 && ftmd_peak_global(s, &eq)) {
         *out = (ftmd_peak_exact){eq.omega, INFINITY, 1};
-        return ftmd_fail(err, FTMD_EUNBOUNDED, "mu",
+        return ftmdi_fail(err, FTMD_EUNBOUNDED, "mu",
                          "without viscous damping the friction mu = %g cannot "
                          "bound the resonance: the exact peak is infinite",
                          s->mu);
@@ -152,7 +152,7 @@ ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
     }
     best.converged = ps.converged;
     if (!isfinite(best.y1))
-        return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
+        return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the exact response is unbounded near omega = %g",
                          best.omega);
     *out = best;
@@ -164,10 +164,10 @@ ftmd_status ftmd_peak_exact_global(const ftmd_system *s, ftmd_peak_exact *out,
 {
     ftmd_status code;
     if (!s)
-        return ftmd_fail(err, FTMD_EINVAL, "system", "system is missing");
+        return ftmdi_fail(err, FTMD_EINVAL, "system", "system is missing");
     if ((code = ftmd_system_validate(s, err)))
         return code;
-    if ((code = ftmd_sim_check_budget(ftmdi_peak_exact_cost(s), "system",
+    if ((code = ftmdi_sim_check_budget(ftmdi_peak_exact_cost(s), "system",
                                       err)))
         return code;
     return ftmdi_peak_exact(s, out, err);

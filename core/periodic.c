@@ -35,7 +35,7 @@
 #define PER_AMP_SETTLED 1e-7    /* amplitude spread over a chunk: settled */
 
 typedef struct {
-    ftmdi_sim *sim;
+    ftmdi_sim_model md;
     double scale[4];    /* of displacements and velocities */
     unsigned periods;   /* integrated so far */
     ftmdi_orbit orbit;  /* the last period from the current iterate */
@@ -49,7 +49,7 @@ static int shoot(shooter *sh, const double *x, ftmdi_orbit *o)
     if (sh->periods >= FTMD_PERIODIC_MAX_PERIODS)
         return 0;
     memcpy(o->x, x, sizeof o->x);
-    ftmdi_sim_period(sh->sim, o);
+    ftmdi_sim_period(&sh->md, o);
     sh->periods++;
     for (int i = 0; i < 4; i++)
         if (!isfinite(o->x[i]))
@@ -214,7 +214,7 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
                                 2 * I * s->xi1 * omega);
     double amp = cabs(y);
     if (!isfinite(amp))
-        return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
+        return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the stuck response is unbounded at omega = %g",
                          omega);
     /* Multipliers of the stuck oscillator (1+r) y'' + 2ξ1 y' + y: decay
@@ -300,9 +300,10 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
 {
     if (s->mu > 0 && s->mu >= ftmd_mu_limit(s, omega))
         return stuck_answer(s, omega, hint, out, err);
-    shooter sh = {.sim = ftmdi_sim_create(s, omega, err)};
-    if (!sh.sim)
-        return err ? err->code : FTMD_ENOMEM;
+    shooter sh = {.periods = 0};
+    ftmd_status st = ftmdi_sim_prepare(&sh.md, s, omega, err);
+    if (st)
+        return st;
     double complex y1, y2;
     double x[4], start[4];
     equivalent_phasors(s, omega, &y1, &y2);
@@ -327,9 +328,8 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
     }
     if (!ok)
         orbit_answer(&sh, 0, 0, NAN, out);
-    ftmdi_sim_free(sh.sim);
     if (!ok && !(isfinite(out->y1) && isfinite(out->y2)))
-        return ftmd_fail(err, FTMD_EUNBOUNDED, "omega",
+        return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the response diverged at omega = %g", omega);
     if (hint) {
         memcpy(hint->x, x, sizeof x);
@@ -343,7 +343,7 @@ ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
 {
     ftmd_status code;
     if (!s)
-        return ftmd_fail(err, FTMD_EINVAL, "system", "system is missing");
+        return ftmdi_fail(err, FTMD_EINVAL, "system", "system is missing");
     if ((code = ftmd_system_validate(s, err)) ||
         (code = ftmd_omega_validate(omega, "omega", err)))
         return code;

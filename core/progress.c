@@ -39,6 +39,6 @@ int ftmdi_progress_stopped(ftmdi_progress *pr)
 
 ftmd_status ftmdi_cancelled(ftmd_error *err)
 {
-    return ftmd_fail(err, FTMD_ECANCELLED, "",
+    return ftmdi_fail(err, FTMD_ECANCELLED, "",
                      "the computation was cancelled");
 }

@@ -76,13 +76,13 @@ static ftmd_status viscous_at(const viscous_problem *p, ftmd_viscous *out,
 {
     double x[2], f = HUGE_VAL;
     if (viscous_optimize(p, x, &f))
-        return ftmd_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
+        return ftmdi_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
     ftmd_system s = {.r = p->r, .omega_a = x[0], .xi1 = p->xi1, .xi2 = x[1],
                      .mu = 0, .fe = p->fe};
     out->omega_a = x[0];
     out->xi2 = x[1];
     if (ftmd_peak_global(&s, &out->peak))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "",
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "",
                          "no viscous absorber with a bounded response");
     return FTMD_OK;
 }
@@ -90,7 +90,7 @@ static ftmd_status viscous_at(const viscous_problem *p, ftmd_viscous *out,
 ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
                                   ftmd_viscous *out, ftmd_error *err)
 {
-    ftmd_status st = ftmd_design_inputs_validate(FTMD_MINMAX, r, xi1, 0, fe,
+    ftmd_status st = ftmdi_design_inputs_validate(FTMD_MINMAX, r, xi1, 0, fe,
                                                  err);
     if (st)
         return st;
@@ -102,16 +102,16 @@ ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
 ftmd_status ftmd_viscous_smallest(double fe, double ya, double xi1,
                                  ftmd_viscous_inverse *out, ftmd_error *err)
 {
-    ftmd_status st = ftmd_design_inputs_validate(FTMD_MINMAX, 1, xi1, 0, fe,
+    ftmd_status st = ftmdi_design_inputs_validate(FTMD_MINMAX, 1, xi1, 0, fe,
                                                  err);
-    if (st || (st = ftmd_check_range(ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err)))
+    if (st || (st = ftmdi_check_range(ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err)))
         return st;
     viscous_problem p = {VISCOUS_R_MAX, xi1, fe};
     ftmd_viscous hi_v, v;
     if ((st = viscous_at(&p, &hi_v, err)))
         return st;
     if (!(hi_v.peak.y1 <= ya))
-        return ftmd_fail(err, FTMD_ENOSOLUTION, "ya",
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                          "no viscous absorber up to r = %g keeps the peak at "
                          "ya = %g (it reaches %g)",
                          VISCOUS_R_MAX, ya, hi_v.peak.y1);
