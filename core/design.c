@@ -297,6 +297,11 @@ static ftmd_status design_candidates(const ftmd_design_request *req,
                            .xi2 = req->options.optimize_xi2 ? 0 : s.xi2,
                            .exact = req->criterion == FTMD_EXACT_MINMAX,
                            .opt = req->options};
+        atomic_ullong steps;
+        atomic_init(&steps, 0);
+        p.steps = &steps;
+        if ((st = ftmdi_search_budget(&p, err)))
+            return st;
         ftmdi_progress pr;
         ftmdi_progress_init(&pr, &req->options.progress);
         st = ftmdi_search_design(&p, &pr, 0, 0.9, &out->design[0],

@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "design_exact.h"
-#include "periodic_internal.h"
 
 /* Search box, in the variables of design.c: ωa √(1+r), μ/fe, ξ2. */
 #define SEARCH_TUNING_LO 0.3
@@ -93,7 +92,7 @@ static ftmd_status level_amplification(const ftmdi_problem *p,
         return FTMD_OK;
     }
     ftmd_peak_exact pk;
-    ftmd_status st = ftmdi_peak_exact(&s, &pk, err);
+    ftmd_status st = ftmdi_peak_exact(&s, &pk, p->steps, err);
     if (st == FTMD_EUNBOUNDED) {
         *amp = INFINITY;
         return FTMD_OK;
@@ -184,6 +183,35 @@ ftmd_status ftmdi_design_objective(const ftmdi_problem *p,
     return FTMD_OK;
 }
 
+/* Exact steady states per exact peak and periods per steady state, typical
+ * of the searches (measured: ~180 and ~5-25). */
+#define TYPICAL_PEAK_POINTS 200.0
+#define TYPICAL_PERIODS 25.0
+
+ftmd_status ftmdi_search_budget(const ftmdi_problem *p, ftmd_error *err)
+{
+    if (!p->exact)
+        return FTMD_OK;
+    double f[FTMD_ROBUST_LEVELS], lo, hi;
+    size_t levels = ftmdi_force_levels(p, f);
+    ftmd_design d = ftmdi_equal_resonance_undamped(p->r, 1);
+    ftmd_system s = {.r = p->r, .omega_a = d.omega_a, .xi1 = p->xi1,
+                     .xi2 = p->xi2, .mu = d.mu, .fe = 1};
+    ftmdi_peak_band(&s, &lo, &hi);
+    double evals = p->opt.optimize_xi2 ? EXACT_MAXEVAL_3D : EXACT_MAXEVAL_2D;
+    double steps = ftmd_simulate_steps(&s, lo);
+    double total = steps * TYPICAL_PERIODS * TYPICAL_PEAK_POINTS * levels *
+                   evals;
+    if (steps > 0 && total <= FTMD_DESIGN_STEP_BUDGET)
+        return FTMD_OK;
+    return ftmdi_fail(err, FTMD_ELIMIT, "r",
+                      "an exact design at r = %g needs about %.3g integration "
+                      "steps, over the limit of %.3g (the system is stiff); "
+                      "use criterion minmax or a smaller r",
+                      p->r, steps > 0 ? total : INFINITY,
+                      FTMD_DESIGN_STEP_BUDGET);
+}
+
 /* ------------------------------------------------------------- search */
 
 typedef struct {
@@ -225,6 +253,13 @@ static double search_objective(unsigned n, const double *x, double *grad,
     double v;
     ftmd_status st = ftmdi_design_objective(sr->p, &d, &conv, &v, &sr->err);
     sr->evaluations++;
+    if (!st && sr->p->steps &&
+        (double)atomic_load(sr->p->steps) > FTMD_DESIGN_STEP_BUDGET)
+        st = ftmdi_fail(&sr->err, FTMD_ELIMIT, "criterion",
+                        "the exact design took more than %.3g integration "
+                        "steps without converging; use criterion minmax, or "
+                        "a narrower fe_range",
+                        FTMD_DESIGN_STEP_BUDGET);
     if (st) {
         sr->failure = st;
         nlopt_force_stop(sr->opt);

@@ -4,6 +4,7 @@
 #define FTMD_DESIGN_EXACT_H
 
 #include "design_internal.h"
+#include "periodic_internal.h"
 #include "progress.h"
 
 /* What a min-max search minimises, over (ωa, μ) and ξ2 when optimised. */
@@ -14,7 +15,14 @@ typedef struct {
     int absolute; /* with a force range: the worst peak (inverse designs)
                      rather than the worst peak/fe */
     ftmd_design_options opt;
+    atomic_ullong *steps; /* integration steps spent, against
+                             FTMD_DESIGN_STEP_BUDGET (NULL: not counted) */
 } ftmdi_problem;
+
+/* FTMD_ELIMIT naming "r" when an exact design of p cannot fit in
+ * FTMD_DESIGN_STEP_BUDGET even at a typical cost per exact peak (a stiff
+ * system needs many steps per period). */
+ftmd_status ftmdi_search_budget(const ftmdi_problem *p, ftmd_error *err);
 
 /* Whether the request needs the search of this module rather than the
  * equivalent min-max of design.c: exact, hybrid or over a force range. */

@@ -100,7 +100,7 @@ ftmd_status ftmdi_design_check(const ftmdi_problem *p, ftmd_design *d,
 {
     ftmd_system s = {.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
                      .xi2 = d->xi2, .mu = d->mu, .fe = p->fe};
-    ftmd_status st = ftmdi_peak_exact(&s, &d->peak_exact, NULL);
+    ftmd_status st = ftmdi_peak_exact(&s, &d->peak_exact, NULL, NULL);
     if (st == FTMD_EUNBOUNDED)
         d->peak_exact = (ftmd_peak_exact){d->peak.omega, INFINITY, 1};
     else if (st)

@@ -224,6 +224,10 @@ typedef enum {
 
 #define FTMD_MAX_ROOTS 8
 
+/* Compute budget of one exact design or inverse design, in integration
+ * steps (about a minute of one core): past it, FTMD_ELIMIT. */
+#define FTMD_DESIGN_STEP_BUDGET 4e9
+
 /* Options shared by design and inverse design (zero = the defaults). */
 typedef struct {
     int optimize_xi2;   /* minmax, exact-minmax: ξ2 a third design variable

@@ -161,9 +161,15 @@ ftmd_status ftmdi_inverse_search(const ftmd_inverse_request *req,
               .exact = req->criterion == FTMD_EXACT_MINMAX, .absolute = 1,
               .opt = req->options},
         .evaluations = &out->evaluations};
+    atomic_ullong steps;
+    atomic_init(&steps, 0);
+    is.p.steps = &steps;
     double r0;
     ftmd_status st = start_ratio(req, &r0, err);
     if (st)
+        return st;
+    is.p.r = r0;
+    if ((st = ftmdi_search_budget(&is.p, err)))
         return st;
     ftmdi_progress_init(&is.pr, &req->options.progress);
     trial lo, hi;

@@ -21,6 +21,7 @@ typedef struct {
     const ftmd_system *s;
     ftmdi_periodic_hint hint;
     int converged;   /* every point so far */
+    unsigned long long steps; /* integration steps taken */
     ftmd_error *err;
     ftmd_status code;
 } peak_search;
@@ -34,6 +35,8 @@ static double amplitude(peak_search *ps, double omega)
     if (ps->code)
         return NAN;
     ps->converged &= p.converged;
+    ps->steps +=
+        (unsigned long long)p.periods * ftmd_simulate_steps(ps->s, omega);
     return p.y1;
 }
 
@@ -111,9 +114,10 @@ double ftmdi_peak_exact_cost(const ftmd_system *s)
     return ftmdi_periodic_cost(s, lo) * (PEAK_GRID + 2 * PEAK_REFINE_MAX);
 }
 
-ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
-                             ftmd_error *err)
+static ftmd_status peak_search_run(peak_search *ps, ftmd_peak_exact *out,
+                                   ftmd_error *err)
 {
+    const ftmd_system *s = ps->s;
     /* Undamped and too little friction: unbounded at a slipping resonance,
      * decided exactly as for the equivalent response (for μ = 0 the two
      * coincide). */
@@ -127,12 +131,11 @@ ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
     }
     double lo, hi, w[PEAK_GRID], y[PEAK_GRID];
     ftmdi_peak_band(s, &lo, &hi);
-    peak_search ps = {.s = s, .converged = 1, .err = err};
     for (int i = 0; i < PEAK_GRID; i++) {
         w[i] = lo + (hi - lo) * i / (PEAK_GRID - 1);
-        y[i] = amplitude(&ps, w[i]);
-        if (ps.code)
-            return ps.code;
+        y[i] = amplitude(ps, w[i]);
+        if (ps->code)
+            return ps->code;
     }
     ftmd_peak_exact best = {w[0], y[0], 1};
     for (int i = 0; i < PEAK_GRID; i++) {
@@ -144,19 +147,29 @@ ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
         if (i == 0 || i + 1 == PEAK_GRID)
             continue;
         /* Restart the continuation at the local maximum. */
-        ps.hint.have = 0;
-        amplitude(&ps, w[i]);
-        refine(&ps, w[i - 1], w[i + 1], w[i], y[i], &best);
-        if (ps.code)
-            return ps.code;
+        ps->hint.have = 0;
+        amplitude(ps, w[i]);
+        refine(ps, w[i - 1], w[i + 1], w[i], y[i], &best);
+        if (ps->code)
+            return ps->code;
     }
-    best.converged = ps.converged;
+    best.converged = ps->converged;
     if (!isfinite(best.y1))
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the exact response is unbounded near omega = %g",
                          best.omega);
     *out = best;
     return FTMD_OK;
+}
+
+ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
+                             atomic_ullong *steps, ftmd_error *err)
+{
+    peak_search ps = {.s = s, .converged = 1, .err = err};
+    ftmd_status st = peak_search_run(&ps, out, err);
+    if (steps)
+        atomic_fetch_add(steps, ps.steps);
+    return st;
 }
 
 ftmd_status ftmd_peak_exact_global(const ftmd_system *s, ftmd_peak_exact *out,
@@ -170,5 +183,5 @@ ftmd_status ftmd_peak_exact_global(const ftmd_system *s, ftmd_peak_exact *out,
     if ((code = ftmdi_sim_check_budget(ftmdi_peak_exact_cost(s), "system",
                                       err)))
         return code;
-    return ftmdi_peak_exact(s, out, err);
+    return ftmdi_peak_exact(s, out, NULL, err);
 }

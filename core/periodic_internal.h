@@ -3,6 +3,8 @@
 #ifndef FTMD_PERIODIC_INTERNAL_H
 #define FTMD_PERIODIC_INTERNAL_H
 
+#include <stdatomic.h>
+
 #include "internal.h"
 
 /* A state at forcing phase 0 to start Newton from: the solution at a
@@ -25,9 +27,10 @@ double ftmdi_periodic_cost(const ftmd_system *s, double omega);
 /* The frequency band the exact peak is searched in. */
 void ftmdi_peak_band(const ftmd_system *s, double *lo, double *hi);
 
-/* ftmd_peak_exact_global without validation or budget check. */
+/* ftmd_peak_exact_global without validation or budget check; the
+ * integration steps it takes are added to *steps (if not NULL). */
 ftmd_status ftmdi_peak_exact(const ftmd_system *s, ftmd_peak_exact *out,
-                             ftmd_error *err);
+                             atomic_ullong *steps, ftmd_error *err);
 
 /* Worst-case integration steps of one exact peak, for budgets. */
 double ftmdi_peak_exact_cost(const ftmd_system *s);

@@ -197,6 +197,12 @@ static void options_are_refused_naming_the_field(void **state)
     q.options.fe_lo = 1.5; /* above fe */
     assert_int_equal(ftmd_design_optimum(&q, &res, &err), FTMD_EINVAL);
     assert_string_equal(err.field, "fe_range");
+    /* r = 1e4 puts the stuck resonance at 0.01: ~5000 steps per period,
+     * an exact design over FTMD_DESIGN_STEP_BUDGET, refused up front. */
+    q.options.fe_lo = q.options.fe_hi = 0;
+    q.r = 1e4;
+    assert_int_equal(ftmd_design_optimum(&q, &res, &err), FTMD_ELIMIT);
+    assert_string_equal(err.field, "r");
     ftmd_inverse_request iq = {.fe = 1, .ya = 5, .criterion = 7};
     ftmd_inverse_result ires;
     assert_int_equal(ftmd_design_inverse(&iq, &ires, &err), FTMD_EINVAL);
