@@ -17,6 +17,8 @@
 
 #include <stddef.h>
 
+#include "ftmd.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -25,7 +27,10 @@ extern "C" {
  * processes or threads, so the transport decides (the server next to its
  * computation slots, the CLI for its one request). */
 typedef struct {
-    unsigned threads; /* >= 1: threads a sweep may use */
+    unsigned threads; /* >= 1: threads a sweep or an exact design may use */
+    ftmd_progress progress; /* told how far long computations are (exact
+                               designs, time-domain sweeps) and asked
+                               whether to go on; fn may be NULL */
 } fapi_context;
 
 /* A parsed, validated request with defaults filled.  Opaque. */
@@ -87,7 +92,8 @@ typedef enum {
     FAPI_PROBLEM_OVER_BUDGET,   /* 503 */
     FAPI_PROBLEM_SHUTTING_DOWN, /* 503 */
     FAPI_PROBLEM_METHOD,        /* 405: HTTP method not allowed */
-    FAPI_PROBLEM_BODY_TOO_LARGE /* 413: request body over the limit */
+    FAPI_PROBLEM_BODY_TOO_LARGE, /* 413: request body over the limit */
+    FAPI_PROBLEM_CANCELLED       /* 503: the progress callback stopped it */
 } fapi_problem_type;
 
 /* Fills *out with a problem answer; field (a JSON Pointer) may be NULL. */

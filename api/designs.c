@@ -1,26 +1,83 @@
 /* What design and inverse-design share (see designs.h). */
 #include "designs.h"
 
-const char *const fapi_designs_criteria[] = {"equal-resonance", "minmax", NULL};
+const char *const fapi_designs_criteria[] = {"equal-resonance", "minmax",
+                                             "exact-minmax", NULL};
 
-/* criterion and xi2; ξ2 is an input of min-max only (Eq 27 fixes it
- * otherwise). */
+/* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
+ * fixes it otherwise), a number or "optimize" (a third design variable). */
 int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
-                                double *xi2)
+                                double *xi2, ftmd_design_options *opt)
 {
     static const double none = 0;
+    static const char *const optimize[] = {"optimize", NULL};
     int i;
     *xi2 = 0;
     if (fapi_field_choice(top, "criterion", fapi_designs_criteria, 0, &i))
         return -1;
-    *c = i == 1 ? FTMD_MINMAX : FTMD_EQUAL_RESONANCE;
-    if (*c == FTMD_MINMAX)
-        return fapi_field_number(top, "xi2", &none, NULL, xi2);
+    *c = (ftmd_criterion)i;
+    if (*c != FTMD_EQUAL_RESONANCE) {
+        if (!json_is_string(json_object_get(top->obj, "xi2")))
+            return fapi_field_number(top, "xi2", &none, NULL, xi2);
+        opt->optimize_xi2 = 1;
+        return fapi_field_choice(top, "xi2", optimize, 0, &i);
+    }
     if (fapi_field_has(top, "xi2"))
         return fapi_field_fail(top, "xi2",
-                               "allowed only with criterion \"minmax\": "
-                               "equal-resonance implies xi2 = xi1 omega_a "
-                               "(Rayleigh damping, Eq 27)");
+                               "allowed only with criterion \"minmax\" or "
+                               "\"exact-minmax\": equal-resonance implies "
+                               "xi2 = xi1 omega_a (Rayleigh damping, Eq 27)");
+    return 0;
+}
+
+typedef struct {
+    double from, to;
+} force_range;
+
+/* fe_range {from, to} (nondimensional), or with physical force_range in N:
+ * the force levels a min-max design must hold at, from <= fe <= to. */
+int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
+                            ftmd_criterion c, double fe,
+                            ftmd_design_options *opt)
+{
+    static const fapi_number_spec nondim[] = {
+        FAPI_NUMBER(force_range, from, FAPI_REQUIRED, "a force ratio > 0"),
+        FAPI_NUMBER(force_range, to, FAPI_REQUIRED, "a force ratio > 0"),
+        FAPI_NUMBERS_END};
+    static const fapi_number_spec si[] = {
+        FAPI_NUMBER(force_range, from, FAPI_REQUIRED, "a force > 0 in N"),
+        FAPI_NUMBER(force_range, to, FAPI_REQUIRED, "a force > 0 in N"),
+        FAPI_NUMBERS_END};
+    const char *name = in->physical ? "force_range" : "fe_range";
+    if (!fapi_field_has(top, name))
+        return 0;
+    if (c == FTMD_EQUAL_RESONANCE)
+        return fapi_field_fail(top, name,
+                               "allowed only with criterion \"minmax\" or "
+                               "\"exact-minmax\"");
+    fapi_fields f;
+    force_range r = {0, 0};
+    const fapi_number_spec *spec = in->physical ? si : nondim;
+    if (fapi_fields_child(top, name, NULL, spec, &f) ||
+        fapi_fields_numbers(&f, spec, &r))
+        return -1;
+    /* N -> the force ratio F0/N of the system. */
+    double scale = in->physical ? 1 / in->phys.normal_force : 1;
+    opt->fe_lo = r.from * scale, opt->fe_hi = r.to * scale;
+    if (!(r.from > 0 && opt->fe_lo <= fe * (1 + 1e-12)))
+        return fapi_field_fail(&f, "from",
+                               "must be > 0 and at most the design force "
+                               "(%s), not %g",
+                               in->physical ? "force" : "fe", r.from);
+    if (!(opt->fe_hi >= fe * (1 - 1e-12) && opt->fe_hi <= FTMD_MAX_RATIO))
+        return fapi_field_fail(&f, "to",
+                               "must be at least the design force (%s) and "
+                               "a ratio to the normal force <= %g, not %g",
+                               in->physical ? "force" : "fe", FTMD_MAX_RATIO,
+                               r.to);
+    /* Rounding of the SI conversion must not put fe outside. */
+    opt->fe_lo = opt->fe_lo < fe ? opt->fe_lo : fe;
+    opt->fe_hi = opt->fe_hi > fe ? opt->fe_hi : fe;
     return 0;
 }
 
@@ -29,7 +86,8 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
 int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
                           const char *const *flat, fapi_fault *fault)
 {
-    static const char *const si[] = {"physical", "criterion", "xi2", NULL};
+    static const char *const si[] = {"physical", "criterion", "xi2",
+                                     "force_range", NULL};
     return fapi_fields_open(top, root, "", in->echo,
                             json_object_get(root, "physical") ? si : flat, NULL,
                             fault);
@@ -48,8 +106,49 @@ int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
     return 0;
 }
 
+/* SI of an absorber (r, ωa, ξ2) on the request's primary. */
+static ftmd_physical absorber_si(const fapi_input *in, double r,
+                                 double omega_a, double mu, double xi2)
+{
+    ftmd_system s = in->sys;
+    ftmd_physical p;
+    s.r = r, s.omega_a = omega_a, s.mu = mu, s.xi2 = xi2;
+    ftmd_system_to_physical(&s, in->phys.m1, in->phys.k1,
+                            in->phys.normal_force, &p);
+    return p;
+}
+
+/* {omega, y1, converged} and, for an SI request, frequency_hz and x1. */
+static void emit_peak_exact(fapi_out *o, json_t *obj,
+                            const ftmd_peak_exact *pk, const fapi_input *in)
+{
+    ftmd_peak p = {pk->omega, pk->y1};
+    fapi_out_peak(o, obj, "peak_exact", &p, in);
+    json_t *po = json_object_get(obj, "peak_exact");
+    if (po)
+        fapi_out_bool(o, po, "converged", pk->converged);
+}
+
+/* {fe, amplification, worst {fe, amplification}}, the exact peak / fe at
+ * the force levels checked. */
+static void emit_robustness(fapi_out *o, json_t *obj,
+                            const ftmd_robustness *rb)
+{
+    json_t *r = fapi_out_object(o, obj, "robustness");
+    fapi_out_numbers(o, r, "fe", rb->fe, rb->n, sizeof *rb->fe, 1,
+                     FAPI_FINITE);
+    fapi_out_numbers(o, r, "amplification", rb->amplification, rb->n,
+                     sizeof *rb->amplification, 1, FAPI_NULL_IF_INFINITE);
+    json_t *w = fapi_out_object(o, r, "worst");
+    fapi_out_number(o, w, "fe", rb->worst_fe, FAPI_FINITE);
+    fapi_out_number(o, w, "amplification", rb->worst_amplification,
+                    FAPI_NULL_IF_INFINITE);
+    fapi_out_bool(o, r, "converged", rb->converged);
+}
+
 /* One design's members into obj: (r,) omega_a, mu, xi2, for an SI request
- * (m2,) k2 and c2, and the achieved peak. */
+ * (m2,) k2 and c2, the achieved peak, the exact peak, robustness and (with
+ * r: an inverse design) meets_target. */
 static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
                         int with_r, const ftmd_inverse_design *d)
 {
@@ -59,17 +158,18 @@ static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
     fapi_out_number(o, obj, "mu", d->mu, FAPI_FINITE);
     fapi_out_number(o, obj, "xi2", d->xi2, FAPI_FINITE);
     if (in->physical) {
-        ftmd_system s = in->sys;
-        ftmd_physical p;
-        s.r = d->r, s.omega_a = d->omega_a, s.mu = d->mu, s.xi2 = d->xi2;
-        ftmd_system_to_physical(&s, in->phys.m1, in->phys.k1,
-                                in->phys.normal_force, &p);
+        ftmd_physical p = absorber_si(in, d->r, d->omega_a, d->mu, d->xi2);
         if (with_r)
             fapi_out_number(o, obj, "m2", p.m2, FAPI_FINITE);
         fapi_out_number(o, obj, "k2", p.k2, FAPI_FINITE);
         fapi_out_number(o, obj, "c2", p.c2, FAPI_FINITE);
     }
     fapi_out_peak(o, obj, "peak", &d->peak, in);
+    emit_peak_exact(o, obj, &d->peak_exact, in);
+    if (d->robustness.n)
+        emit_robustness(o, obj, &d->robustness);
+    if (with_r)
+        fapi_out_bool(o, obj, "meets_target", d->meets_target);
 }
 
 /* The design to build (d[0]) at the top level, the others (n >= 1 in all)
@@ -88,10 +188,33 @@ void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
     fapi_out_integer(o, o->root, "evaluations", evaluations);
 }
 
+void fapi_designs_emit_viscous(fapi_out *o, const fapi_input *in,
+                               const ftmd_viscous_inverse *v, int with_r)
+{
+    json_t *obj = fapi_out_object(o, o->root, "viscous_baseline");
+    if (with_r)
+        fapi_out_number(o, obj, "r", v->r, FAPI_FINITE);
+    fapi_out_number(o, obj, "omega_a", v->omega_a, FAPI_FINITE);
+    fapi_out_number(o, obj, "xi2", v->xi2, FAPI_FINITE);
+    if (in->physical) {
+        ftmd_physical p = absorber_si(in, v->r, v->omega_a, 0, v->xi2);
+        if (with_r)
+            fapi_out_number(o, obj, "m2", p.m2, FAPI_FINITE);
+        fapi_out_number(o, obj, "k2", p.k2, FAPI_FINITE);
+        fapi_out_number(o, obj, "c2", p.c2, FAPI_FINITE);
+    }
+    fapi_out_peak(o, obj, "peak", &v->peak, in);
+}
+
+void fapi_designs_options(const fapi_context *ctx, ftmd_design_options *opt)
+{
+    opt->threads = ctx->threads;
+    opt->progress = ctx->progress;
+}
+
 void fapi_designs_emit_head(fapi_out *o, const fapi_input *in, ftmd_criterion c)
 {
-    fapi_out_string(o, o->root, "criterion",
-                    fapi_designs_criteria[c == FTMD_MINMAX]);
+    fapi_out_string(o, o->root, "criterion", fapi_designs_criteria[c]);
     if (in->physical)
         fapi_out_copy(o, o->root, "physical",
                       json_object_get(in->echo, "physical"));

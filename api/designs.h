@@ -8,10 +8,16 @@
 /* The criterion names, indexed by ftmd_criterion. */
 extern const char *const fapi_designs_criteria[];
 
-/* criterion and xi2; ξ2 is an input of min-max only (Eq 27 fixes it
- * otherwise). */
+/* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
+ * fixes it otherwise), a number or "optimize" (sets opt->optimize_xi2). */
 int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
-                                double *xi2);
+                                double *xi2, ftmd_design_options *opt);
+
+/* fe_range {from, to}, or force_range in N for an SI request, into
+ * opt->fe_lo, fe_hi (nondimensional, holding fe); min-max criteria only. */
+int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
+                            ftmd_criterion c, double fe,
+                            ftmd_design_options *opt);
 
 /* Opens the top level with the members of its form: SI when it has
  * "physical", else nondimensional (the members flat). */
@@ -28,6 +34,14 @@ int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
 void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
                                const ftmd_inverse_design *d, size_t n,
                                int evaluations);
+
+/* viscous_baseline {(r,) omega_a, xi2, peak}, for an SI request also (m2,)
+ * k2 and c2; with_r for inverse designs. */
+void fapi_designs_emit_viscous(fapi_out *o, const fapi_input *in,
+                               const ftmd_viscous_inverse *v, int with_r);
+
+/* The caller's threads and progress into the options of a design. */
+void fapi_designs_options(const fapi_context *ctx, ftmd_design_options *opt);
 
 /* criterion and, for an SI request, the physical echo. */
 void fapi_designs_emit_head(fapi_out *o, const fapi_input *in,

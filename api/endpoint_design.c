@@ -14,8 +14,9 @@ static const fapi_number_spec design_si_spec[] = {
 
 int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    static const char *const flat_known[] = {"r", "fe", "xi1", "criterion",
-                                             "xi2", NULL};
+    static const char *const flat_known[] = {"r",   "fe",       "xi1",
+                                             "criterion", "xi2", "fe_range",
+                                             NULL};
     ftmd_design_request *q = &in->u.design;
     fapi_fields top, f;
     if (fapi_designs_open_top(&top, root, in, flat_known, fault))
@@ -32,14 +33,17 @@ int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
     } else if (fapi_fields_numbers(&top, design_spec, q)) {
         return -1;
     }
-    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2) ||
+    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
+                                       &q->options) ||
+           fapi_designs_read_range(&top, in, q->criterion, q->fe,
+                                   &q->options) ||
            fapi_designs_validate(in, q->r, q->fe, q->xi1, q->xi2, fault);
 }
 
 void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
 {
-    (void)ctx; /* no sweep: needs no threads */
-    const ftmd_design_request *q = &in->u.design;
+    ftmd_design_request req = in->u.design, *q = &req;
+    fapi_designs_options(ctx, &req.options);
     ftmd_design_result res;
     ftmd_error err;
     if (ftmd_design_optimum(q, &res, &err)) {
@@ -52,7 +56,9 @@ void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
                                      .omega_a = res.design[i].omega_a,
                                      .mu = res.design[i].mu,
                                      .xi2 = res.design[i].xi2,
-                                     .peak = res.design[i].peak};
+                                     .peak = res.design[i].peak,
+                                     .peak_exact = res.design[i].peak_exact,
+                                     .robustness = res.design[i].robustness};
     fapi_designs_emit_head(o, in, q->criterion);
     fapi_out_number(o, o->root, "r", q->r, FAPI_FINITE);
     fapi_out_number(o, o->root, "fe", q->fe, FAPI_FINITE);
@@ -60,4 +66,8 @@ void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
     fapi_out_number(o, o->root, "y1_uncontrolled_peak",
                     res.y1_uncontrolled_peak, FAPI_NULL_IF_INFINITE);
     fapi_designs_emit_designs(o, in, 0, d, res.n, res.evaluations);
+    const ftmd_viscous *v = &res.viscous_baseline;
+    ftmd_viscous_inverse vb = {.r = q->r, .omega_a = v->omega_a,
+                               .xi2 = v->xi2, .peak = v->peak};
+    fapi_designs_emit_viscous(o, in, &vb, 0);
 }

@@ -30,8 +30,9 @@ static const fapi_number_spec inverse_si_spec[] = {
 
 int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    static const char *const flat_known[] = {"fe",        "ya",  "xi1",
-                                             "criterion", "xi2", NULL};
+    static const char *const flat_known[] = {"fe",  "ya",       "xi1",
+                                             "criterion", "xi2", "fe_range",
+                                             NULL};
     ftmd_inverse_request *q = &in->u.inverse.req;
     fapi_fields top, f;
     if (fapi_designs_open_top(&top, root, in, flat_known, fault))
@@ -57,15 +58,18 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         return fapi_field_fail(&top, "ya", "must be a number > 0, not %g",
                                q->ya);
     }
-    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2) ||
+    return fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
+                                       &q->options) ||
+           fapi_designs_read_range(&top, in, q->criterion, q->fe,
+                                   &q->options) ||
            fapi_designs_validate(in, 1, q->fe, q->xi1, q->xi2, fault);
 }
 
 void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
                       fapi_out *o)
 {
-    (void)ctx; /* no sweep: needs no threads */
-    const ftmd_inverse_request *q = &in->u.inverse.req;
+    ftmd_inverse_request req = in->u.inverse.req, *q = &req;
+    fapi_designs_options(ctx, &req.options);
     ftmd_inverse_result res;
     ftmd_error err;
     if (ftmd_design_inverse(q, &res, &err)) {
@@ -77,4 +81,8 @@ void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
     fapi_out_number(o, o->root, "ya", q->ya, FAPI_FINITE);
     fapi_out_number(o, o->root, "xi1", q->xi1, FAPI_FINITE);
     fapi_designs_emit_designs(o, in, 1, res.design, res.n, res.evaluations);
+    if (res.has_viscous_baseline)
+        fapi_designs_emit_viscous(o, in, &res.viscous_baseline, 1);
+    else /* no viscous absorber up to r = 10 meets ya */
+        fapi_out_set(o, o->root, "viscous_baseline", json_null());
 }

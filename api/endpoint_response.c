@@ -1,11 +1,12 @@
 /* response: the steady-state amplitudes over a list of frequencies, by
- * equivalent damping (default) or by time-domain simulation. */
+ * equivalent damping (default) or from the exact periodic steady state
+ * ("time-domain", physics.md §6). */
 #include <stdlib.h>
 
 #include "request.h"
 
 /* Time-domain frequencies above this many are refused: each one is a
- * simulation of up to FTMD_SIM_MAX_PERIODS periods. */
+ * periodic steady state of up to FTMD_PERIODIC_MAX_PERIODS periods. */
 #define MAX_TIME_DOMAIN 2000u
 
 static const char *const members[] = {"system", "physical", "omega",
@@ -147,11 +148,9 @@ void fapi_response_run(const fapi_input *in, const fapi_context *ctx,
     if (!pt || (in->u.time_domain && !converged)) {
         fapi_out_no_memory(o);
     } else if (in->u.time_domain) {
-        ftmd_sim_options opt;
-        ftmd_sim_options_default(&opt);
-        ftmd_status code = ftmd_response_time_domain_parallel(
-            &in->sys, in->omega, in->n, &opt, ctx->threads, pt, converged,
-            &err);
+        ftmd_status code =
+            ftmd_response_periodic(&in->sys, in->omega, in->n, ctx->threads,
+                                   &ctx->progress, pt, converged, &err);
         if (code) {
             fapi_core_fault(in, &err, fapi_out_refusal(o));
         } else {

@@ -34,6 +34,7 @@ static const problem_kind kinds[] = {
                              "Method not allowed"},
     [FAPI_PROBLEM_BODY_TOO_LARGE] = {413, "/problems/body-too-large",
                                      "Body too large"},
+    [FAPI_PROBLEM_CANCELLED] = {503, "/problems/cancelled", "Cancelled"},
 };
 
 int fapi_fault_set(fapi_fault *f, fapi_problem_type type, const char *field,
@@ -61,7 +62,8 @@ fapi_problem_type fapi_fault_type_of(ftmd_status code)
         return FAPI_PROBLEM_TOO_LARGE;
     case FTMD_ENOMEM:
         return FAPI_PROBLEM_OUT_OF_MEMORY;
-    case FTMD_ECANCELLED: /* mapped to a problem in the api wiring */
+    case FTMD_ECANCELLED:
+        return FAPI_PROBLEM_CANCELLED;
     case FTMD_OK: break;
     }
     return FAPI_PROBLEM_INTERNAL; /* FTMD_OK is not a refusal */

@@ -4,6 +4,8 @@
  *   ftmd ENDPOINT [FILE]     request from FILE (or stdin), answer on stdout
  *
  * The answer is the API's body, byte for byte what the HTTP server sends.
+ * Long computations (exact designs, time-domain sweeps) draw a progress bar
+ * on stderr when stderr is a terminal.
  * Exit status: 0 answered, 1 refused (the problem is on stdout), 2 usage
  * error or I/O failure (message on stderr).
  */
@@ -63,6 +65,33 @@ static unsigned online_cores(void)
     return n > 0 ? (unsigned)n : 1;
 }
 
+/* The progress bar: redrawn in place on stderr; the core serialises the
+ * calls.  drawn tells whether a line is there to clear. */
+typedef struct {
+    int drawn;
+} progress_bar;
+
+static int draw_progress(void *user, double fraction, double best_peak)
+{
+    enum { WIDTH = 30 };
+    progress_bar *bar = user;
+    int filled = (int)(fraction * WIDTH + 0.5);
+    fprintf(stderr, "\r[%.*s%*s] %3d%%", filled,
+            "##############################", WIDTH - filled, "",
+            (int)(fraction * 100 + 0.5));
+    if (best_peak == best_peak) /* not NaN */
+        fprintf(stderr, "  best peak %.4g", best_peak);
+    fflush(stderr);
+    bar->drawn = 1;
+    return 0;
+}
+
+static void clear_progress(const progress_bar *bar)
+{
+    if (bar->drawn)
+        fprintf(stderr, "\r\033[K");
+}
+
 /* Reads all of in, up to MAX_REQUEST + 1 bytes (one more tells "too
  * large").  NULL on a read error. */
 static char *slurp(FILE *in, size_t *length)
@@ -99,7 +128,10 @@ static int answer(const char *endpoint, const char *path)
     size_t length;
     char *body;
     fapi_answer a;
+    progress_bar bar = {0};
     fapi_context ctx = {.threads = online_cores()};
+    if (isatty(STDERR_FILENO))
+        ctx.progress = (ftmd_progress){draw_progress, &bar};
     if (!in) {
         fprintf(stderr, "ftmd: cannot open %s: %s\n", path, strerror(errno));
         return EXIT_USAGE;
@@ -119,6 +151,7 @@ static int answer(const char *endpoint, const char *path)
         fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &a);
     } else {
         fapi_handle(endpoint, body, length, &ctx, &a);
+        clear_progress(&bar);
     }
     free(body);
     int refused = fapi_is_problem(&a);

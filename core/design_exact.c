@@ -335,6 +335,11 @@ ftmd_status ftmdi_search_from(const ftmdi_problem *p, ftmdi_progress *pr,
     }
     nlopt_destroy(sr.opt);
     *evaluations += sr.evaluations;
+    /* The search may end before its evaluations run out: its share done. */
+    if (!sr.failure && ftmdi_progress_report(pr, hi, fbest < SEARCH_PENALTY
+                                                         ? fbest * (p->absolute ? 1 : p->fe)
+                                                         : NAN))
+        sr.failure = FTMD_ECANCELLED;
     if (sr.failure == FTMD_ECANCELLED)
         return ftmdi_cancelled(err);
     if (sr.failure) {

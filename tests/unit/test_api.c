@@ -10,6 +10,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "api_call.h"
 #include "context.h"
 #include "json_finite.h"
 #include "support.h"
@@ -17,80 +18,6 @@
 #define PI 3.14159265358979323846
 
 /* ------------------------------------------------------------- helpers */
-
-/* Runs a request; checks the status, the framing ("\n" at the end, length,
- * problem flag) and that the body is JSON; returns the parsed body. */
-static json_t *call(const char *endpoint, const char *body, int status)
-{
-    fapi_answer a;
-    json_error_t e;
-    fapi_handle(endpoint, body, strlen(body), &test_context, &a);
-    if (a.status != status)
-        fail_msg("%s %s: status %d, expected %d: %s", endpoint, body,
-                 a.status, status, a.body);
-    assert_non_null(a.body);
-    assert_int_equal(strlen(a.body), a.length);
-    assert_true(a.length > 1 && a.body[a.length - 1] == '\n');
-    assert_int_equal(fapi_is_problem(&a), status != 200);
-    json_t *root = json_loadb(a.body, a.length, 0, &e);
-    if (!root)
-        fail_msg("answer is not JSON (%s): %s", e.text, a.body);
-    fapi_answer_free(&a);
-    return root;
-}
-
-/* The member at a dotted path ("peak.y1", "y1.3"). */
-static json_t *get(json_t *root, const char *path)
-{
-    char buf[128], *save = NULL;
-    snprintf(buf, sizeof buf, "%s", path);
-    json_t *v = root;
-    for (char *t = strtok_r(buf, ".", &save); v && t;
-         t = strtok_r(NULL, ".", &save))
-        v = json_is_array(v) ? json_array_get(v, strtoul(t, NULL, 10))
-                             : json_object_get(v, t);
-    return v;
-}
-
-static double num(json_t *root, const char *path)
-{
-    json_t *v = get(root, path);
-    if (!json_is_number(v))
-        fail_msg("%s is not a number", path);
-    return json_number_value(v);
-}
-
-static const char *str(json_t *root, const char *path)
-{
-    json_t *v = get(root, path);
-    if (!json_is_string(v))
-        fail_msg("%s is not a string", path);
-    return json_string_value(v);
-}
-
-/* A refusal: status, type "/problems/<slug>" and field (NULL = none). */
-static json_t *refused(const char *endpoint, const char *body, int status,
-                       const char *slug, const char *field)
-{
-    char type[64];
-    json_t *p = call(endpoint, body, status);
-    snprintf(type, sizeof type, "/problems/%s", slug);
-    assert_string_equal(str(p, "type"), type);
-    assert_int_equal((int)num(p, "status"), status);
-    assert_non_null(json_string_value(json_object_get(p, "title")));
-    assert_non_null(json_string_value(json_object_get(p, "detail")));
-    if (field)
-        assert_string_equal(str(p, "field"), field);
-    else
-        assert_null(json_object_get(p, "field"));
-    return p;
-}
-
-static void expect_refusal(const char *endpoint, const char *body, int status,
-                           const char *slug, const char *field)
-{
-    json_decref(refused(endpoint, body, status, slug, field));
-}
 
 /* Eq 14 and the primary alone, written out independently of the core. */
 static double stuck(double r, double xi1, double fe, double w)
@@ -189,8 +116,9 @@ static void test_response_peak_ignores_list_order(void **state)
     json_decref(b);
 }
 
-/* Time domain: the core's ftmd_response_time_domain with default options,
- * a converged flag per point and the grid maximum as peak. */
+/* Time domain: the core's exact periodic steady state
+ * (ftmd_response_periodic), a converged flag per point and the grid maximum
+ * as peak. */
 static void test_response_time_domain_matches_core(void **state)
 {
     (void)state;
@@ -198,9 +126,7 @@ static void test_response_time_domain_matches_core(void **state)
     const double w[] = {0.8, 0.9, 1.0};
     ftmd_point pt[3];
     int conv[3];
-    ftmd_sim_options opt;
-    ftmd_sim_options_default(&opt);
-    assert_int_equal(ftmd_response_time_domain(&s, w, 3, &opt, pt, conv, NULL),
+    assert_int_equal(ftmd_response_periodic(&s, w, 3, 1, NULL, pt, conv, NULL),
                      FTMD_OK);
     json_t *a = call("response",
                      "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,"
