@@ -3,7 +3,14 @@
  * median_ns is the median over N repetitions of one operation (per point for
  * equivalent_response); R is a number the operation computed (for
  * time_domain_steady the amplitude y1, which bench/peer_scipy.py compares
- * with scipy's).  `ftmd-bench NAME...` runs only the named ones. */
+ * with scipy's).  `ftmd-bench NAME...` runs only the named ones.
+ * cpu_ns is the median CPU time of the process (all threads) per operation.
+ * periodic_steady also prints min_ns and max_ns: the spread of the per-point
+ * medians across the frequencies it sweeps.
+ *
+ * `ftmd-bench table` prints instead the docs/physics.md table of exact peaks
+ * (equal-resonance, minmax, exact-minmax, hybrid, viscous) over r and ξ1. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +24,15 @@ static double now_ns(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+
+/* CPU time of the process (all its threads): on a loaded machine it stays
+ * near what an idle one would take, where wall time does not. */
+static double cpu_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e9 + ts.tv_nsec;
 }
 
@@ -98,6 +114,79 @@ static void run_design(ftmd_criterion c)
 static void run_design_equal_resonance(void) { run_design(FTMD_EQUAL_RESONANCE); }
 static void run_design_minmax(void) { run_design(FTMD_MINMAX); }
 
+/* ---------------------------------------------- exact designs (issue 11) */
+
+/* The exact min-max design at r = 0.1, ξ1 = 0.01, fe = 1 (physics.md §6). */
+static const ftmd_system exact_design = {.r = 0.1, .omega_a = 0.928243,
+                                         .xi1 = 0.01, .xi2 = 0,
+                                         .mu = 0.252564, .fe = 1};
+#define PERIODIC_POINTS 41
+static double spread_min, spread_max; /* of periodic_steady, ns */
+
+static double periodic_omega(int i)
+{
+    return 0.7 + 0.6 * i / (PERIODIC_POINTS - 1); /* both resonances */
+}
+
+static void run_periodic_steady(void)
+{
+    ftmd_periodic p;
+    for (int i = 0; i < PERIODIC_POINTS; i++)
+        ftmd_periodic_steady(&exact_design, periodic_omega(i), &p, NULL);
+    sink = p.y1;
+}
+
+/* Median of 5 timings of each frequency alone: the spread across ω. */
+static void periodic_spread(void)
+{
+    spread_min = HUGE_VAL, spread_max = 0;
+    for (int i = 0; i < PERIODIC_POINTS; i++) {
+        double t[5];
+        for (int k = 0; k < 5; k++) {
+            ftmd_periodic p;
+            double t0 = now_ns();
+            ftmd_periodic_steady(&exact_design, periodic_omega(i), &p, NULL);
+            t[k] = now_ns() - t0;
+        }
+        qsort(t, 5, sizeof *t, cmp_double);
+        spread_min = fmin(spread_min, t[2]);
+        spread_max = fmax(spread_max, t[2]);
+    }
+}
+
+static void run_peak_exact(void)
+{
+    ftmd_peak_exact pk;
+    ftmd_peak_exact_global(&exact_design, &pk, NULL);
+    sink = pk.y1;
+}
+
+static void run_exact_design(int optimize_xi2, double lo, double hi)
+{
+    ftmd_design_request req = {.r = 0.1, .fe = 1, .xi1 = 0.01,
+                               .criterion = FTMD_EXACT_MINMAX};
+    req.options = (ftmd_design_options){.optimize_xi2 = optimize_xi2,
+                                        .fe_lo = lo, .fe_hi = hi,
+                                        .threads = 2};
+    ftmd_design_result res;
+    ftmd_design_optimum(&req, &res, NULL);
+    sink = lo > 0 ? res.design[0].robustness.worst_amplification
+                  : res.design[0].peak_exact.y1;
+}
+
+static void run_exact_minmax(void) { run_exact_design(0, 0, 0); }
+static void run_exact_minmax_hybrid(void) { run_exact_design(1, 0, 0); }
+static void run_exact_minmax_robust(void) { run_exact_design(0, 0.5, 2); }
+
+static void run_exact_minmax_inverse(void)
+{
+    ftmd_inverse_request req = {.fe = 1, .ya = 5, .xi1 = 0.01,
+                                .criterion = FTMD_EXACT_MINMAX};
+    ftmd_inverse_result res;
+    ftmd_design_inverse(&req, &res, NULL);
+    sink = res.design[0].r;
+}
+
 static void run_inverse_minmax(void)
 {
     ftmd_inverse_request req = {.fe = 1, .ya = 5, .xi1 = 0.02, .xi2 = 0,
@@ -120,21 +209,35 @@ static const bench benches[] = {
      .run = run_design_equal_resonance},
     {.name = "design_minmax", .reps = 21, .per = 1, .run = run_design_minmax},
     {.name = "inverse_minmax", .reps = 7, .per = 1, .run = run_inverse_minmax},
+    {.name = "periodic_steady", .reps = 11, .per = PERIODIC_POINTS,
+     .run = run_periodic_steady},
+    {.name = "peak_exact", .reps = 11, .per = 1, .run = run_peak_exact},
+    {.name = "exact_minmax", .reps = 3, .per = 1, .run = run_exact_minmax},
+    {.name = "exact_minmax_hybrid", .reps = 3, .per = 1,
+     .run = run_exact_minmax_hybrid},
+    {.name = "exact_minmax_inverse", .reps = 3, .per = 1,
+     .run = run_exact_minmax_inverse},
+    {.name = "exact_minmax_robust_2threads", .reps = 3, .per = 1,
+     .run = run_exact_minmax_robust},
 };
 
-static double median_ns(const bench *b)
+/* Median wall time of one operation; *cpu the median CPU time. */
+static double median_ns(const bench *b, double *cpu)
 {
-    double *t = malloc(sizeof *t * b->reps);
+    double *t = malloc(sizeof *t * 2 * b->reps), *c = t + b->reps;
     if (!t)
         return -1;
     b->run(); /* warm-up */
     for (int i = 0; i < b->reps; i++) {
-        double t0 = now_ns();
+        double t0 = now_ns(), c0 = cpu_ns();
         b->run();
         t[i] = (now_ns() - t0) / b->per;
+        c[i] = (cpu_ns() - c0) / b->per;
     }
     qsort(t, b->reps, sizeof *t, cmp_double);
+    qsort(c, b->reps, sizeof *c, cmp_double);
     double m = t[b->reps / 2];
+    *cpu = c[b->reps / 2];
     free(t);
     return m;
 }
@@ -149,16 +252,70 @@ static int selected(const char *name, int argc, char **argv)
     return 0;
 }
 
+/* ----------------------------------------------- the docs/physics.md table */
+
+static double design_exact_peak(double r, double xi1, ftmd_criterion c,
+                                int optimize_xi2)
+{
+    ftmd_design_request req = {.r = r, .fe = 1, .xi1 = xi1, .criterion = c};
+    req.options.optimize_xi2 = optimize_xi2;
+    req.options.threads = 2;
+    ftmd_design_result res;
+    if (ftmd_design_optimum(&req, &res, NULL))
+        return NAN;
+    return res.design[0].peak_exact.y1;
+}
+
+static void print_peak(double y)
+{
+    if (isnan(y))
+        printf(" — |");
+    else if (isinf(y))
+        printf(" ∞ |");
+    else
+        printf(" %.3f |", y);
+}
+
+static int table(void)
+{
+    const double rs[] = {0.02, 0.05, 0.1, 0.2}, xis[] = {0, 0.01, 0.02, 0.05};
+    printf("| r | ξ1 | equal-resonance | minmax | exact-minmax | hybrid "
+           "(ξ2 optimised) | viscous |\n|---|---|---|---|---|---|---|\n");
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double r = rs[i], xi1 = xis[j];
+            ftmd_viscous v;
+            printf("| %g | %g |", r, xi1);
+            print_peak(design_exact_peak(r, xi1, FTMD_EQUAL_RESONANCE, 0));
+            print_peak(design_exact_peak(r, xi1, FTMD_MINMAX, 0));
+            print_peak(design_exact_peak(r, xi1, FTMD_EXACT_MINMAX, 0));
+            print_peak(design_exact_peak(r, xi1, FTMD_EXACT_MINMAX, 1));
+            print_peak(ftmd_viscous_baseline(r, xi1, 1, &v, NULL) ? NAN
+                                                                 : v.peak.y1);
+            printf("\n");
+            fflush(stdout);
+        }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 2 && strcmp(argv[1], "table") == 0)
+        return table();
     for (size_t i = 0; i < sizeof benches / sizeof *benches; i++) {
         const bench *b = &benches[i];
         if (!selected(b->name, argc, argv))
             continue;
-        double ns = median_ns(b);
-        printf("{\"bench\": \"%s\", \"median_ns\": %.1f, \"n\": %d, "
-               "\"result\": %.12g}\n",
-               b->name, ns, b->reps, sink);
+        double cpu, ns = median_ns(b, &cpu);
+        printf("{\"bench\": \"%s\", \"median_ns\": %.1f, \"cpu_ns\": %.1f, "
+               "\"n\": %d, \"result\": %.12g",
+               b->name, ns, cpu, b->reps, sink);
+        if (b->run == run_periodic_steady) {
+            periodic_spread();
+            printf(", \"min_ns\": %.1f, \"max_ns\": %.1f", spread_min,
+                   spread_max);
+        }
+        printf("}\n");
         fflush(stdout);
     }
     return 0;
