@@ -306,7 +306,7 @@ int main(int argc, char **argv)
         const bench *b = &benches[i];
         if (!selected(b->name, argc, argv))
             continue;
-        double cpu, ns = median_ns(b, &cpu);
+        double cpu = -1, ns = median_ns(b, &cpu);
         printf("{\"bench\": \"%s\", \"median_ns\": %.1f, \"cpu_ns\": %.1f, "
                "\"n\": %d, \"result\": %.12g",
                b->name, ns, cpu, b->reps, sink);
