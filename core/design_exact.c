@@ -183,10 +183,9 @@ ftmd_status ftmdi_design_objective(const ftmdi_problem *p,
     return FTMD_OK;
 }
 
-/* Exact steady states per exact peak and periods per steady state, typical
- * of the searches (measured: ~180 and ~5-25). */
-#define TYPICAL_PEAK_POINTS 200.0
-#define TYPICAL_PERIODS 25.0
+/* Periods one exact peak integrates in a search, typically (measured: ~800
+ * at r = 0.1, ~180 steady states of ~5 periods each). */
+#define TYPICAL_PEAK_PERIODS 1000.0
 
 ftmd_status ftmdi_search_budget(const ftmdi_problem *p, ftmd_error *err)
 {
@@ -200,8 +199,7 @@ ftmd_status ftmdi_search_budget(const ftmdi_problem *p, ftmd_error *err)
     ftmdi_peak_band(&s, &lo, &hi);
     double evals = p->opt.optimize_xi2 ? EXACT_MAXEVAL_3D : EXACT_MAXEVAL_2D;
     double steps = ftmd_simulate_steps(&s, lo);
-    double total = steps * TYPICAL_PERIODS * TYPICAL_PEAK_POINTS * levels *
-                   evals;
+    double total = steps * TYPICAL_PEAK_PERIODS * levels * evals;
     if (steps > 0 && total <= FTMD_DESIGN_STEP_BUDGET)
         return FTMD_OK;
     return ftmdi_fail(err, FTMD_ELIMIT, "r",

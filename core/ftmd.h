@@ -225,8 +225,9 @@ typedef enum {
 #define FTMD_MAX_ROOTS 8
 
 /* Compute budget of one exact design or inverse design, in integration
- * steps (about a minute of one core): past it, FTMD_ELIMIT. */
-#define FTMD_DESIGN_STEP_BUDGET 4e9
+ * steps (about half a minute of one core; an exact min-max design at
+ * r = 0.1 takes 8e6, a robust one 5e7): past it, FTMD_ELIMIT. */
+#define FTMD_DESIGN_STEP_BUDGET 5e8
 
 /* Options shared by design and inverse design (zero = the defaults). */
 typedef struct {
