@@ -18,7 +18,7 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
     *c = (ftmd_criterion)i;
     if (*c != FTMD_EQUAL_RESONANCE) {
         if (!json_is_string(json_object_get(top->obj, "xi2")))
-            return fapi_field_number(top, "xi2", &none, NULL, xi2);
+            return fapi_field_number(top, "xi2", &none, xi2);
         opt->optimize_xi2 = 1;
         return fapi_field_choice(top, "xi2", optimize, 0, &i);
     }
@@ -40,14 +40,10 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                             ftmd_criterion c, double fe,
                             ftmd_design_options *opt)
 {
-    static const fapi_number_spec nondim[] = {
-        FAPI_NUMBER(force_range, from, FAPI_REQUIRED, "a force ratio > 0"),
-        FAPI_NUMBER(force_range, to, FAPI_REQUIRED, "a force ratio > 0"),
-        FAPI_NUMBERS_END};
-    static const fapi_number_spec si[] = {
-        FAPI_NUMBER(force_range, from, FAPI_REQUIRED, "a force > 0 in N"),
-        FAPI_NUMBER(force_range, to, FAPI_REQUIRED, "a force > 0 in N"),
-        FAPI_NUMBERS_END};
+    /* No range of their own: checked against fe below. */
+    static const fapi_number_spec spec[] = {
+        FAPI_NUMBER(force_range, from, FAPI_REQUIRED),
+        FAPI_NUMBER(force_range, to, FAPI_REQUIRED), FAPI_NUMBERS_END};
     const char *name = in->physical ? "force_range" : "fe_range";
     if (!fapi_field_has(top, name))
         return 0;
@@ -57,7 +53,6 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                                "\"exact-minmax\"");
     fapi_fields f;
     force_range r = {0, 0};
-    const fapi_number_spec *spec = in->physical ? si : nondim;
     if (fapi_fields_child(top, name, NULL, spec, &f) ||
         fapi_fields_numbers(&f, spec, &r))
         return -1;
@@ -93,17 +88,11 @@ int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
                             fault);
 }
 
-/* Checks r, fe, xi1 and xi2 with the system's ranges (ωa = 1 and μ = 0 stand
- * in for the unknowns), naming the member at fault. */
-int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
-                          double xi2, fapi_fault *fault)
+void fapi_designs_system(fapi_input *in, double r, double fe, double xi1,
+                         double xi2)
 {
-    ftmd_error err;
     in->sys = (ftmd_system){
         .r = r, .omega_a = 1, .xi1 = xi1, .xi2 = xi2, .mu = 0, .fe = fe};
-    if (ftmd_system_validate(&in->sys, &err))
-        return fapi_core_fault(in, &err, fault);
-    return 0;
 }
 
 /* SI of an absorber (r, ωa, ξ2) on the request's primary. */

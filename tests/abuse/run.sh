@@ -178,16 +178,16 @@ stop_server
 check "after all that, SIGTERM exits 0 (no thread held)" test "$RC" -eq 0
 
 # ------------------------------------------------ a full compute queue
-# One computation slot and a 1 s wait for it: of six heavy time-domain
-# sweeps sent at once (about 1 s of compute each here), one runs and those
+# One computation slot and a 1 s wait for it: of six exact-minmax designs
+# sent at once (about 1 s of compute each here), one runs and those
 # still waiting after 1 s are refused with 503 over-budget and Retry-After;
 # none waits for ever.
 start_server --quiet --threads 1 --queue-wait 1 || not_ok "the server restarts"
 jobs_=()
 for mu in 21 22 23 24 25 26; do
     c --max-time 60 -D "$TMP/q$mu.h" -o "$TMP/q$mu" -w '%{http_code} %{time_total}' \
-        -d "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,\"xi2\":0.01,\"mu\":0.$mu,\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":1800},\"method\":\"time-domain\"}" \
-        "$URL/response" >"$TMP/q$mu.code" &
+        -d "{\"r\":0.$mu,\"fe\":1,\"xi1\":0.01,\"criterion\":\"exact-minmax\"}" \
+        "$URL/design" >"$TMP/q$mu.code" &
     jobs_+=($!)
 done
 wait "${jobs_[@]}"

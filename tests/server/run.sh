@@ -162,13 +162,13 @@ stop_server
 check "SIGTERM on an idle server exits 0" test "$RC" -eq 0
 
 # --------------------------------------------------------------- threading
-# A time-domain sweep of 1800 frequencies takes about a second here (2000
-# is over the api's budget of integration steps); four of them (distinct,
-# so none is a cache hit) keep both slots busy while /healthz must still
-# answer within 50 ms.
-heavy() { # heavy MU OUTPUT: the request, in the background
-    c -o "$2" -w '%{http_code}' -d '{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":'"$1"',"fe":1},"omega":{"from":0.5,"to":1.5,"points":1800},"method":"time-domain"}' \
-        "$URL/response" >"$2.code" &
+# An exact-minmax design takes about a second here (a time-domain sweep is
+# too fast since it answers from the exact periodic steady state); four of
+# them (distinct r, so none is a cache hit) keep both slots busy while
+# /healthz must still answer within 50 ms.
+heavy() { # heavy R OUTPUT: the request, in the background
+    c -o "$2" -w '%{http_code}' -d '{"r":'"$1"',"fe":1,"xi1":0.01,"criterion":"exact-minmax"}' \
+        "$URL/design" >"$2.code" &
 }
 start_server --quiet --threads 2 || not_ok "the server restarts"
 jobs_=()
