@@ -155,3 +155,11 @@ fuzz: $(FUZZ_BIN)
 bench-peers: $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-server
 	bench/install-peers
 	bench/peers.sh $(BUILD)
+
+# `make figures`: the validation report's figures and their data
+# (docs/validation/, docs/validation.md) from the CLI's own answers, with
+# Debian's matplotlib (scripts/install-deps).  tests/validation/run.sh checks
+# that the committed data is what the code computes.
+.PHONY: figures
+figures: $(BUILD)/ftmd
+	scripts/figures --build $(BUILD) --out docs/validation
