@@ -5,8 +5,9 @@
 # the code computes that the report does not show fails here; run
 # `make figures` and commit the new data and pictures.
 # Usage: tests/validation/run.sh BUILD_DIR
+set -u
 BUILD=${1:-build}
-# shellcheck source=../lib.sh
+# shellcheck source=tests/lib.sh
 . "$(dirname "$0")/../lib.sh"
 [ -x "$CLI" ] || bail "no $CLI (run make)"
 
@@ -17,6 +18,6 @@ check "the committed data is what the code computes" \
 # The comparison itself must be able to fail: a changed number is caught.
 cp -r "$TMP/validation/data" "$TMP/altered"
 sed -i '4s/,[^,]*$/,12345/' "$TMP/altered/fig02.csv"
-check "a changed number is reported" \
-    sh -c '! scripts/figures --compare "$1" "$2" >/dev/null' - "$TMP/validation/data" "$TMP/altered"
+differs() { ! scripts/figures --compare "$1" "$2" >/dev/null; }
+check "a changed number is reported" differs "$TMP/validation/data" "$TMP/altered"
 summary
