@@ -33,7 +33,8 @@ typedef enum {
     FTMD_ENOSOLUTION, /* the design problem has no solution */
     FTMD_EUNBOUNDED,  /* no damping at a resonance: the amplitude is infinite */
     FTMD_ELIMIT,      /* the request exceeds a compute limit */
-    FTMD_ENOMEM
+    FTMD_ENOMEM,
+    FTMD_ECANCELLED   /* the progress callback asked to stop; no result */
 } ftmd_status;
 
 typedef struct {
@@ -41,6 +42,20 @@ typedef struct {
     char field[32]; /* parameter at fault ("mu", "omega", ...), "" if none */
     char text[200]; /* human-readable reason, naming the allowed range */
 } ftmd_error;
+
+/* ------------------------------------------- progress and cancellation */
+
+/* Called by long computations (exact and robust designs, exact sweeps) from
+ * the computing thread(s), so it must be thread-safe; calls are serialised
+ * and `fraction` never decreases, in [0, 1].  best_peak is the best peak so
+ * far, NAN if none.  A nonzero return asks the computation to stop: it then
+ * returns FTMD_ECANCELLED and writes nothing of its result. */
+typedef int (*ftmd_progress_fn)(void *user, double fraction,
+                                double best_peak);
+typedef struct {
+    ftmd_progress_fn fn; /* may be NULL: no progress, no cancellation */
+    void *user;
+} ftmd_progress;
 
 /* --------------------------------------------------------- the system */
 
@@ -149,24 +164,94 @@ typedef struct {
 
 void ftmd_resonances_compute(const ftmd_system *s, ftmd_resonances *out);
 
+/* ------------------------------------------------- exact designs: types */
+
+/* The exact peak: the largest exact steady amplitude of y1 over all forcing
+ * frequencies (both resonances searched, each local maximum refined). */
+typedef struct {
+    double omega, y1;
+    int converged; /* every steady state evaluated for it converged */
+} ftmd_peak_exact;
+
+/* Robustness of a design to the force level (physics.md §6): the exact
+ * amplification peak/fe at the force levels it was checked at, both ends of
+ * the range included, and the worst level refined between its neighbours. */
+#define FTMD_ROBUST_LEVELS 9
+typedef struct {
+    size_t n;                                /* 0: no force range */
+    double fe[FTMD_ROBUST_LEVELS];           /* ascending, the ends included */
+    double amplification[FTMD_ROBUST_LEVELS];
+    double worst_fe, worst_amplification;    /* the refined worst level */
+    double worst_peak; /* max over the range of peak = fe * amplification */
+    int converged;     /* every exact peak behind it converged */
+} ftmd_robustness;
+
+/* ------------------------------------------------- the viscous baseline */
+
+/* A purely viscous absorber (μ = 0) and the peak of |Y1| it leaves; linear,
+ * so the equivalent and exact peaks coincide. */
+typedef struct {
+    double omega_a, xi2;
+    ftmd_peak peak;
+} ftmd_viscous;
+
+typedef struct {
+    double r, omega_a, xi2;
+    ftmd_peak peak;
+} ftmd_viscous_inverse;
+
+/* Den Hartog's tuning for ξ1 = 0: ωa = 1/(1+r), ξ2 = (1+r) √(3r/(8(1+r)³)). */
+void ftmd_viscous_den_hartog(double r, double *omega_a, double *xi2);
+
+/* The best viscous absorber of mass ratio r: (ωa, ξ2) minimising the peak of
+ * |Y1| (Nelder-Mead from Den Hartog's tuning). */
+ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
+                                  ftmd_viscous *out, ftmd_error *err);
+
+/* The smallest r whose best viscous absorber keeps the peak <= ya (to 1e-6
+ * relative in r; out->peak.y1 <= ya).  FTMD_ENOSOLUTION ("ya") when even
+ * r = 10 does not. */
+ftmd_status ftmd_viscous_smallest(double fe, double ya, double xi1,
+                                 ftmd_viscous_inverse *out, ftmd_error *err);
+
 /* ------------------------------------------------------------ design */
 
 typedef enum {
     FTMD_EQUAL_RESONANCE = 0, /* the paper's: μ_lim equal at both resonances */
-    FTMD_MINMAX = 1           /* minimise the peak of |Y1(ω)| over (ωa, μ) */
+    FTMD_MINMAX = 1,          /* minimise the peak of |Y1(ω)| over (ωa, μ) */
+    FTMD_EXACT_MINMAX = 2     /* minimise the exact peak (physics.md §6) */
 } ftmd_criterion;
 
 #define FTMD_MAX_ROOTS 8
+
+/* Compute budget of one exact design or inverse design, in integration
+ * steps (about a minute of one core): past it, FTMD_ELIMIT. */
+#define FTMD_DESIGN_STEP_BUDGET 4e9
+
+/* Options shared by design and inverse design (zero = the defaults). */
+typedef struct {
+    int optimize_xi2;   /* minmax, exact-minmax: ξ2 a third design variable
+                           in [0, 1) (hybrid friction + viscous absorber) */
+    double fe_lo, fe_hi; /* force range, fe_lo <= fe <= fe_hi (0, 0: fe
+                            alone): minmax and exact-minmax minimise the
+                            worst peak/fe over it; their inverse designs keep
+                            the peak <= ya at every force in it */
+    unsigned threads;   /* threads the exact designs may use (0, 1: one) */
+    ftmd_progress progress; /* exact and ranged designs report to it */
+} ftmd_design_options;
 
 typedef struct {
     double r, fe, xi1;
     double xi2; /* minmax only; equal-resonance sets ξ2 = ξ1 ωa (Eq 27) */
     ftmd_criterion criterion;
+    ftmd_design_options options;
 } ftmd_design_request;
 
 typedef struct {
     double omega_a, mu, xi2;
-    ftmd_peak peak; /* equivalent-damping peak of this design */
+    ftmd_peak peak;             /* equivalent-damping peak of this design */
+    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe */
+    ftmd_robustness robustness; /* n = 0 without a force range */
 } ftmd_design;
 
 typedef struct {
@@ -175,6 +260,7 @@ typedef struct {
                                            lowest ωa for equal-resonance */
     double y1_uncontrolled_peak;        /* INFINITY when xi1 = 0 */
     int evaluations;                    /* objective evaluations (minmax) */
+    ftmd_viscous viscous_baseline;      /* best μ = 0 absorber, same r */
 } ftmd_design_result;
 
 ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
@@ -184,17 +270,25 @@ typedef struct {
     double fe, ya, xi1;
     double xi2; /* minmax only */
     ftmd_criterion criterion;
+    ftmd_design_options options;
 } ftmd_inverse_request;
 
 typedef struct {
     double r, omega_a, mu, xi2;
     ftmd_peak peak; /* achieved equivalent-damping peak */
+    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe */
+    ftmd_robustness robustness; /* n = 0 without a force range */
+    int meets_target; /* peak_exact.y1 <= ya (with a range: the exact peak
+                         at every force level checked, the worst refined) */
 } ftmd_inverse_design;
 
 typedef struct {
     size_t n; /* designs found; design[0] has the smallest r */
     ftmd_inverse_design design[FTMD_MAX_ROOTS];
     int evaluations;
+    ftmd_viscous_inverse viscous_baseline; /* smallest μ = 0 absorber meeting
+                                              ya (at fe_hi with a range) */
+    int has_viscous_baseline; /* 0 when no viscous absorber meets ya */
 } ftmd_inverse_result;
 
 ftmd_status ftmd_design_inverse(const ftmd_inverse_request *req,
@@ -272,6 +366,53 @@ ftmd_status ftmd_response_time_domain_parallel(const ftmd_system *s,
                                                ftmd_error *err);
 
 #define FTMD_SWEEP_MAX_THREADS 64u
+
+/* ------------------------------------------ exact periodic steady state */
+
+/* The stable T-periodic motion of the exact stick-slip system at one forcing
+ * frequency (physics.md §6), by shooting on the one-period map. */
+typedef struct {
+    double y1;  /* max |y1(t)| over one period */
+    double y2;  /* half the peak-to-peak of y2(t) (a stuck absorber may hold
+                   any offset, which max |y2| would depend on) */
+    ftmd_regime regime; /* FTMD_SLIP if the contact slips in the period */
+    int converged; /* 1: the amplitude is steady: a periodic motion was
+                      found (periodic = 1), or at the edge of sticking the
+                      contact micro-slips and the amplitude stayed within
+                      1e-7 over 60 periods (periodic = 0); 0: neither, y1
+                      and y2 are those of the last period integrated */
+    int periodic;  /* a T-periodic motion was found with its Floquet
+                      multipliers within the unit circle (neutral ones, of
+                      an undamped motion, count as stable) */
+    double multiplier; /* largest |Floquet multiplier| (the neutral offset
+                          of a stuck motion left out); NAN when none */
+    unsigned periods;  /* forcing periods integrated (0: closed form) */
+} ftmd_periodic;
+
+/* Periods one steady state may integrate, at most (Newton and transient). */
+#define FTMD_PERIODIC_MAX_PERIODS 400u
+
+ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
+                                 ftmd_periodic *out, ftmd_error *err);
+
+/* The exact periodic steady state (ftmd_periodic_steady) at n frequencies,
+ * as ftmd_response_time_domain_parallel lays them out: out[i].y1, .y2 and
+ * .regime of the periodic motion, .mu_limit and .y1_uncontrolled as in the
+ * equivalent method, converged[i] its flag.  Each point is independent of
+ * the others and of the thread count (bit for bit).  progress (may be NULL)
+ * is told after each point; a stop returns FTMD_ECANCELLED.  Refused with
+ * FTMD_ELIMIT ("omega") when FTMD_PERIODIC_MAX_PERIODS periods at every
+ * point would exceed FTMD_SIM_STEP_BUDGET. */
+ftmd_status ftmd_response_periodic(const ftmd_system *s, const double *omega,
+                                   size_t n, unsigned threads,
+                                   const ftmd_progress *progress,
+                                   ftmd_point *out, int *converged,
+                                   ftmd_error *err);
+
+/* FTMD_EUNBOUNDED (y1 = INFINITY) when friction cannot bound an undamped
+ * resonance; FTMD_ELIMIT ("system") past the compute budget. */
+ftmd_status ftmd_peak_exact_global(const ftmd_system *s, ftmd_peak_exact *out,
+                                   ftmd_error *err);
 
 #ifdef __cplusplus
 }
