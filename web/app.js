@@ -371,16 +371,20 @@
         plots[name] = new uPlot(opts, data, el);
         el.dataset.version = String(Number(el.dataset.version || 0) + 1); /* for tests */
         el.setAttribute('role', 'img');
-        el.setAttribute('aria-label', `${document.getElementById('plot-' + name).closest('section').querySelector('h2').textContent}` +
+        el.setAttribute('aria-label', `${plotTitle(name)}` +
                         ` plot: ${series.map((s) => s.label).join(', ')} against ${x.label}; "Table" lists the values.`);
         renderDataTable(name);
         return plots[name];
     }
-    function redrawAll() {
-        for (const name of Object.keys(drawn)) {
-            const d = drawn[name];
-            draw(name, d.x, d.series, d.data, d.extra);
-        }
+    /* A plot's title: its card's heading, and the sub-heading above it, if any. */
+    function plotTitle(name) {
+        const el = $('plot-' + name);
+        if (el.dataset.title) return el.dataset.title;
+        let head = el.previousElementSibling;
+        while (head && !head.classList.contains('card-head')) head = head.previousElementSibling;
+        const main = el.closest('section').querySelector('h2').textContent;
+        const sub = head && head.querySelector('h3');
+        return sub ? `${main}: ${sub.textContent}` : main;
     }
 
     /* "Show as table": the plotted numbers, as the legend shows them. */
@@ -397,7 +401,7 @@
             wrap.tabIndex = 0;
             wrap.setAttribute('role', 'region');
             const table = document.createElement('table');
-            const title = `${$('plot-' + part).closest('section').querySelector('h2').textContent}: values of the plot`;
+            const title = `${plotTitle(part)}: values of the plot`;
             wrap.setAttribute('aria-label', title);
             table.createCaption().textContent = title;
             const head = table.createTHead().insertRow();
@@ -1006,7 +1010,8 @@
 
     function applyDesign(d, m, name) {
         state.applied = name;
-        const set = (id, val) => { $(id).value = shown(val); };
+        /* six digits: a relative change of 1e-6 moves no peak visibly */
+        const set = (id, val) => { $(id).value = String(Number(val.toPrecision(6))); };
         if (si()) {
             set('si-f2', d.omega_a * m.scale.f1);
             set('si-zeta2', d.xi2 * 100);
@@ -1243,7 +1248,7 @@
         const u = plots[name];
         if (!u) return;
         const src = u.ctx.canvas;
-        const title = document.querySelector(`#plot-${name}`).closest('section').querySelector('h2').textContent;
+        const title = plotTitle(name);
         const legend = u.series.slice(1).map((s) => s.label);
         const pad = 30 * devicePixelRatio;
         const c = document.createElement('canvas');
@@ -1375,10 +1380,11 @@
         }
     }
     function switchUnits() {
-        const wasFresh = cardNames.filter((n) => fresh[n] != null && !$('card-' + n).classList.contains('is-stale'));
         const toSI = si();
         /* the radio has already flipped: read the old unit's inputs */
         $('units-si').checked = !toSI; $('units-nd').checked = toSI;
+        const old = model();
+        const wasFresh = cardNames.filter((n) => fresh[n] != null && fresh[n] === keys[n](old));
         convertUnits(toSI);
         $('units-si').checked = toSI; $('units-nd').checked = !toSI;
         setUnits();
@@ -1469,8 +1475,10 @@
         for (const r of document.querySelectorAll('[name=units]')) r.addEventListener('change', switchUnits);
         $('des-robust').addEventListener('change', () => { setRobust(); markStale(); });
         for (const id of ['si-m1', 'si-m2', 'si-ratio']) $(id).addEventListener('input', () => syncMass(id));
-        document.querySelector('aside').addEventListener('input', () => { updateDerived(); markStale(); });
-        document.querySelector('aside').addEventListener('change', () => markStale());
+        /* (a unit switch converts first, then marks: switchUnits) */
+        const edited = (handler) => (e) => { if (e.target.name !== 'units') handler(); };
+        document.querySelector('aside').addEventListener('input', edited(() => { updateDerived(); markStale(); }));
+        document.querySelector('aside').addEventListener('change', edited(markStale));
         $('sim-at').addEventListener('input', markStale);
         $('logy').addEventListener('change', () => {
             for (const name of ['response', 'designs', 'compare']) if (drawn[name]) draw(name, drawn[name].x, drawn[name].series, drawn[name].data, drawn[name].extra);

@@ -1,12 +1,15 @@
 // Browser tests of the design page (web/), in Debian's Chromium driven by
 // playwright-core, against a running ftmd-server.  Every expected number
 // comes from the server's API itself, asked directly over HTTP by this
-// script (the page must plot and export what the API computes), or from the
-// contract (docs/api.md: refusal pointers, SI conversions).
+// script (the page must plot and export what the API computes), from the
+// contract (docs/api.md: refusal pointers, SI conversions), from a closed
+// form (Den Hartog, k = m (2πf)²), or from an independent method (the
+// time-domain simulation against the equivalent-damping stroke).  No check
+// waits on a clock: each waits for a DOM state or an event.
 // Usage: node page.mjs BASE_URL SCREENSHOT_DIR.  Prints "ok - " / "not ok - "
 // per check and "N passed, N failed"; exits 1 if any failed.
 import { chromium } from "playwright-core";
-import { readFileSync, writeFileSync } from "node:fs";
+import { readFileSync, writeFileSync, existsSync } from "node:fs";
 
 const [base, shots] = process.argv.slice(2);
 let passed = 0, failed = 0;
@@ -20,40 +23,61 @@ async function check(name, fn) {
   catch (e) { report(false, name, e.message.split("\n")[0]); }
 }
 const expect = (cond, msg) => { if (!cond) throw new Error(msg); };
+const close = (a, b, rel) => Math.abs(a / b - 1) <= rel;
 
 async function api(endpoint, body) {
   const res = await fetch(`${base}/${endpoint}`, {
-    method: "POST", body: JSON.stringify(body), signal: AbortSignal.timeout(20000) });
+    method: "POST", body: JSON.stringify(body), signal: AbortSignal.timeout(60000) });
   return res.json();
 }
 
 // The Fig. 2 example of the paper, the page's default view (web/index.html).
 const FIG2 = { r: 0.1, omega_a: 1, xi1: 0.01, xi2: 0.01, mu: 0.2, fe: 1 };
 const RANGE = { from: 0.5, to: 1.5, points: 401 };
+// The designer's case of issue 13, as SI inputs of the page.
+const DESIGNER = { m1: 10000, f1: 2, zeta1: 1, force: 5000, ratio: 5, f2: 1.95, zeta2: 1, slip: 1000 };
+// ... and as the API's `physical`, by k = m (2π f)², c = 2 ζ m (2π f), N = F0.
+function physicalOf(d) {
+  const w1 = 2 * Math.PI * d.f1, w2 = 2 * Math.PI * d.f2, m2 = d.m1 * d.ratio / 100, N = d.normal || d.force;
+  return { m1: d.m1, k1: d.m1 * w1 * w1, c1: 2 * d.zeta1 / 100 * d.m1 * w1, m2, k2: m2 * w2 * w2,
+           c2: 2 * d.zeta2 / 100 * m2 * w2, mu: d.slip / N, normal_force: N, force: d.force };
+}
 
+const AXE = "node_modules/axe-core/axe.min.js";
 const browser = await chromium.launch({
   executablePath: "/usr/bin/chromium",
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
          "--disable-component-update", "--disable-sync"],
   timeout: 30000,
 });
-const context = await browser.newContext({ viewport: { width: 1440, height: 900 }, acceptDownloads: true });
-context.setDefaultTimeout(20000);
 const requests = [], errors = [];
-context.on("request", (r) => requests.push(r.url()));
-const page = await context.newPage();
-page.on("pageerror", (e) => errors.push(String(e)));
-// A refusal (4xx) is logged by Chromium itself; the tests cause some on purpose.
-page.on("console", (m) => { if (m.type() === "error" && !/status of 422/.test(m.text())) errors.push(m.text()); });
-
+async function newPage(width, height) {
+  const context = await browser.newContext({ viewport: { width, height: height || 900 }, acceptDownloads: true });
+  context.setDefaultTimeout(60000);
+  context.on("request", (r) => requests.push(r.url()));
+  const page = await context.newPage();
+  page.on("pageerror", (e) => errors.push(String(e)));
+  // A refusal (4xx) is logged by Chromium itself; the tests cause some on purpose.
+  page.on("console", (m) => { if (m.type() === "error" && !/status of 422/.test(m.text())) errors.push(m.text()); });
+  return page;
+}
 const ready = (p) => p.waitForSelector("body[data-ready=true]");
+async function open(p, query) {
+  await p.goto(base + "/" + (query || ""));
+  await ready(p);
+  await idle(p);
+}
+// Nothing computing: no busy card, every run button enabled again.
+const idle = (p) => p.waitForFunction(() => !document.querySelector(".card.busy") &&
+  ["compute", "run-design", "run-inverse", "simulate"].every((id) => !document.getElementById(id).disabled));
 const version = (p, plot) => p.$eval(`#plot-${plot}`, (el) => Number(el.dataset.version || 0));
-// Runs ACTION and waits until PLOT has been drawn again.
+// Runs ACTION and waits until PLOT has been drawn again and the page is idle.
 async function redraw(p, plot, action) {
   const before = await version(p, plot);
   await action();
   await p.waitForFunction(([id, v]) => Number(document.getElementById(id).dataset.version || 0) > v,
                           [`plot-${plot}`, before]);
+  await idle(p);
 }
 // Pixels of the plot's canvas near an RGB colour: proves a series is drawn.
 const pixels = (p, plot, rgb) => p.$eval(`#plot-${plot} canvas`, (c, rgb) => {
@@ -66,15 +90,19 @@ const pixels = (p, plot, rgb) => p.$eval(`#plot-${plot} canvas`, (c, rgb) => {
 const STICK = [0x1f, 0x5f, 0xbf], SLIP = [0xd9, 0x48, 0x0f];
 const canvasData = (p, plot) => p.$eval(`#plot-${plot} canvas`, (c) => c.toDataURL());
 const text = (p, sel) => p.$eval(sel, (el) => el.textContent);
+const p5 = (v) => String(Number(v.toPrecision(5)));
 async function downloadText(p, click) {
   const [dl] = await Promise.all([p.waitForEvent("download"), click()]);
   return { name: dl.suggestedFilename(), body: readFileSync(await dl.path()) };
 }
+// CSV: leading "# " comment lines, then a header "name (unit)", then rows.
 function parseCsv(s) {
-  const [head, ...rows] = s.trim().split("\n").map((l) => l.split(","));
+  const lines = s.trim().split("\n");
+  const comments = lines.filter((l) => l.startsWith("#"));
+  const [head, ...rows] = lines.filter((l) => !l.startsWith("#")).map((l) => l.split(","));
   const cols = {};
-  head.forEach((h, j) => { cols[h] = rows.map((r) => r[j]); });
-  return cols;
+  head.forEach((h, j) => { cols[h.replace(/ \(.*\)$/, "")] = rows.map((r) => r[j]); });
+  return { cols, comments, head };
 }
 // The CSV holds exactly the API's numbers (null -> empty) and regimes.
 function sameAsApi(cols, answer) {
@@ -87,6 +115,35 @@ function sameAsApi(cols, answer) {
   }
   expect(cols.regime.join() === answer.regime.join(), "regime column differs from the API's");
 }
+// The page never grows sideways.
+async function noOverflow(p, what) {
+  const [w, inner] = await p.evaluate(() => [document.documentElement.scrollWidth, innerWidth]);
+  expect(w <= inner, `${what}: the page is ${w} px wide in a ${inner} px window`);
+}
+// axe-core on the page as it is now: no violation of any rule.
+async function axeClean(p, what) {
+  if (!(await p.evaluate(() => typeof window.axe !== "undefined"))) await p.addScriptTag({ path: AXE });
+  const v = await p.evaluate(async () => (await window.axe.run(document)).violations.map((x) =>
+    `${x.id} (${x.nodes.length}: ${x.nodes[0].target.join(" ")})`));
+  expect(v.length === 0, `${what}: axe-core violations ${v.join("; ")}`);
+}
+const staleCards = (p) => p.$$eval(".card .stale:not([hidden])", (els) => els.map((e) => e.closest(".card").id));
+const rows = (p, sel) => p.$$eval(`${sel} tbody tr`, (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+async function fillSI(p, d) {
+  const ids = { m1: "si-m1", f1: "si-f1", zeta1: "si-zeta1", force: "si-force", ratio: "si-ratio",
+                f2: "si-f2", zeta2: "si-zeta2", slip: "si-slip" };
+  for (const [k, id] of Object.entries(ids)) await p.fill(`#${id}`, String(d[k]));
+  await p.fill("#si-normal", d.normal ? String(d.normal) : "");
+}
+// The value shown by the page for a prefixed quantity: "22.802 mm" -> 0.022802.
+const PREFIX = { p: 1e-12, n: 1e-9, "µ": 1e-6, m: 1e-3, "": 1, k: 1e3, M: 1e6, G: 1e9 };
+function siValue(s, unit) {
+  const m = new RegExp(`(-?[0-9.e+-]+) ([pnµmkMG]?)${unit.replace(/[/]/g, "\\/")}`).exec(s);
+  expect(m, `no value in ${unit} in "${s}"`);
+  return Number(m[1]) * PREFIX[m[2]];
+}
+
+const page = await newPage(1440, 900);
 
 await check("the vendored uPlot in web/ is the npm package pinned in package-lock.json", async () => {
   const lock = JSON.parse(readFileSync("package-lock.json", "utf8")).packages["node_modules/uplot"].version;
@@ -97,13 +154,18 @@ await check("the vendored uPlot in web/ is the npm package pinned in package-loc
            `web/${f} differs from uplot ${lock}: run scripts/vendor-web`);
 });
 
-await page.goto(base + "/");
-await check("the page loads and finishes its first computation", () => ready(page));
+await check("axe-core is installed (npm ci)", async () => {
+  expect(existsSync(AXE), `${AXE} is absent: package.json needs the axe-core devDependency, then npm ci`);
+});
+
+await check("the page loads and finishes its first computation", () => open(page));
 await page.screenshot({ path: `${shots}/default-1440.png` });
 
-await check("the default view is the Fig. 2 system (ωa = 1, r = 0.1, ξ1 = ξ2 = 0.01, μ = 0.2)", async () => {
+await check("the default view is the Fig. 2 system, without any accessibility violation", async () => {
   for (const [k, v] of Object.entries(FIG2))
     expect(Number(await page.inputValue(`#nd-${k}`)) === v, `nd-${k} is ${await page.inputValue(`#nd-${k}`)}`);
+  await axeClean(page, "default view");
+  await noOverflow(page, "default view");
 });
 
 await check("the default response plot is drawn, stick and slip in their own colours", async () => {
@@ -114,12 +176,20 @@ await check("the default response plot is drawn, stick and slip in their own col
 const fig2 = await api("response", { system: FIG2, omega: RANGE });
 await check("the peak read-out is the API's peak", async () => {
   const t = await text(page, "#peak");
-  expect(t.includes(String(Number(fig2.peak.y1.toPrecision(5)))), `"${t}" vs API peak ${fig2.peak.y1}`);
+  expect(t.includes(p5(fig2.peak.y1)), `"${t}" vs API peak ${fig2.peak.y1}`);
 });
 
-await check("μlim, time history plots are drawn", async () => {
+await check("μlim, time history and friction-force plots are drawn", async () => {
   expect(await pixels(page, "mulim", STICK) > 200, "no μlim curve");
   expect(await pixels(page, "sim", STICK) + await pixels(page, "sim", SLIP) > 200, "no time history");
+  expect(await pixels(page, "simforce", [0x8a, 0x5a, 0x00]) > 100, "no friction force");
+});
+
+await check("item 10: stick and slip differ by line style too (solid / dashed), and the legend says so", async () => {
+  const s = await page.evaluate(() => window.ftmdPlots.response.series.map((x) => [x.label, (x.dash || []).length]));
+  const stick = s.find(([l]) => /stick/.test(l)), slip = s.find(([l]) => /slip/.test(l));
+  expect(stick[1] === 0 && slip[1] > 0, `stick dash ${stick[1]}, slip dash ${slip[1]}`);
+  expect(/solid/.test(stick[0]) && /dashed/.test(slip[0]), `${stick[0]} / ${slip[0]}`);
 });
 
 await check("hovering the response plot shows values in the legend", async () => {
@@ -129,16 +199,71 @@ await check("hovering the response plot shows values in the legend", async () =>
   expect(Number.isFinite(Number(x)) && Number(x) > 0.5 && Number(x) < 1.5, `read-out "${x}"`);
 });
 
-await check("the CSV download holds the API's numbers of the plotted curves", async () => {
+await check("item 8: the CSV holds the API's numbers, units in the header, the parameters in comment lines", async () => {
   const { name, body } = await downloadText(page, () => page.click("#csv"));
   expect(name.endsWith(".csv"), name);
-  sameAsApi(parseCsv(body.toString()), fig2);
+  const { cols, comments, head } = parseCsv(body.toString());
+  sameAsApi(cols, fig2);
+  expect(head.includes("omega (-)") && head.includes("y1 (x_s)"), `header ${head.join(",")}`);
+  const params = comments.join("\n");
+  for (const [k, v] of Object.entries(FIG2)) expect(params.includes(`${k}=${v}`), `no ${k}=${v} in ${params}`);
 });
 
 await check("a PNG of the response plot downloads", async () => {
   const { name, body } = await downloadText(page, () => page.click("button.png[data-plot=response]"));
   expect(name.endsWith(".png") && body.subarray(1, 4).toString() === "PNG" && body.length > 5000,
          `${name}, ${body.length} bytes`);
+});
+
+await check("item 10: every export button's accessible name says what it exports", async () => {
+  const names = await page.$$eval("button.png, button.as-table, #csv, #designs-csv, #compare-csv",
+    (bs) => bs.map((b) => [b.getAttribute("aria-label") || "", b.dataset.plot || b.id]));
+  for (const [label, what] of names) {
+    expect(/^(Export|Show) the .+ (as PNG|as CSV|as a table)$/.test(label), `button for ${what}: "${label}"`);
+  }
+  const labels = names.map((n) => n[0]);
+  expect(new Set(labels).size === labels.length, "two export buttons have the same name");
+});
+
+await check("item 10: every plot has a table view with the plotted values", async () => {
+  await page.click("button.as-table[data-plot=response]");
+  const n = await page.$$eval("#table-response tbody tr", (trs) => trs.length);
+  expect(n === RANGE.points, `${n} rows, ${RANGE.points} points plotted`);
+  expect(await page.getAttribute("button.as-table[data-plot=response]", "aria-expanded") === "true", "not expanded");
+  for (const plot of ["mulim", "sim", "robust", "detune"]) {
+    await page.click(`button.as-table[data-plot=${plot}]`);
+    const m = await page.$$eval(`#table-${plot} tbody tr`, (trs) => trs.length);
+    expect(m > 5, `${plot}: ${m} rows`);
+  }
+  await axeClean(page, "table views open");
+  await noOverflow(page, "table views open");
+  for (const plot of ["response", "mulim", "sim", "robust", "detune"]) await page.click(`button.as-table[data-plot=${plot}]`);
+});
+
+await check("item 7: the stroke |x2 − x1| agrees with the exact time-domain stroke (within 10 %)", async () => {
+  // ω = 1.0 is point 200 of 0.5..1.5 (401 points), slipping; the page derives
+  // the stroke from the equivalent solution, the simulation gives it directly.
+  await page.click("button.as-table[data-plot=response]");
+  const head = await page.$$eval("#table-response thead th", (ths) => ths.map((t) => t.textContent));
+  const col = head.findIndex((h) => h.startsWith("stroke"));
+  const row = (await rows(page, "#table-response"))[200];
+  expect(Number(row[0]) === 1, `row 200 is at ω = ${row[0]}`);
+  const sim = await api("simulate", { system: FIG2, omega: 1.0 });
+  const exact = Math.max(...sim.y1.map((y, i) => Math.abs(sim.y2[i] - y)));
+  expect(close(Number(row[col]), exact, 0.1), `page stroke ${row[col]}, time domain ${exact}`);
+  await page.click("button.as-table[data-plot=response]");
+});
+
+await check("item 7: the time history's friction force is the slip force μ while slipping", async () => {
+  // Coulomb's law: |F| = μN during slip; the page derives F from the sampled
+  // motion, so away from a switch the estimate must sit at μ.
+  const force = await page.evaluate(() => Array.from(window.ftmdPlots.simforce.data[1]));
+  const sim = await api("simulate", { system: FIG2, omega: Number(await page.inputValue("#sim-at")) });
+  const inner = force.map((f, i) => (i > 1 && i < force.length - 2 && ["slip"].includes(sim.regime[i]) &&
+    sim.regime[i - 2] === "slip" && sim.regime[i + 2] === "slip" ? Math.abs(f) : null)).filter((f) => f !== null);
+  inner.sort((a, b) => a - b);
+  const median = inner[inner.length >> 1];
+  expect(inner.length > 20 && close(median, FIG2.mu, 0.02), `${inner.length} slip samples, median |F| ${median}, μ ${FIG2.mu}`);
 });
 
 await check("changing μ and recomputing (Enter in the field) changes the curve to the API's", async () => {
@@ -148,26 +273,64 @@ await check("changing μ and recomputing (Enter in the field) changes the curve 
   expect(await canvasData(page, "response") !== before, "the plot did not change");
   const answer = await api("response", { system: { ...FIG2, mu: 0.05 }, omega: RANGE });
   const { body } = await downloadText(page, () => page.click("#csv"));
-  sameAsApi(parseCsv(body.toString()), answer);
+  sameAsApi(parseCsv(body.toString()).cols, answer);
   expect(answer.peak.y1 !== fig2.peak.y1, "μ did not change the API's answer");
+});
+
+await check("a decimal comma is read as a decimal point (0,2 = 0.2)", async () => {
+  await page.fill("#nd-mu", "0,2");
+  await redraw(page, "response", () => page.click("#compute"));
+  const t = await text(page, "#peak");
+  expect(t.includes(p5(fig2.peak.y1)), `"${t}" vs API peak at μ = 0.2: ${fig2.peak.y1}`);
+  await page.fill("#nd-mu", "0.05");
+  await redraw(page, "response", () => page.click("#compute"));
 });
 
 await check("the URL holds the parameters and reproduces the view", async () => {
   expect(page.url().includes("nd-mu=0.05"), page.url());
-  const again = await context.newPage();
-  await again.goto(page.url());
-  await ready(again);
+  const again = await newPage(1440);
+  await open(again, new URL(page.url()).search);
   expect(await again.inputValue("#nd-mu") === "0.05", "μ not restored");
   expect(await text(again, "#peak") === await text(page, "#peak"), "a different peak");
-  await again.close();
+  await again.context().close();
 });
 
 await check("the logarithmic axis box redraws the amplitude plot and is kept in the URL", async () => {
   const before = await canvasData(page, "response");
   await redraw(page, "response", () => page.check("#logy"));
   expect(await canvasData(page, "response") !== before, "the plot did not change");
-  expect(page.url().includes("log=1"), page.url());
+  expect(page.url().includes("logy=1"), page.url());
   await redraw(page, "response", () => page.uncheck("#logy"));
+});
+
+await check("item 3: an edited input marks every card it feeds out of date; Refresh brings them back", async () => {
+  await page.fill("#nd-mu", "0.2");
+  const stale = await staleCards(page);
+  for (const id of ["card-response", "card-mulim", "card-sim", "card-robust"])
+    expect(stale.includes(id), `${id} not marked out of date (marked: ${stale.join(", ")})`);
+  await axeClean(page, "cards out of date");
+  await redraw(page, "response", () => page.click("#card-response .refresh"));
+  const after = await staleCards(page);
+  expect(after.length === 0, `still out of date: ${after.join(", ")}`);
+  expect((await text(page, "#peak")).includes(p5(fig2.peak.y1)), "the refresh did not compute the inputs shown");
+});
+
+await check("item 3: while a request runs its cards are busy and its button disabled", async () => {
+  // The response request is held by the test until the busy state has been seen.
+  let release;
+  const gate = new Promise((r) => { release = r; });
+  await page.route("**/response", async (route) => { await gate; await route.continue(); });
+  try {
+    await page.click("#compute");
+    await page.waitForSelector("#card-response[aria-busy=true]");
+    expect(await page.$eval("#compute", (b) => b.disabled), "Compute is not disabled while computing");
+    await axeClean(page, "busy");
+  } finally {
+    release();
+    await idle(page);
+    await page.unroute("**/response");
+  }
+  expect(await page.getAttribute("#card-response", "aria-busy") === "false", "still busy");
 });
 
 await check("an invalid μ shows the API's refusal next to the μ field", async () => {
@@ -180,43 +343,130 @@ await check("an invalid μ shows the API's refusal next to the μ field", async 
   const sameField = await page.$eval("#nd-mu-error", (e) => e.closest(".field").contains(document.getElementById("nd-mu")));
   expect(sameField, "the message is not in μ's field");
   expect(await page.getAttribute("#nd-mu", "aria-invalid") === "true", "μ not marked invalid");
+  expect((await staleCards(page)).includes("card-response"), "the refused inputs' card is not marked out of date");
+  await axeClean(page, "refusal shown");
   await page.screenshot({ path: `${shots}/error-mu.png`, clip: { x: 0, y: 0, width: 420, height: 700 } });
   await page.fill("#nd-mu", "0.2");
   await redraw(page, "response", () => page.click("#compute"));
   expect(await page.$("#nd-mu-error") === null, "the message stays after a good value");
 });
 
+await check("item 9: a peak on the edge of the range is said so, and Widen fixes it", async () => {
+  // 0.5..0.8 misses the peak at ω ≈ 0.857 (the API's, above): the sampled
+  // maximum then sits on the upper edge.
+  await page.fill("#nd-to", "0.8");
+  await redraw(page, "response", () => page.click("#compute"));
+  expect(await page.isVisible("#range-guard"), "no warning");
+  expect(/upper edge/.test(await text(page, "#range-guard-text")), await text(page, "#range-guard-text"));
+  await axeClean(page, "range warning");
+  await redraw(page, "response", () => page.click("#widen"));
+  expect(Number(await page.inputValue("#nd-to")) === 0.95, `to = ${await page.inputValue("#nd-to")}`);
+  expect(!(await page.isVisible("#range-guard")), "the warning stays after widening");
+  const answer = await api("response", { system: FIG2, omega: { from: 0.5, to: 0.95, points: 401 } });
+  expect((await text(page, "#peak")).includes(p5(answer.peak.y1)), "peak not the API's");
+  await page.fill("#nd-to", "1.5");
+  await redraw(page, "response", () => page.click("#compute"));
+});
+
 await check("an unreachable inverse-design target is shown next to its field", async () => {
   await page.fill("#inv-ya", "0.5");
   await page.click("#run-inverse");
   const msg = await page.waitForSelector("#inv-ya-error");
+  await idle(page);
   const refusal = await api("inverse-design", { fe: 1, xi1: 0.01, ya: 0.5 });
   expect(refusal.field === "/ya", `API field ${refusal.field}`);
   expect((await msg.textContent()).includes(refusal.detail), await msg.textContent());
   await page.fill("#inv-ya", "5");
 });
 
-let er;
-await check("a design runs: both criteria in the table, as the API computes them", async () => {
+// What the API says for each criterion of the panel (its answer or its refusal).
+const CRIT = { "equal resonance": { criterion: "equal-resonance" }, "min-max": { criterion: "minmax", xi2: 0 },
+               "exact min-max": { criterion: "exact-minmax", xi2: 0 },
+               "hybrid (ξ2 optimised)": { criterion: "exact-minmax", xi2: "optimize" } };
+const designs = {};
+for (const [name, c] of Object.entries(CRIT)) designs[name] = await api("design", { r: 0.1, fe: 1, xi1: 0.01, ...c });
+const er = designs["equal resonance"];
+
+await check("item 4: a design runs every criterion; each row is the API's answer or says the server lacks it", async () => {
   await redraw(page, "designs", () => page.click("#run-design"));
-  er = await api("design", { r: 0.1, fe: 1, xi1: 0.01, criterion: "equal-resonance" });
-  const mm = await api("design", { r: 0.1, fe: 1, xi1: 0.01, criterion: "minmax", xi2: 0 });
-  const rows = await page.$$eval("#design-table tbody tr", (trs) => trs.map((tr) =>
-    [...tr.cells].map((c) => c.textContent)));
-  expect(rows.length === 2, `${rows.length} rows`);
-  const p5 = (v) => String(Number(v.toPrecision(5)));
-  // columns: criterion, r, ωa, μ, ξ2, peak ω, peak |Y1|, without FTMD
-  for (const [row, d] of [[rows[0], er], [rows[1], mm]]) {
-    expect(row[2] === p5(d.omega_a) && row[3] === p5(d.mu) && row[6] === p5(d.peak.y1),
+  const table = await rows(page, "#design-table");
+  const head = await page.$$eval("#design-table thead th", (ths) => ths.map((t) => t.textContent));
+  // columns: design, ωa, ξ2, μ, peak equivalent, peak exact, exact − equivalent, without FTMD, actions
+  expect(head[1] === "ωa" && head[4].includes("equivalent") && head[5].includes("exact"), head.join("|"));
+  for (const [name, d] of Object.entries(designs)) {
+    const row = table.find((r) => r[0] === name);
+    expect(row, `no row ${name}`);
+    if (d.status) {
+      expect(d.field === "/criterion" || d.field === "/xi2", `${name}: the API refused at ${d.field}: ${d.detail}`);
+      expect(/not offered by this server/.test(row[1]), `${name}: "${row[1]}"`);
+      continue;
+    }
+    expect(row[1] === p5(d.omega_a) && row[3] === p5(d.mu) && row[4] === p5(d.peak.y1),
            `row ${row.join("|")} vs API ωa ${d.omega_a} μ ${d.mu} peak ${d.peak.y1}`);
+    if (d.peak_exact) expect(row[5] === p5(d.peak_exact.y1), `${name}: exact ${row[5]}, API ${d.peak_exact.y1}`);
+    else expect(row[5] === "–", `${name}: an exact peak "${row[5]}" the API did not give`);
   }
   const colours = (await pixels(page, "designs", STICK)) * (await pixels(page, "designs", SLIP));
   expect(colours > 0, "the overlay does not show both designs");
+  await axeClean(page, "design table");
+  await noOverflow(page, "design table");
   await page.screenshot({ path: `${shots}/design-1440.png`, fullPage: true });
 });
 
-await check("applying the equal-resonance design loads it into the response plot", async () => {
-  await redraw(page, "response", () => page.click("#design-table tbody tr:first-child button.apply"));
+await check("item 4: the viscous baseline row is the API's, or Den Hartog's closed form with the API's μ = 0 peak", async () => {
+  const row = (await rows(page, "#design-table")).find((r) => r[0].startsWith("viscous baseline"));
+  expect(row, "no baseline row");
+  const b = er.viscous_baseline;
+  // Den Hartog: ωa = 1/(1+r), ξ2 = √(3r / (8 (1+r)³)).
+  const omega_a = b ? b.omega_a : 1 / 1.1, xi2 = b ? b.xi2 : Math.sqrt(0.3 / (8 * 1.1 ** 3));
+  const peak = b ? b.peak.y1 : (await api("response", { system: { ...FIG2, omega_a, xi2, mu: 0 },
+                                                        omega: { from: 0.3, to: 2.5, points: 881 } })).peak.y1;
+  expect(row[1] === p5(omega_a) && row[2] === p5(xi2) && row[3] === "0" && row[4] === p5(peak),
+         `row ${row.join("|")} vs ωa ${omega_a}, ξ2 ${xi2}, peak ${peak}`);
+  expect(row[5] === row[4] && row[6] === "0 %", `a linear system's exact peak is its equivalent one: ${row.join("|")}`);
+});
+
+await check("item 4: a long design shows a progress bar and can be cancelled", async () => {
+  // The design request is held by the test: the page must show its busy
+  // state and cancel it (AbortController) without a result.
+  await page.route("**/design", () => {}); // never answered
+  try {
+    await page.click("#run-design");
+    await page.waitForSelector("#design-progress:not([hidden])");
+    await page.waitForSelector("#cancel-design:not([hidden])");
+    expect(await page.$eval("#run-design", (b) => b.disabled), "Run design not disabled");
+    await axeClean(page, "design running");
+  } finally {
+    await page.click("#cancel-design");
+    await page.unroute("**/design");
+  }
+  await page.waitForFunction(() => /Cancelled/.test(document.getElementById("design-error").textContent));
+  await idle(page);
+  expect(await page.isHidden("#design-progress"), "progress bar still shown");
+  expect((await rows(page, "#design-table")).length >= 3, "the last design's table is gone");
+});
+
+await check("item 4: the server's event stream (progress, then result) drives the bar and fills the table", async () => {
+  // The stream is the contract's answer wrapped in text/event-stream events
+  // (server issue): the page must read progress and take the result.
+  const mm = designs["min-max"];
+  await page.route("**/design", async (route) => {
+    const req = JSON.parse(route.request().postData());
+    const answer = await api("design", req);
+    const ev = (name, data) => `event: ${name}\ndata: ${JSON.stringify(data)}\n\n`;
+    await route.fulfill({ status: 200, contentType: "text/event-stream",
+                          body: ev("progress", { fraction: 0.5, best_peak: 7 }) + ev("result", answer) });
+  });
+  await redraw(page, "designs", () => page.click("#run-design"));
+  await page.unroute("**/design");
+  expect(/50 %, best peak so far 7/.test(await text(page, "#design-progress-text")), await text(page, "#design-progress-text"));
+  const row = (await rows(page, "#design-table")).find((r) => r[0] === "min-max");
+  expect(row[1] === p5(mm.omega_a), `row ${row.join("|")} vs API ${mm.omega_a}`);
+});
+
+await check("item 3: applying the equal-resonance design refreshes every card: no stale time history", async () => {
+  await redraw(page, "sim", () => page.click("#design-table tbody tr:first-child button.apply"));
+  await idle(page);
   expect(Number(await page.inputValue("#nd-omega_a")) === er.omega_a, "ωa not applied");
   expect(Number(await page.inputValue("#nd-mu")) === er.mu, "μ not applied");
   // The design's peak is the equivalent-damping peak over all ω; the
@@ -224,45 +474,118 @@ await check("applying the equal-resonance design loads it into the response plot
   const t = await text(page, "#peak");
   const y = Number(/\|Y1\| = ([0-9.e+-]+)/.exec(t)[1]);
   expect(Math.abs(y / er.peak.y1 - 1) < 1e-3, `peak ${y} vs design's ${er.peak.y1}`);
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const at = Number(await page.inputValue("#sim-at"));
+  const sim = await api("simulate", { system: applied, omega: at });
+  expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), "the time history is not the applied system's");
+  expect((await staleCards(page)).length === 0, `out of date: ${(await staleCards(page)).join(", ")}`);
+});
+
+await check("item 4: the exact check overlays the API's time-domain answer and states the difference", async () => {
+  await page.click("#exact-check");
+  await page.waitForFunction(() => /^Exact check \(/.test(document.getElementById("exact-readout").textContent));
+  await idle(page);
+  // The page checks every 5th of the 401 frequencies (81 points) and the last.
+  const omega = fig2.omega.filter((_, i) => i % 5 === 0 || i === 400);
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const exact = await api("response", { system: applied, omega, method: "time-domain" });
+  const t = await text(page, "#exact-readout");
+  expect(t.includes(p5(exact.peak.y1)), `"${t}" vs API ${exact.peak.y1}`);
+  // physics.md §2: the equivalent solution is within about 10 % of the exact one.
+  expect(close(exact.peak.y1, er.peak.y1, 0.1), `exact ${exact.peak.y1} vs equivalent ${er.peak.y1}`);
+  await axeClean(page, "exact check");
+});
+
+await check("item 5: pinned designs overlay with a legend and a comparison table", async () => {
+  await page.click("#pin-current");
+  await page.waitForFunction(() => document.querySelectorAll("#compare-table tbody tr").length === 1);
+  await redraw(page, "compare", () => page.click("#design-table tbody tr:nth-child(2) button.pin"));
+  await redraw(page, "compare", () => page.click("#design-table tbody tr:last-child button.pin"));
+  const table = await rows(page, "#compare-table");
+  expect(table.length === 3, `${table.length} pinned`);
+  const legend = await page.$$eval("#plot-compare .u-legend .u-series .u-label", (ls) => ls.map((l) => l.textContent));
+  expect(legend.includes("current system") && legend.includes("min-max"), legend.join("|"));
+  const mm = designs["min-max"];
+  const answer = await api("response", { system: { ...FIG2, omega_a: mm.omega_a, mu: mm.mu, xi2: mm.xi2 }, omega: RANGE });
+  const row = table.find((r) => r[0] === "min-max");
+  // columns: design, r, ωa, ξ2, slip force, peak in range, exact peak, stroke
+  expect(row[2] === p5(mm.omega_a) && row[5] === p5(answer.peak.y1), `${row.join("|")} vs API peak ${answer.peak.y1}`);
+  const { body } = await downloadText(page, () => page.click("#compare-csv"));
+  const csv = parseCsv(body.toString());
+  expect(csv.cols.design.length === 3 && csv.comments.length >= 2, body.toString().slice(0, 200));
+  await axeClean(page, "pinned designs");
+  await noOverflow(page, "pinned designs");
+  const card = await page.$("#card-compare");
+  await card.screenshot({ path: `${shots}/compare-1440.png` });
+});
+
+await check("item 8: the design table exports as CSV, units in the header", async () => {
+  const { name, body } = await downloadText(page, () => page.click("#designs-csv"));
+  const { cols, comments } = parseCsv(body.toString());
+  expect(name === "ftmd-designs.csv" && comments.length >= 2, name);
+  expect(Number(cols["ωa"][0]) === er.omega_a, `ωa ${cols["ωa"][0]} vs API ${er.omega_a}`);
 });
 
 await check("the URL of a design view reproduces its table", async () => {
   expect(page.url().includes("table=design"), page.url());
-  const again = await context.newPage();
-  await again.goto(page.url());
-  await ready(again);
-  const rows = await again.$$eval("#design-table tbody tr", (trs) => trs.length);
-  await again.close();
-  expect(rows === 2, `${rows} rows`);
+  const again = await newPage(1440);
+  await open(again, new URL(page.url()).search);
+  const n = (await rows(again, "#design-table")).length;
+  await again.context().close();
+  expect(n >= 3, `${n} rows`);
 });
 
 await check("every plot downloads as a PNG", async () => {
-  for (const plot of ["response", "mulim", "sim", "designs"]) {
+  for (const plot of ["response", "mulim", "sim", "designs", "compare", "robust", "detune"]) {
     const { name, body } = await downloadText(page, () => page.click(`button.png[data-plot=${plot}]`));
     expect(name === `ftmd-${plot}.png` && body.subarray(1, 4).toString() === "PNG", `${plot}: ${name}`);
     writeFileSync(`${shots}/export-${plot}.png`, body);
   }
 });
 
+await check("item 6: robustness against force level and detuning is the API's peak / fe, the design force marked", async () => {
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const band = { from: 0.3, to: 2.5, points: 881 };
+  const [x, amp, mark] = await page.evaluate(() => window.ftmdPlots.robust.data.slice(0, 3).map((a) => Array.from(a)));
+  for (const [i, k] of [[0, 0.25], [8, 4]]) {
+    const a = await api("response", { system: { ...applied, fe: k }, omega: band });
+    expect(x[i] === k && Math.abs(amp[i] - a.peak.y1 / k) < 1e-12 * amp[i], `level ${k}: page ${amp[i]}, API ${a.peak.y1 / k}`);
+  }
+  expect(mark.filter((m) => m != null).length === 1 && mark[4] === amp[4] && x[4] === 1, `design mark ${mark}`);
+  const [dx, damp] = await page.evaluate(() => window.ftmdPlots.detune.data.slice(0, 2).map((a) => Array.from(a)));
+  const a = await api("response", { system: { ...applied, omega_a: er.omega_a * 1.1 }, omega: band });
+  expect(dx[8] === 10 && Math.abs(damp[8] - a.peak.y1) < 1e-12 * damp[8], `+10 %: page ${damp[8]}, API ${a.peak.y1}`);
+  expect(/equivalent-damping peak/.test(await text(page, "#card-robust .hint")), "the method is not stated");
+});
+
+await check("item 6: the robust request sends fe_range from the form", async () => {
+  await page.check("#des-robust");
+  await page.fill("#des-range-from", "0.5");
+  await page.fill("#des-range-to", "2");
+  const sent = [];
+  await page.route("**/design", async (route) => { sent.push(JSON.parse(route.request().postData())); await route.continue(); });
+  await redraw(page, "designs", () => page.click("#run-design"));
+  await page.unroute("**/design");
+  const mm = sent.find((b) => b.criterion === "minmax");
+  expect(mm && mm.fe_range && mm.fe_range.from === 0.5 && mm.fe_range.to === 2, JSON.stringify(sent));
+  expect(!sent.find((b) => b.criterion === "equal-resonance").fe_range, "equal resonance got a range");
+  await page.uncheck("#des-robust");
+  await redraw(page, "designs", () => page.click("#run-design"));
+});
+
 await check("an inverse design shows the achieved peak next to the target, as the API computes it", async () => {
   await page.fill("#inv-ya", "5");
   await redraw(page, "designs", () => page.click("#run-inverse"));
   const inv = await api("inverse-design", { fe: 1, xi1: 0.01, ya: 5, criterion: "equal-resonance" });
-  const row = await page.$eval("#design-table tbody tr:first-child", (tr) => [...tr.cells].map((c) => c.textContent));
-  const p5 = (v) => String(Number(v.toPrecision(5)));
-  // columns: criterion, r, ωa, μ, ξ2, peak ω, achieved peak, target
-  // A peak above the target is flagged (the paper's criterion aims at the stuck amplitude).
-  const achieved = p5(inv.peak.y1) + (inv.peak.y1 > 5 ? " ▲" : "");
-  expect(row[1] === p5(inv.r) && row[6] === achieved && row[7] === "5",
+  const row = (await rows(page, "#design-table"))[0];
+  // columns: design, r, ωa, ξ2, μ, peak equivalent, peak exact, difference, target, meets target
+  expect(row[1] === p5(inv.r) && row[5] === p5(inv.peak.y1) && row[8] === "5",
          `row ${row.join("|")} vs API r ${inv.r} peak ${inv.peak.y1}`);
+  const meets = inv.meets_target === undefined ? "not checked (no exact peak)" : inv.meets_target ? "yes" : "NO";
+  expect(row[9] === meets, `meets target "${row[9]}", API ${inv.meets_target}`);
   expect(await pixels(page, "designs", [0xc9, 0x2a, 0x2a]) > 100, "no target line");
-  await page.$eval("#h-designs", (e) => e.scrollIntoView());
-  await page.screenshot({ path: `${shots}/inverse-1440.png` });
+  await axeClean(page, "inverse design");
 });
-
-// The system the page holds now (the applied design, as its inputs show it).
-const shown = async () => Object.fromEntries(await Promise.all(
-  Object.keys(FIG2).map(async (k) => [k, Number(await page.inputValue(`#nd-${k}`))])));
 
 await check("clicking the response plot shows the time history at that frequency", async () => {
   const over = await page.$("#plot-response .u-over");
@@ -272,19 +595,19 @@ await check("clicking the response plot shows the time history at that frequency
   const at = Number(await page.inputValue("#sim-at"));
   // 3/4 across the axis 0.5..1.5, to a pixel.
   expect(Math.abs(at - 1.25) < 0.01, `simulated at ω = ${at}`);
-  const sim = await api("simulate", { system: await shown(), omega: at });
-  const t = await text(page, "#sim-readout");
-  expect(t.includes(String(Number(sim.steady.y1.toPrecision(5)))), `"${t}" vs API ${sim.steady.y1}`);
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const sim = await api("simulate", { system: applied, omega: at });
+  expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), `vs API ${sim.steady.y1}`);
 });
 
 await check("the time-domain method plots the API's exact response", async () => {
   await page.fill("#points", "61");
   await page.selectOption("#method", "time-domain");
   await redraw(page, "response", () => page.click("#compute"));
-  const answer = await api("response", { system: await shown(),
-                                         omega: { ...RANGE, points: 61 }, method: "time-domain" });
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const answer = await api("response", { system: applied, omega: { ...RANGE, points: 61 }, method: "time-domain" });
   const { body } = await downloadText(page, () => page.click("#csv"));
-  sameAsApi(parseCsv(body.toString()), answer);
+  sameAsApi(parseCsv(body.toString()).cols, answer);
   expect((await text(page, "#status")).includes("time-domain"), await text(page, "#status"));
 });
 
@@ -293,66 +616,236 @@ await check("keyboard only: a frequency typed in the time-history field and Ente
   await page.keyboard.press("Control+A");
   await page.keyboard.type("0.7");
   await redraw(page, "sim", () => page.keyboard.press("Enter"));
-  const sim = await api("simulate", { system: await shown(), omega: 0.7 });
-  const t = await text(page, "#sim-readout");
-  expect(t.includes(String(Number(sim.steady.y1.toPrecision(5)))), `"${t}" vs API ${sim.steady.y1}`);
+  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
+  const sim = await api("simulate", { system: applied, omega: 0.7 });
+  expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), `vs API ${sim.steady.y1}`);
 });
 
-await check("SI units: the same Fig. 2 system in Hz and metres", async () => {
-  await page.goto(base + "/");
-  await ready(page);
+await check("item 2: switching units converts the system and every card both ways", async () => {
+  await open(page);
+  await redraw(page, "designs", () => page.click("#run-design"));
   await redraw(page, "response", () => page.check("#units-si"));
+  // Fig. 2 in the SI structure of the form (m1 10 t, f1 2 Hz, F0 5 kN):
+  // ζ = 100 ξ, m2/m1 = 100 r %, f2 = ωa f1, N = F0/fe = F0 (left empty).
+  for (const [id, v] of [["si-zeta1", "1"], ["si-ratio", "10"], ["si-m2", "1000"], ["si-f2", "2"],
+                         ["si-zeta2", "1"], ["si-slip", "1000"], ["si-normal", ""], ["si-from", "1"], ["si-to", "3"]])
+    expect(await page.inputValue(`#${id}`) === v, `${id} = "${await page.inputValue(`#${id}`)}", expected "${v}"`);
+  // x_s = N/k1 = 5000 / (10000 (4π)²) m; the peak is Fig. 2's, scaled.
+  const xs = 5000 / (10000 * (4 * Math.PI) ** 2);
   const t = await text(page, "#peak");
-  // SI defaults m1 = 2 kg, k1 = 800 N/m: ω1 = 20 rad/s, x_s = N/k1 = 10/800 m,
-  // and k2, c1, c2, F0/N make the Fig. 2 system, so the peak is Fig. 2's.
-  const f = fig2.peak.omega * 20 / (2 * Math.PI), x1 = fig2.peak.y1 * 10 / 800;
-  const nums = [...t.matchAll(/= ([0-9.e+-]+)/g)].map((m) => Number(m[1]));
-  expect(Math.abs(nums[0] / x1 - 1) < 1e-4 && Math.abs(nums[1] / f - 1) < 1e-4,
-         `"${t}" vs x1 ${x1} m at ${f} Hz`);
-  expect((await page.$eval("#plot-response", (e) => e.textContent)).includes("Hz"), "no Hz axis");
-  expect(page.url().includes("units=si"), page.url());
-  await page.screenshot({ path: `${shots}/si-1440.png` });
+  expect(close(siValue(t, "m"), fig2.peak.y1 * xs, 1e-4), `"${t}" vs ${fig2.peak.y1 * xs} m`);
+  const head = await page.$$eval("#design-table thead th", (ths) => ths.map((h) => h.textContent));
+  expect(head.includes("f2 (Hz)"), `design table not converted: ${head.join("|")}`);
+  const row = (await rows(page, "#design-table"))[0];
+  expect(close(siValue(row[1], "Hz"), er.omega_a * 2, 1e-4), `f2 ${row[1]} vs ${er.omega_a * 2} Hz`);
+  expect((await staleCards(page)).length === 0, `out of date after the switch: ${(await staleCards(page)).join(", ")}`);
+  expect(/Hz/.test(await text(page, "#sim-readout")), `time history not converted: ${await text(page, "#sim-readout")}`);
+  await axeClean(page, "SI after the switch");
+  await redraw(page, "response", () => page.check("#units-nd"));
+  for (const [k, v] of Object.entries(FIG2))
+    expect(Number(await page.inputValue(`#nd-${k}`)) === v, `back: nd-${k} = ${await page.inputValue(`#nd-${k}`)}`);
+  expect((await rows(page, "#design-table"))[0][1] === p5(er.omega_a), "design table not converted back");
+  expect((await staleCards(page)).length === 0, "out of date after switching back");
 });
 
-await check("SI units: the CSV holds the API's metres and hertz", async () => {
-  const phys = { m1: 2, k1: 800, c1: 0.8, m2: 0.2, k2: 80, c2: 0.08, mu: 0.2, normal_force: 10, force: 10 };
-  const answer = await api("response", { physical: phys, frequency_hz: { from: 1.6, to: 4.8, points: 401 } });
-  const cols = parseCsv((await downloadText(page, () => page.click("#csv"))).body.toString());
+// ---- the designer's workflow, in SI ------------------------------------
+
+const phys = physicalOf(DESIGNER);
+const designerRange = { from: 1.4, to: 2.6, points: 401 };
+await check("SI workflow: the structure in Hz and %, k and c derived as k = m (2π f)², c = 2 ζ m (2π f)", async () => {
+  await open(page, "?units=si");
+  await fillSI(page, DESIGNER);
+  const d = await text(page, "#si-derived");
+  // The issue's hand computation: k1 = 1 579 137 N/m, c1 = 2513.3 N s/m.
+  expect(d.includes("k1 = 1.5791 MN/m") && d.includes("c1 = 2.5133 kN s/m"), d);
+  expect(close(siValue(d.split("k2 =")[1], "N/m"), phys.k2, 1e-4), `${d} vs k2 ${phys.k2}`);
+  await redraw(page, "response", () => page.click("#compute"));
+  const answer = await api("response", { physical: phys, frequency_hz: designerRange });
+  const t = await text(page, "#peak");
+  expect(close(siValue(t, "m"), answer.peak.x1, 1e-4) && t.includes("mm"), `"${t}" vs API ${answer.peak.x1} m`);
+  expect(t.includes("slip force μN = 1 kN"), t);
+  await axeClean(page, "SI response");
+});
+
+await check("SI: the response CSV holds the API's metres and hertz, with the SI parameters", async () => {
+  const answer = await api("response", { physical: phys, frequency_hz: designerRange });
+  const { cols, comments } = parseCsv((await downloadText(page, () => page.click("#csv"))).body.toString());
   sameAsApi(cols, answer);
   for (const k of ["frequency_hz", "x1", "x2"])
     answer[k].forEach((v, i) => expect(Number(cols[k][i]) === v, `${k}[${i}] = ${cols[k][i]}, API ${v}`));
+  expect(comments.some((c) => c.includes("m1=10000 kg") && c.includes("force=5000 N")), comments.join(" / "));
 });
 
-await check("SI units: a design applied sets k2, c2 and μ from the API's SI design", async () => {
+let siEr;
+await check("SI workflow: design, apply, exact check", async () => {
   await redraw(page, "designs", () => page.click("#run-design"));
-  const d = await api("design", { physical: { m1: 2, k1: 800, c1: 0.8, m2: 0.2, normal_force: 10, force: 10 },
-                                  criterion: "equal-resonance" });
-  await redraw(page, "response", () => page.click("#design-table tbody tr:first-child button.apply"));
-  for (const [id, v] of [["#si-k2", d.k2], ["#si-c2", d.c2], ["#si-mu", d.mu]])
-    expect(Number(await page.inputValue(id)) === v, `${id} = ${await page.inputValue(id)}, API ${v}`);
+  siEr = await api("design", { physical: { m1: phys.m1, k1: phys.k1, c1: phys.c1, m2: phys.m2, normal_force: 5000, force: 5000 },
+                               criterion: "equal-resonance" });
+  const row = (await rows(page, "#design-table"))[0];
+  // columns: design, f2, ζ2, slip force, k2, c2, peak equivalent, ...
+  expect(close(siValue(row[1], "Hz"), siEr.omega_a * 2, 1e-4) && close(siValue(row[3], "N"), siEr.mu * 5000, 1e-4) &&
+         close(siValue(row[4], "N/m"), siEr.k2, 1e-4) && close(siValue(row[6], "m"), siEr.peak.x1, 1e-4),
+         `row ${row.join("|")} vs API f2 ${siEr.omega_a * 2} Hz, μN ${siEr.mu * 5000} N, peak ${siEr.peak.x1} m`);
+  await redraw(page, "sim", () => page.click("#design-table tbody tr:first-child button.apply"));
+  await idle(page);
+  expect(close(Number(await page.inputValue("#si-f2")), siEr.omega_a * 2, 1e-5), "f2 not applied");
+  expect(close(Number(await page.inputValue("#si-slip")), siEr.mu * 5000, 1e-5), "slip force not applied");
+  expect(close(siValue(await text(page, "#peak"), "m"), siEr.peak.x1, 1e-3), "the applied peak is not the design's");
+  expect((await staleCards(page)).length === 0, `out of date after Apply: ${(await staleCards(page)).join(", ")}`);
+  await page.click("#exact-check");
+  await page.waitForFunction(() => /^Exact check \(/.test(document.getElementById("exact-readout").textContent));
+  await idle(page);
+  const ex = siValue(await text(page, "#exact-readout"), "m");
+  expect(close(ex, siEr.peak.x1, 0.1), `exact ${ex} m vs equivalent ${siEr.peak.x1} m`);
+  await page.click("#design-table tbody tr:nth-child(2) button.pin");
+  await page.click("#design-table tbody tr:last-child button.pin");
+  await page.click("#pin-current");
+  await page.waitForFunction(() => document.querySelectorAll("#compare-table tbody tr").length === 3);
+  await idle(page);
+  await axeClean(page, "SI designs");
+  await noOverflow(page, "SI designs");
+  await page.screenshot({ path: `${shots}/si-1440.png`, fullPage: true });
+  await (await page.$("#card-compare")).screenshot({ path: `${shots}/compare-si-1440.png` });
 });
 
-await check("SI units: an invalid mass shows its refusal next to m1", async () => {
+await check("item 7: the primary's acceleration on request, (2π f)² x1 of the API's answer", async () => {
+  await redraw(page, "response", () => page.check("#accel"));
+  const s = await page.evaluate(() => {
+    const u = window.ftmdPlots.response;
+    const j = u.series.findIndex((x) => x.label === "primary acceleration");
+    return [j, Array.from(u.data[0]), Array.from(u.data[j] || [])];
+  });
+  expect(s[0] > 0, "no acceleration series");
+  const applied = { ...phys, k2: phys.m2 * (2 * Math.PI * Number(await page.inputValue("#si-f2"))) ** 2,
+                    mu: Number(await page.inputValue("#si-slip")) / 5000 };
+  applied.c2 = 2 * Number(await page.inputValue("#si-zeta2")) / 100 * phys.m2 * 2 * Math.PI * Number(await page.inputValue("#si-f2"));
+  const a = await api("response", { physical: applied, frequency_hz: designerRange });
+  for (const i of [0, 150, 400]) {
+    const want = (2 * Math.PI * a.frequency_hz[i]) ** 2 * a.x1[i];
+    expect(close(s[2][i], want, 1e-6), `point ${i}: page ${s[2][i]}, (2πf)² x1 = ${want}`);
+  }
+  await redraw(page, "response", () => page.uncheck("#accel"));
+});
+
+await check("item 8: Print report: inputs, chosen design, alternatives, method, version; A4 without clipping", async () => {
+  await page.evaluate(() => { window.print = () => { document.body.dataset.printed = "yes"; }; });
+  await page.click("#print");
+  await page.waitForSelector("body[data-printed=yes]");
+  const body = await text(page, "#report-body");
+  const version = (await (await fetch(`${base}/openapi.json`)).json()).info.version;
+  for (const s of [`ftmd ${version}`, "m1 mass (kg)", "10000", "Chosen design: equal resonance", "min-max",
+                   "Method and caveats", "Exact check (time domain"])
+    expect(body.includes(s), `no "${s}" in the report`);
+  // A4 portrait with 12 mm margins: 186 mm = 703 CSS px of content.
+  await page.emulateMedia({ media: "print" });
+  await page.setViewportSize({ width: 703, height: 1000 });
+  await page.waitForFunction(() => document.documentElement.scrollWidth <= innerWidth);
+  const hidden = await page.$$eval("aside, .tools, #print", (els) => els.every((e) => getComputedStyle(e).display === "none"));
+  expect(hidden, "controls are printed");
+  const wide = await page.$$eval("main *", (els) => els.filter((e) => e.getBoundingClientRect().right > innerWidth + 0.5)
+    .map((e) => e.tagName + "." + e.className).slice(0, 5));
+  expect(wide.length === 0, `clipped on A4: ${wide.join(", ")}`);
+  await page.screenshot({ path: `${shots}/report-print.png`, fullPage: true });
+  const pdf = await page.pdf({ format: "A4", printBackground: true });
+  writeFileSync(`${shots}/report.pdf`, pdf);
+  expect(pdf.subarray(0, 4).toString() === "%PDF" && pdf.length > 20000, `${pdf.length} bytes`);
+  await page.emulateMedia({ media: "screen" });
+  await page.setViewportSize({ width: 1440, height: 900 });
+});
+
+await check("item 2: distinct ticks with prefixes at µm amplitudes and over 3–10 Hz", async () => {
+  // F0 = 5 N on the 10 t structure: amplitudes of tens of µm.
+  await fillSI(page, { ...DESIGNER, force: 5, slip: 1 });
+  await page.fill("#si-from", "3");
+  await page.fill("#si-to", "10");
+  await page.fill("#si-f1", "5");
+  await page.fill("#si-f2", "4.9");
+  await redraw(page, "response", () => page.click("#compute"));
+  const axes = await page.evaluate(() => window.ftmdPlots.response.axes.slice(0, 2).map((a) => a._values));
+  for (const [i, unit] of [[0, "Hz"], [1, "m"]]) {
+    const ticks = axes[i].filter((v) => v);
+    expect(ticks.length >= 3 && new Set(ticks).size === ticks.length, `axis ${i}: ${ticks.join(" | ")}`);
+    expect(ticks.every((v) => v.endsWith(unit)), `axis ${i} lacks the unit: ${ticks.join(" | ")}`);
+  }
+  expect(axes[1].some((v) => v && v.endsWith("µm")), `amplitude ticks ${axes[1].join(" | ")}`);
+  expect(/µm/.test(await text(page, "#peak")), await text(page, "#peak"));
+});
+
+await check("SI refusals in the designer's terms: time-domain budget at points, an unreachable x1 in mm and kN", async () => {
+  await open(page, "?units=si");
+  await page.fill("#points", "2001");
+  await page.selectOption("#method", "time-domain");
+  await page.click("#compute");
+  const msg = await page.waitForSelector("#points-error");
+  expect(/at most \d+ points/.test(await msg.textContent()), await msg.textContent());
+  await axeClean(page, "points refused");
+  await page.fill("#points", "401");
+  await page.selectOption("#method", "equivalent");
+  await redraw(page, "response", () => page.click("#compute"));
+  await page.fill("#inv-max", "1");
+  await page.click("#run-inverse");
+  const inv = await page.waitForSelector("#inv-max-error");
+  await idle(page);
+  const t = await inv.textContent();
+  expect(/x1 under 1 mm/.test(t) && /F0 = 5 kN/.test(t), t);
+  await page.fill("#inv-max", "5");
+});
+
+await check("SI: a non-number is refused next to its field, and an invalid mass next to m1", async () => {
+  await page.fill("#si-f1", "two");
+  await page.click("#compute");
+  expect(/not a number/.test(await text(page, "#si-f1-error")), await text(page, "#si-f1-error"));
+  await page.fill("#si-f1", "2");
   await page.fill("#si-m1", "0");
   await page.click("#compute");
   const msg = await page.waitForSelector("#si-m1-error");
   expect((await msg.textContent()).length > 0, "empty message");
-  await page.fill("#si-m1", "2");
+  await page.fill("#si-m1", "10000");
+  await redraw(page, "response", () => page.click("#compute"));
 });
 
-await check("readable at 375 px: nothing wider than the screen", async () => {
-  const phone = await browser.newContext({ viewport: { width: 375, height: 812 }, deviceScaleFactor: 2 });
-  phone.on("request", (r) => requests.push(r.url()));
-  const p = await phone.newPage();
-  await p.goto(base + "/");
-  await ready(p);
-  const w = await p.evaluate(() => document.documentElement.scrollWidth);
-  await p.screenshot({ path: `${shots}/default-375.png`, fullPage: true });
-  await p.screenshot({ path: `${shots}/default-375-top.png` });
-  await p.$eval("#h-response", (e) => e.scrollIntoView());
-  await p.screenshot({ path: `${shots}/default-375-response.png` });
-  await phone.close();
-  expect(w <= 375, `page is ${w} px wide`);
+// ---- item 1: no horizontal overflow, at three widths, after every action
+
+for (const width of [375, 768, 1440]) {
+  await check(`item 1: at ${width} px nothing widens the page after any action, and axe-core finds nothing`, async () => {
+    const p = await newPage(width, 800);
+    const step = async (what, action) => { await action(); await idle(p); await noOverflow(p, `${width} px, ${what}`); };
+    await step("load", () => open(p, "?units=si"));
+    await axeClean(p, `${width} px default`);
+    await p.screenshot({ path: `${shots}/default-${width}.png` });
+    await step("compute", () => redraw(p, "response", () => p.click("#compute")));
+    await step("design", () => redraw(p, "designs", () => p.click("#run-design")));
+    await step("apply", () => redraw(p, "sim", () => p.click("#design-table tbody tr:first-child button.apply")));
+    await step("pin", () => redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(2) button.pin")));
+    await step("pin current", () => redraw(p, "compare", () => p.click("#pin-current")));
+    await step("exact check", async () => {
+      await p.click("#exact-check");
+      await p.waitForFunction(() => /^Exact check \(/.test(document.getElementById("exact-readout").textContent));
+    });
+    await step("table views", async () => { for (const b of await p.$$("button.as-table")) await b.click(); });
+    await step("inverse design", async () => {
+      await p.click("#run-inverse");
+      await p.waitForFunction(() => /^Smallest/.test(document.querySelector("#design-table caption").textContent));
+    });
+    await step("edit (stale)", () => p.fill("#si-m1", "12000"));
+    await step("units switch", () => redraw(p, "response", () => p.check("#units-nd")));
+    await step("log axis", () => redraw(p, "response", () => p.check("#logy")));
+    await axeClean(p, `${width} px after every action`);
+    await p.screenshot({ path: `${shots}/after-actions-${width}.png`, fullPage: true });
+    await p.context().close();
+  });
+}
+
+await check("item 1: plots resize with their card", async () => {
+  const p = await newPage(1440, 900);
+  await open(p);
+  const w1 = await p.evaluate(() => window.ftmdPlots.response.width);
+  await p.setViewportSize({ width: 800, height: 900 });
+  await p.waitForFunction(() => Math.abs(window.ftmdPlots.response.width -
+    document.getElementById("plot-response").clientWidth) <= 1 && window.ftmdPlots.response.width < 800);
+  const w2 = await p.evaluate(() => window.ftmdPlots.response.width);
+  await p.context().close();
+  expect(w2 < w1, `width ${w1} -> ${w2}`);
 });
 
 await check("every input has a label", async () => {

@@ -21,7 +21,7 @@ start_server --quiet || fail "the server did not start: $(cat "$TMP/log")"
 
 mkdir -p "$BUILD/screenshots"
 # The whole browser run is bounded: no test can hang the suite.
-timeout 240 node tests/web/page.mjs "$URL" "$BUILD/screenshots"
+timeout 900 node tests/web/page.mjs "$URL" "$BUILD/screenshots"
 rc=$?
 stop_server
 [ "$rc" -eq 124 ] && { echo "not ok - the browser suite timed out"; echo "0 passed, 1 failed"; }
