@@ -1,0 +1,50 @@
+/* What design and inverse-design share: the criterion, the top level of
+ * either form, and the list of designs they answer. */
+#ifndef FAPI_DESIGNS_H
+#define FAPI_DESIGNS_H
+
+#include "request.h"
+
+/* The criterion names, indexed by ftmd_criterion. */
+extern const char *const fapi_designs_criteria[];
+
+/* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
+ * fixes it otherwise), a number or "optimize" (sets opt->optimize_xi2). */
+int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
+                                double *xi2, ftmd_design_options *opt);
+
+/* fe_range {from, to}, or force_range in N for an SI request, into
+ * opt->fe_lo, fe_hi (nondimensional, holding fe); min-max criteria only. */
+int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
+                            ftmd_criterion c, double fe,
+                            ftmd_design_options *opt);
+
+/* Opens the top level with the members of its form: SI when it has
+ * "physical", else nondimensional (the members flat). */
+int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
+                          const char *const *flat, fapi_fault *fault);
+
+/* Checks r, fe, xi1 and xi2 with the system's ranges (ωa = 1 and μ = 0 stand
+ * in for the unknowns), naming the member at fault. */
+int fapi_designs_validate(fapi_input *in, double r, double fe, double xi1,
+                          double xi2, fapi_fault *fault);
+
+/* The design to build (d[0]) at the top level, the others (n >= 1 in all)
+ * in "alternatives"; with_r: the designs have their own r (inverse). */
+void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
+                               const ftmd_inverse_design *d, size_t n,
+                               int evaluations);
+
+/* viscous_baseline {(r,) omega_a, xi2, peak}, for an SI request also (m2,)
+ * k2 and c2; with_r for inverse designs. */
+void fapi_designs_emit_viscous(fapi_out *o, const fapi_input *in,
+                               const ftmd_viscous_inverse *v, int with_r);
+
+/* The caller's threads and progress into the options of a design. */
+void fapi_designs_options(const fapi_context *ctx, ftmd_design_options *opt);
+
+/* criterion and, for an SI request, the physical echo. */
+void fapi_designs_emit_head(fapi_out *o, const fapi_input *in,
+                            ftmd_criterion c);
+
+#endif
