@@ -502,8 +502,11 @@
                          paths: () => null, points: {show: true, size: 7, fill: COLORS.exact}});
             data.push(pts);
         }
+        /* The uncontrolled resonance is ~1/(2 ξ1) times higher: clip it
+         * above the curves with the absorber so that those stay readable. */
+        const top = Math.max(...[1, 3, 4, 5].flatMap((j) => data[j].filter((y) => y != null)));
         draw('response', {label: v.xLabel, unit: v.u.freq}, series, data,
-             {amplitude: true, yLabel: 'amplitude', yUnit: v.u.len, scales, hooks: {ready: [onClickAt]}});
+             {amplitude: true, yLabel: 'amplitude', yUnit: v.u.len, scales, hooks: {ready: [onClickAt]}, yMax: 1.15 * top});
         const pk = a.peak;
         $('peak').textContent = `Peak ${L(1)} = ${showValue(v.len(pk.y1), v.u.len)} at ${v.freqName} = ` +
             `${showValue(v.freq(pk.omega), v.u.freq)} (${a.method} method)` +
@@ -884,7 +887,7 @@
         }
         const exact = d.peak_exact ? d.peak_exact.y1 : (d.linear ? d.peak.y1 : null);
         cells.push([v.len(d.peak.y1), v.u.len], [exact == null ? null : v.len(exact), v.u.len],
-                   [exact == null ? null : (exact / d.peak.y1 - 1) * 100, '%']);
+                   [exact == null ? null : Number(((exact / d.peak.y1 - 1) * 100).toFixed(2)), '%']);
         if (kind === 'inverse') {
             const ya = designs.target;
             cells.push([ya == null ? null : v.len(ya), v.u.len]);
@@ -1010,6 +1013,7 @@
 
     function applyDesign(d, m, name) {
         state.applied = name;
+        state.appliedDesign = {sys: designSystem(d, m), robustness: d.robustness};
         /* six digits: a relative change of 1e-6 moves no peak visibly */
         const set = (id, val) => { $(id).value = String(Number(val.toPrecision(6))); };
         if (si()) {
@@ -1076,7 +1080,7 @@
     }
     function compareColumns(v) {
         return ['design', v.si ? 'mass m2' : 'r', v.si ? 'f2' : 'ωa', v.si ? 'ζ2' : 'ξ2', v.si ? 'slip force μN' : 'slip force μ',
-                'peak in range (equivalent)', 'exact peak (from its design)', 'largest stroke'];
+                'peak in range (equiv.)', 'exact peak (its design)', 'largest stroke'];
     }
     function renderCompare() {
         if (!state.compare || state.compare.answers.length !== state.pins.length) return;
@@ -1134,12 +1138,14 @@
             if (run === robustRun) busy(['robust'], false);
         }
     }
-    /* The server's exact robustness of the applied design, when it sent one. */
-    function serverRobustness() {
-        const ds = state.designs;
-        if (!ds) return null;
-        const row = ds.rows.find((r) => r.answer && r.answer.robustness);
-        return row ? row.answer.robustness : null;
+    /* The server's exact robustness of the applied design, when it sent
+     * one and the system is still that design (to the six digits Apply
+     * writes). */
+    function serverRobustness(sys) {
+        const ap = state.appliedDesign;
+        if (!ap || !ap.robustness) return null;
+        const same = ND.every((k) => Math.abs(sys[k] - ap.sys[k]) <= 1e-5 * Math.max(Math.abs(ap.sys[k]), 1e-12));
+        return same ? ap.robustness : null;
     }
     function renderRobust() {
         if (!state.robust) return;
@@ -1153,7 +1159,7 @@
             {label: 'amplification (equivalent)', stroke: COLORS.stick, unit: ''},
             {label: 'design force', stroke: COLORS.target, width: 0, paths: () => null, points: {show: true, size: 12, fill: COLORS.target}, unit: ''},
         ];
-        const exact = serverRobustness();
+        const exact = serverRobustness(m.sys);
         if (exact) {
             data = uPlot.join([data, [exact.fe.map(v.force), exact.amplification]]);
             series.push({label: 'exact (server, design answer)', stroke: COLORS.exact, width: 0, paths: () => null,

@@ -569,8 +569,24 @@ await check("item 6: the robust request sends fe_range from the form", async () 
   const mm = sent.find((b) => b.criterion === "minmax");
   expect(mm && mm.fe_range && mm.fe_range.from === 0.5 && mm.fe_range.to === 2, JSON.stringify(sent));
   expect(!sent.find((b) => b.criterion === "equal-resonance").fe_range, "equal resonance got a range");
+  // Applied, a design that carries the server's exact robustness shows it as points.
+  const answer = await api("design", mm);
+  if (answer.robustness) {
+    await redraw(page, "robust", () => page.click("#design-table tbody tr:nth-child(2) button.apply"));
+    const pts = await page.evaluate(() => {
+      const u = window.ftmdPlots.robust;
+      const j = u.series.findIndex((x) => /exact \(server/.test(x.label));
+      return j < 0 ? null : [Array.from(u.data[0]), Array.from(u.data[j])];
+    });
+    expect(pts, "no exact robustness points");
+    answer.robustness.fe.forEach((fe, i) => {
+      const k = pts[0].indexOf(fe);
+      expect(k >= 0 && pts[1][k] === answer.robustness.amplification[i], `fe ${fe}: page ${pts[1][k]}, API ${answer.robustness.amplification[i]}`);
+    });
+  }
   await page.uncheck("#des-robust");
   await redraw(page, "designs", () => page.click("#run-design"));
+  await redraw(page, "sim", () => page.click("#design-table tbody tr:first-child button.apply"));
 });
 
 await check("an inverse design shows the achieved peak next to the target, as the API computes it", async () => {
@@ -704,6 +720,7 @@ await check("SI workflow: design, apply, exact check", async () => {
   await idle(page);
   await axeClean(page, "SI designs");
   await noOverflow(page, "SI designs");
+  await page.$$eval(".table-wrap", (els) => els.forEach((e) => { e.scrollLeft = 0; }));
   await page.screenshot({ path: `${shots}/si-1440.png`, fullPage: true });
   await (await page.$("#card-compare")).screenshot({ path: `${shots}/compare-si-1440.png` });
 });
@@ -746,6 +763,7 @@ await check("item 8: Print report: inputs, chosen design, alternatives, method, 
     .map((e) => e.tagName + "." + e.className).slice(0, 5));
   expect(wide.length === 0, `clipped on A4: ${wide.join(", ")}`);
   await page.screenshot({ path: `${shots}/report-print.png`, fullPage: true });
+  await page.screenshot({ path: `${shots}/report-page1.png`, clip: { x: 0, y: 0, width: 703, height: 1030 } });
   const pdf = await page.pdf({ format: "A4", printBackground: true });
   writeFileSync(`${shots}/report.pdf`, pdf);
   expect(pdf.subarray(0, 4).toString() === "%PDF" && pdf.length > 20000, `${pdf.length} bytes`);
