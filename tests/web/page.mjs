@@ -386,6 +386,8 @@ const CRIT = { "equal resonance": { criterion: "equal-resonance" }, "min-max": {
 const designs = {};
 for (const [name, c] of Object.entries(CRIT)) designs[name] = await api("design", { r: 0.1, fe: 1, xi1: 0.01, ...c });
 const er = designs["equal resonance"];
+// Fig. 2's structure with the equal-resonance absorber, as Apply sets it.
+const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
 
 await check("item 4: a design runs every criterion; each row is the API's answer or says the server lacks it", async () => {
   await redraw(page, "designs", () => page.click("#run-design"));
@@ -474,7 +476,6 @@ await check("item 3: applying the equal-resonance design refreshes every card: n
   const t = await text(page, "#peak");
   const y = Number(/\|Y1\| = ([0-9.e+-]+)/.exec(t)[1]);
   expect(Math.abs(y / er.peak.y1 - 1) < 1e-3, `peak ${y} vs design's ${er.peak.y1}`);
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const at = Number(await page.inputValue("#sim-at"));
   const sim = await api("simulate", { system: applied, omega: at });
   expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), "the time history is not the applied system's");
@@ -487,7 +488,6 @@ await check("item 4: the exact check overlays the API's time-domain answer and s
   await idle(page);
   // The page checks every 5th of the 401 frequencies (81 points) and the last.
   const omega = fig2.omega.filter((_, i) => i % 5 === 0 || i === 400);
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const exact = await api("response", { system: applied, omega, method: "time-domain" });
   const t = await text(page, "#exact-readout");
   expect(t.includes(p5(exact.peak.y1)), `"${t}" vs API ${exact.peak.y1}`);
@@ -544,7 +544,6 @@ await check("every plot downloads as a PNG", async () => {
 });
 
 await check("item 6: robustness against force level and detuning is the API's peak / fe, the design force marked", async () => {
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const band = { from: 0.3, to: 2.5, points: 881 };
   const [x, amp, mark] = await page.evaluate(() => window.ftmdPlots.robust.data.slice(0, 3).map((a) => Array.from(a)));
   for (const [i, k] of [[0, 0.25], [8, 4]]) {
@@ -611,7 +610,6 @@ await check("clicking the response plot shows the time history at that frequency
   const at = Number(await page.inputValue("#sim-at"));
   // 3/4 across the axis 0.5..1.5, to a pixel.
   expect(Math.abs(at - 1.25) < 0.01, `simulated at ω = ${at}`);
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const sim = await api("simulate", { system: applied, omega: at });
   expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), `vs API ${sim.steady.y1}`);
 });
@@ -620,7 +618,6 @@ await check("the time-domain method plots the API's exact response", async () =>
   await page.fill("#points", "61");
   await page.selectOption("#method", "time-domain");
   await redraw(page, "response", () => page.click("#compute"));
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const answer = await api("response", { system: applied, omega: { ...RANGE, points: 61 }, method: "time-domain" });
   const { body } = await downloadText(page, () => page.click("#csv"));
   sameAsApi(parseCsv(body.toString()).cols, answer);
@@ -632,7 +629,6 @@ await check("keyboard only: a frequency typed in the time-history field and Ente
   await page.keyboard.press("Control+A");
   await page.keyboard.type("0.7");
   await redraw(page, "sim", () => page.keyboard.press("Enter"));
-  const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
   const sim = await api("simulate", { system: applied, omega: 0.7 });
   expect((await text(page, "#sim-readout")).includes(p5(sim.steady.y1)), `vs API ${sim.steady.y1}`);
 });
@@ -733,10 +729,10 @@ await check("item 7: the primary's acceleration on request, (2π f)² x1 of the 
     return [j, Array.from(u.data[0]), Array.from(u.data[j] || [])];
   });
   expect(s[0] > 0, "no acceleration series");
-  const applied = { ...phys, k2: phys.m2 * (2 * Math.PI * Number(await page.inputValue("#si-f2"))) ** 2,
+  const appliedSI = { ...phys, k2: phys.m2 * (2 * Math.PI * Number(await page.inputValue("#si-f2"))) ** 2,
                     mu: Number(await page.inputValue("#si-slip")) / 5000 };
-  applied.c2 = 2 * Number(await page.inputValue("#si-zeta2")) / 100 * phys.m2 * 2 * Math.PI * Number(await page.inputValue("#si-f2"));
-  const a = await api("response", { physical: applied, frequency_hz: designerRange });
+  appliedSI.c2 = 2 * Number(await page.inputValue("#si-zeta2")) / 100 * phys.m2 * 2 * Math.PI * Number(await page.inputValue("#si-f2"));
+  const a = await api("response", { physical: appliedSI, frequency_hz: designerRange });
   for (const i of [0, 150, 400]) {
     const want = (2 * Math.PI * a.frequency_hz[i]) ** 2 * a.x1[i];
     expect(close(s[2][i], want, 1e-6), `point ${i}: page ${s[2][i]}, (2πf)² x1 = ${want}`);
