@@ -332,7 +332,7 @@
      * never repeat. */
     function axis(label, unit, extra) {
         return Object.assign({
-            label, size: 76, labelSize: 22,
+            label, size: window.innerWidth < 600 ? 58 : 76, labelSize: 22,
             values: (u, splits, axisIdx, space, step) => {
                 const scale = u.scales[u.axes[axisIdx].scale];
                 return scale.distr === 3 ? F.logTicks(splits, unit) : F.ticks(splits, step, unit);
@@ -354,7 +354,7 @@
         const logY = scales.y.distr === 3;
         if (logY) data = data.map((col, j) => (j === 0 || (series[j - 1].scale || 'y') !== 'y' ? col
                                                      : col.map((y) => (y != null && y > 0 ? y : null))));
-        const axes = [axis(x.label, x.unit), axis(e.yLabel || '', e.yUnit || '')];
+        const axes = [axis(x.label, x.unit, {size: 40}), axis(e.yLabel || '', e.yUnit || '')];
         for (const s of e.scales || []) {
             scales[s.key] = {};
             axes.push(axis(s.label, s.unit, {scale: s.key, side: 1, grid: {show: false}}));
@@ -703,7 +703,11 @@
             setFresh('sim', m);
             saveUrl();
         } catch (e) {
-            showError(e, [$('sim-form'), $('system-form')], $('sim-error'));
+            /* The page asks for the default periods: a budget refusal
+             * there is a matter of the frequency. */
+            if (e.problem && e.problem.field === '/periods')
+                markField($('sim-at'), 'too many integration steps for the server at this frequency: choose a higher one');
+            else showError(e, [$('sim-form'), $('system-form')], $('sim-error'));
         } finally {
             if (run === simRun) { busy(['sim'], false); $('simulate').disabled = false; }
         }
@@ -738,8 +742,11 @@
             Object.assign(body, pick('nd-', kind === 'design' ? ['r', 'fe', 'xi1'] : ['fe', 'xi1']));
             if (kind === 'inverse') body.ya = value('inv-ya');
         }
+        /* The range is in % of the design force, the same in both units. */
         if (kind === 'design' && $('des-robust').checked && key !== 'equal-resonance') {
-            const range = {from: value('des-range-from'), to: value('des-range-to')};
+            const force = m.scale ? m.scale.F0 : m.sys.fe;
+            const at = (id) => { const p = value(id); return typeof p === 'number' ? force * p / 100 : p; };
+            const range = {from: at('des-range-from'), to: at('des-range-to')};
             if (m.scale) body.force_range = range; else body.fe_range = range;
         }
         return body;
@@ -1342,8 +1349,6 @@
         $('sim-at-label').textContent = on ? 'at f (Hz)' : 'at ω';
         $('des-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
         $('inv-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
-        for (const l of document.querySelectorAll('.range-label'))
-            l.textContent = (l.htmlFor.endsWith('from') ? 'force from' : 'force to') + (on ? ' (N)' : ' (fe)');
         setRobust();
         updateDerived();
     }
@@ -1373,7 +1378,6 @@
             set('des-xi2', num('des-xi2') * 100); set('inv-xi2', num('inv-xi2') * 100);
             const k1 = m1 * (2 * Math.PI * f1) ** 2;
             set('inv-max', num('inv-ya') * (N / k1) * 1000);
-            set('des-range-from', num('des-range-from') * N); set('des-range-to', num('des-range-to') * N);
         } else {
             const m = model();
             if (m.errors.length) return;
@@ -1382,7 +1386,6 @@
             set('sim-at', num('sim-at') / f1);
             set('des-xi2', num('des-xi2') / 100); set('inv-xi2', num('inv-xi2') / 100);
             set('inv-ya', num('inv-max') / 1000 / m.scale.xs);
-            set('des-range-from', num('des-range-from') / m.scale.N); set('des-range-to', num('des-range-to') / m.scale.N);
         }
     }
     function switchUnits() {

@@ -559,8 +559,9 @@ await check("item 6: robustness against force level and detuning is the API's pe
 
 await check("item 6: the robust request sends fe_range from the form", async () => {
   await page.check("#des-robust");
-  await page.fill("#des-range-from", "0.5");
-  await page.fill("#des-range-to", "2");
+  // 50 % .. 200 % of the design force fe = 1.
+  await page.fill("#des-range-from", "50");
+  await page.fill("#des-range-to", "200");
   const sent = [];
   await page.route("**/design", async (route) => { sent.push(JSON.parse(route.request().postData())); await route.continue(); });
   await redraw(page, "designs", () => page.click("#run-design"));
