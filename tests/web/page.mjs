@@ -827,7 +827,7 @@ for (const width of [375, 768, 1440]) {
     const step = async (what, action) => { await action(); await idle(p); await noOverflow(p, `${width} px, ${what}`); };
     await step("load", () => open(p, "?units=si"));
     await axeClean(p, `${width} px default`);
-    await p.screenshot({ path: `${shots}/default-${width}.png` });
+    await p.screenshot({ path: `${shots}/si-default-${width}.png` });
     await step("compute", () => redraw(p, "response", () => p.click("#compute")));
     await step("design", () => redraw(p, "designs", () => p.click("#run-design")));
     await step("apply", () => redraw(p, "sim", () => p.click("#design-table tbody tr:first-child button.apply")));
