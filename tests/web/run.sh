@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The browser suite: starts the real BUILD/ftmd-server on a free loopback
 # port and drives the page at / in Debian's Chromium through playwright-core
-# (tests/web/page.mjs).  Screenshots go to BUILD/screenshots/.  A missing
-# chromium, node or playwright-core is a failure, not a skip: the page is
-# part of the product.
+# (tests/web/page.mjs).  Screenshots go to BUILD/screenshots/ (the ones in
+# docs/ are copied from there).  A missing chromium, node, playwright-core
+# or axe-core is a failure, not a skip: the page is part of the product.
 # Usage: tests/web/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
@@ -20,7 +20,8 @@ command -v node >/dev/null || fail "node is absent (scripts/install-deps install
 start_server --quiet || fail "the server did not start: $(cat "$TMP/log")"
 
 mkdir -p "$BUILD/screenshots"
-# The whole browser run is bounded: no test can hang the suite.
+# The whole browser run is bounded: no test can hang the suite (a bound,
+# not a speed target: the run takes a few minutes on a busy 2-core machine).
 timeout 900 node tests/web/page.mjs "$URL" "$BUILD/screenshots"
 rc=$?
 stop_server
