@@ -9,10 +9,14 @@
  * converts every card instead of discarding it.  Each card remembers the
  * key of the inputs it was computed from; when the inputs no longer match,
  * the card says so and offers a refresh.  Validation is the API's: a
- * refusal is shown next to the input its JSON Pointer (`field`) names. */
+ * refusal is shown next to the input its JSON Pointer (`field`) names.
+ * Beside it: format.js (numbers and ticks), api.js (requests, the event
+ * stream), derive.js (stroke, friction force, differences). */
 'use strict';
 (function () {
     const F = window.ftmdFormat;
+    const {post} = window.ftmdApi;
+    const {strokeOf, frictionOf, second, first} = window.ftmdDerive;
     const $ = (id) => document.getElementById(id);
     const ND = ['r', 'omega_a', 'xi1', 'xi2', 'mu', 'fe'];
     const COLORS = {
@@ -193,62 +197,6 @@
             card.classList.toggle('busy', on);
             card.setAttribute('aria-busy', String(on));
         }
-    }
-
-    /* ---- talking to the API -------------------------------------------- */
-
-    class Problem extends Error {
-        constructor(p) {
-            super(p.detail || p.title || 'request refused');
-            this.problem = p;
-        }
-    }
-    /* POST BODY to ENDPOINT.  With ON_PROGRESS the page asks for the
-     * server's event stream (text/event-stream: `progress` events, then a
-     * `result`); a server without one answers plain JSON, which is fine. */
-    async function post(endpoint, body, opts) {
-        const o = opts || {};
-        const headers = {'Content-Type': 'application/json'};
-        if (o.onProgress) headers.Accept = 'text/event-stream, application/json';
-        const res = await fetch('/' + endpoint, {method: 'POST', headers, body: JSON.stringify(body), signal: o.signal});
-        if ((res.headers.get('Content-Type') || '').startsWith('text/event-stream'))
-            return readEvents(res, o.onProgress);
-        let json = null;
-        try { json = await res.json(); } catch (e) { /* not JSON: below */ }
-        if (!res.ok || !json) throw new Problem(json || {title: 'HTTP ' + res.status});
-        return json;
-    }
-    function parseEvent(block) {
-        const ev = {event: 'message', data: ''};
-        for (const line of block.split(/\r?\n/)) {
-            const m = /^(event|data): ?(.*)$/.exec(line);
-            if (m && m[1] === 'event') ev.event = m[2];
-            else if (m) ev.data += (ev.data ? '\n' : '') + m[2];
-        }
-        return ev;
-    }
-    async function readEvents(res, onProgress) {
-        const reader = res.body.getReader();
-        const decoder = new TextDecoder();
-        let buffer = '';
-        for (;;) {
-            const {value: chunk, done} = await reader.read();
-            if (done) break;
-            buffer += decoder.decode(chunk, {stream: true});
-            let end;
-            while ((end = buffer.search(/\r?\n\r?\n/)) >= 0) {
-                const ev = parseEvent(buffer.slice(0, end));
-                buffer = buffer.slice(end).replace(/^\r?\n\r?\n/, '');
-                if (!ev.data) continue;
-                const data = JSON.parse(ev.data);
-                if (ev.event === 'progress') onProgress(data);
-                else if (ev.event === 'result' || ev.event === 'message') {
-                    if (data.type && data.status >= 400) throw new Problem(data);
-                    return data;
-                } else if (ev.event === 'problem' || ev.event === 'error') throw new Problem(data);
-            }
-        }
-        throw new Problem({title: 'the event stream ended without a result'});
     }
 
     /* ---- refusals next to their field -------------------------------- */
@@ -434,27 +382,6 @@
         return {stick, slip};
     }
 
-    /* The relative amplitude |Z| = |y2 − y1| of the equivalent-damping
-     * solution, recovered from the API's |Y2|: physics.md §2 gives
-     * Y2 = −D Z/ω² with D = ωa² + iω(2ξ2ωa + c_e/r), c_e = 4μ/(πω|Z|), so
-     * (ωa²|Z|)² + (a|Z| + b)² = (|Y2| ω²)², a = 2ξ2ωaω, b = 4μ/(πr).
-     * Stuck points have no relative motion. */
-    function strokeOf(a) {
-        const s = a.system;
-        return a.omega.map((w, i) => {
-            if (a.regime[i] === 'stick') return 0;
-            const A = 2 * s.xi2 * s.omega_a * w, B = 4 * s.mu / (Math.PI * s.r);
-            const q = s.omega_a ** 4 + A * A, rhs = a.y2[i] * w * w;
-            const disc = A * A * B * B - q * (B * B - rhs * rhs);
-            return disc < 0 ? 0 : Math.max(0, (-A * B + Math.sqrt(disc)) / q);
-        });
-    }
-    /* The friction force amplitude: the slip force while slipping, the
-     * force the contact transmits, μ_lim (Eq 16), while stuck. */
-    function frictionOf(a) {
-        return a.omega.map((w, i) => (a.regime[i] === 'stick' && a.mu_limit[i] != null ? a.mu_limit[i] : a.system.mu));
-    }
-
     /* A click (not the end of a drag-to-zoom) on the response plot
      * simulates at the frequency under the cursor. */
     function onClickAt(u) {
@@ -561,18 +488,6 @@
             {label: 'μlim, stick (solid)', stroke: COLORS.stick, unit: ''},
             {label: 'μlim, slip (dashed)', stroke: COLORS.slip, dash: [8, 4], unit: ''},
         ], [a.omega.map(v.freq), a.omega.map(() => a.system.mu), lim.stick, lim.slip], {yLabel: 'μ'});
-    }
-
-    /* Second differences of a uniformly sampled signal (null at the ends). */
-    function second(t, y) {
-        return y.map((_, i) => {
-            if (i === 0 || i === y.length - 1) return null;
-            const h = (t[i + 1] - t[i - 1]) / 2;
-            return (y[i + 1] - 2 * y[i] + y[i - 1]) / (h * h);
-        });
-    }
-    function first(t, y) {
-        return y.map((_, i) => (i === 0 || i === y.length - 1 ? null : (y[i + 1] - y[i - 1]) / (t[i + 1] - t[i - 1])));
     }
 
     function renderSim() {
