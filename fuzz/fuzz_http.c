@@ -30,7 +30,7 @@
  * takes ~30 s with the fuzzer's instrumentation. */
 #define HANG_MS 120000
 
-static ftmd_service service;
+static ftmd_service *service;
 static ftmd_http *server;
 static struct sockaddr_in addr;
 
@@ -40,12 +40,15 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     /* A server that closes early must not kill the fuzzer with SIGPIPE. */
     signal(SIGPIPE, SIG_IGN);
     /* A small cache, so that eviction is exercised too. */
-    if (ftmd_service_init(&service, 2, 256u * 1024u) != 0)
+    ftmd_server_config c;
+    ftmd_server_config_defaults(&c, 2);
+    c.port = 0;
+    c.cache_mb = 1;
+    c.quiet = 1;
+    if (!(service = ftmd_service_new(&c)))
         abort();
-    ftmd_server_config c = {.bind = "127.0.0.1", .port = 0, .threads = 2,
-                            .cache_mb = 0, .quiet = 1};
     char err[256];
-    if (!(server = ftmd_http_start(&c, &service, err, sizeof err))) {
+    if (!(server = ftmd_http_start(&c, service, err, sizeof err))) {
         fprintf(stderr, "fuzz_http: %s\n", err);
         abort();
     }

@@ -11,8 +11,9 @@ typedef struct entry {
     struct entry *chain;      /* next in the same bucket */
     struct entry *newer, *older;
     uint64_t hash;
-    size_t key_length, body_length;
-    char data[];              /* key, NUL, body, NUL */
+    size_t key_length;
+    ftmd_body *body;          /* one reference */
+    char data[];              /* the key, NUL */
 } entry;
 
 struct ftmd_cache {
@@ -48,6 +49,7 @@ void ftmd_cache_free(ftmd_cache *c)
         return;
     for (entry *e = c->newest, *next; e; e = next) {
         next = e->older;
+        ftmd_body_unref(e->body);
         free(e);
     }
     free(c->buckets);
@@ -62,7 +64,7 @@ size_t ftmd_cache_entry_cost(const char *key, size_t length)
 
 static size_t cost_of(const entry *e)
 {
-    return sizeof(entry) + e->key_length + 1 + e->body_length + 1;
+    return sizeof(entry) + e->key_length + 1 + e->body->length + 1;
 }
 
 static entry **slot_of(ftmd_cache *c, uint64_t hash, const char *key)
@@ -105,6 +107,7 @@ static void drop(ftmd_cache *c, entry *e)
     list_unlink(c, e);
     c->bytes -= cost_of(e);
     c->entries--;
+    ftmd_body_unref(e->body);
     free(e);
 }
 
@@ -130,49 +133,37 @@ static void maybe_grow(ftmd_cache *c)
     c->nbuckets = n;
 }
 
-int ftmd_cache_get(ftmd_cache *c, const char *key, char **body,
-                   size_t *length)
+ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key)
 {
     uint64_t h = ftmd_hash(key, strlen(key));
-    int hit = 0;
     pthread_mutex_lock(&c->lock);
     entry *e = *slot_of(c, h, key);
+    ftmd_body *b = NULL;
     if (e) {
-        char *copy = malloc(e->body_length + 1);
-        if (copy) {
-            memcpy(copy, e->data + e->key_length + 1, e->body_length + 1);
-            *body = copy;
-            *length = e->body_length;
-            list_unlink(c, e);
-            list_push_newest(c, e);
-            hit = 1;
-        }
-    }
-    if (hit)
+        b = ftmd_body_ref(e->body);
+        list_unlink(c, e);
+        list_push_newest(c, e);
         c->hits++;
-    else
+    } else {
         c->misses++;
+    }
     pthread_mutex_unlock(&c->lock);
-    return hit;
+    return b;
 }
 
-int ftmd_cache_put(ftmd_cache *c, const char *key, const char *body,
-                   size_t length)
+int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body)
 {
     size_t key_length = strlen(key);
-    size_t cost = ftmd_cache_entry_cost(key, length);
+    size_t cost = ftmd_cache_entry_cost(key, body->length);
     if (cost > c->capacity)
         return 0;
-    /* Built outside the lock: the copy of a large body is the slow part. */
-    entry *e = malloc(sizeof(entry) + key_length + 1 + length + 1);
+    entry *e = malloc(sizeof(entry) + key_length + 1);
     if (!e)
         return 0;
     e->hash = ftmd_hash(key, key_length);
     e->key_length = key_length;
-    e->body_length = length;
+    e->body = ftmd_body_ref(body);
     memcpy(e->data, key, key_length + 1);
-    memcpy(e->data + key_length + 1, body, length);
-    e->data[key_length + 1 + length] = '\0';
 
     pthread_mutex_lock(&c->lock);
     entry *old = *slot_of(c, e->hash, key);

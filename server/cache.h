@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "body.h"
+
 typedef struct ftmd_cache ftmd_cache;
 
 typedef struct {
@@ -27,18 +29,16 @@ void ftmd_cache_free(ftmd_cache *c);
  * bookkeeping, so that the bound is on real memory, not only on bodies. */
 size_t ftmd_cache_entry_cost(const char *key, size_t length);
 
-/* On a hit returns 1 with *body a malloc'ed, NUL-terminated copy of length
- * *length (the caller frees it) and makes the entry the most recent.
- * Returns 0 on a miss (or when the copy cannot be allocated). */
-int ftmd_cache_get(ftmd_cache *c, const char *key, char **body,
-                   size_t *length);
+/* On a hit returns a new reference to the body stored under key (the
+ * caller releases it with ftmd_body_unref) and makes the entry the most
+ * recent; NULL on a miss.  Nothing is copied. */
+ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key);
 
-/* Stores a copy of body under key, replacing an entry of the same key, and
- * evicts least recently used entries until the bound holds.  Returns 0 when
- * nothing was stored: the entry alone is over the capacity, or out of
- * memory. */
-int ftmd_cache_put(ftmd_cache *c, const char *key, const char *body,
-                   size_t length);
+/* Stores a reference to body under key, replacing an entry of the same key,
+ * and evicts least recently used entries until the bound holds (an evicted
+ * body lives on while connections still send it).  Returns 0 when nothing
+ * was stored: the entry alone is over the capacity, or out of memory. */
+int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body);
 
 void ftmd_cache_stats_get(ftmd_cache *c, ftmd_cache_stats *out);
 

@@ -1,5 +1,6 @@
 /* Command line and environment of ftmd-server.  Hand-parsed rather than with
- * getopt_long, whose global state would make the parser untestable. */
+ * getopt_long, whose global state would make the parser untestable.  One
+ * table row an option: its flag, variable, range and default. */
 #include <arpa/inet.h>
 #include <errno.h>
 #include <stdio.h>
@@ -10,42 +11,69 @@
 
 const char ftmd_server_usage[] =
     "usage: ftmd-server [--bind ADDR] [--port N] [--threads N] "
-    "[--cache-mb N] [--queue-wait S] [--quiet]\n"
-    "  --bind ADDR    numeric address to listen on (FTMD_BIND, 127.0.0.1)\n"
-    "  --port N       TCP port, 0 picks a free one (FTMD_PORT, 8080)\n"
-    "  --threads N    computations run at once (FTMD_THREADS, the cores)\n"
-    "  --cache-mb N   answer cache in MiB, 0 disables it "
+    "[--cache-mb N] [--memory-mb N] [--queue-wait S] [--quiet] ...\n"
+    "  --bind ADDR          numeric address to listen on (FTMD_BIND, "
+    "127.0.0.1)\n"
+    "  --port N             TCP port, 0 picks a free one (FTMD_PORT, 8080)\n"
+    "  --threads N          expensive computations at once (FTMD_THREADS, "
+    "the cores)\n"
+    "  --cheap-threads N    workers kept for cheap requests "
+    "(FTMD_CHEAP_THREADS, 1)\n"
+    "  --io-threads N       HTTP I/O threads (FTMD_IO_THREADS, 2)\n"
+    "  --cache-mb N         answer cache in MiB, 0 disables it "
     "(FTMD_CACHE_MB, 64)\n"
-    "  --queue-wait S longest wait for a computation, then 503 "
+    "  --memory-mb N        answers in flight, bodies and parsing, MiB "
+    "(FTMD_MEMORY_MB, 128)\n"
+    "  --queue-wait S       longest wait for a computation, then 503 "
     "(FTMD_QUEUE_WAIT, 10)\n"
-    "  --quiet        no access log on stderr\n"
-    "  --help         this text\n"
-    "The listening address is printed on stdout; SIGTERM or SIGINT drain\n"
-    "in-flight requests (5 s at most) and exit 0.\n";
-
-typedef enum {
-    OPT_BIND,
-    OPT_PORT,
-    OPT_THREADS,
-    OPT_CACHE_MB,
-    OPT_QUEUE_WAIT
-} option_id;
+    "  --queue-max N        requests queued per cost class "
+    "(FTMD_QUEUE_MAX, 1024)\n"
+    "  --max-connections N  connections at once (FTMD_MAX_CONNECTIONS, "
+    "10240)\n"
+    "  --per-ip N           connections from one address (FTMD_PER_IP, 256)\n"
+    "  --header-timeout S   to receive the headers (FTMD_HEADER_TIMEOUT, 10)\n"
+    "  --idle-timeout S     without a byte either way (FTMD_IDLE_TIMEOUT, "
+    "15)\n"
+    "  --write-timeout S    to send one answer (FTMD_WRITE_TIMEOUT, 60)\n"
+    "  --body-rate B        bytes/s a body must average "
+    "(FTMD_BODY_RATE, 1024)\n"
+    "  --drain-seconds S    for running work on SIGTERM "
+    "(FTMD_DRAIN_SECONDS, 5)\n"
+    "  --quiet              no access log on stderr\n"
+    "  --help               this text\n"
+    "The listening address is printed on stdout.  SIGTERM, SIGINT or SIGQUIT\n"
+    "stop listening, answer what is queued and drain what runs, then exit 0\n"
+    "(1 if a request was left unanswered); SIGHUP and SIGUSR1 are ignored.\n";
 
 typedef struct {
     const char *flag;
     const char *env;
     unsigned lo, hi; /* range of a numeric value */
+    unsigned def;    /* the default (threads: 0 = the cores) */
+    size_t offset;   /* of the unsigned member */
 } option;
 
+#define AT(m) offsetof(ftmd_server_config, m)
 static const option options[] = {
-    [OPT_BIND] = {"--bind", "FTMD_BIND", 0, 0},
-    [OPT_PORT] = {"--port", "FTMD_PORT", 0, 65535},
-    [OPT_THREADS] = {"--threads", "FTMD_THREADS", 1, FTMD_SERVER_MAX_THREADS},
-    [OPT_CACHE_MB] = {"--cache-mb", "FTMD_CACHE_MB", 0,
-                      FTMD_SERVER_MAX_CACHE_MB},
-    [OPT_QUEUE_WAIT] = {"--queue-wait", "FTMD_QUEUE_WAIT", 1,
-                        FTMD_SERVER_MAX_QUEUE_WAIT},
+    {"--port", "FTMD_PORT", 0, 65535, 8080, AT(port)},
+    {"--threads", "FTMD_THREADS", 1, FTMD_SERVER_MAX_THREADS, 0, AT(threads)},
+    {"--cheap-threads", "FTMD_CHEAP_THREADS", 1, 64, 1, AT(cheap_threads)},
+    {"--io-threads", "FTMD_IO_THREADS", 1, 64, 2, AT(io_threads)},
+    {"--cache-mb", "FTMD_CACHE_MB", 0, 65536, 64, AT(cache_mb)},
+    {"--memory-mb", "FTMD_MEMORY_MB", 8, 65536, 128, AT(memory_mb)},
+    {"--queue-wait", "FTMD_QUEUE_WAIT", 1, 3600, 10, AT(queue_wait)},
+    {"--queue-max", "FTMD_QUEUE_MAX", 1, 1000000, 1024, AT(queue_max)},
+    {"--max-connections", "FTMD_MAX_CONNECTIONS", 1, 1000000, 10240,
+     AT(max_connections)},
+    {"--per-ip", "FTMD_PER_IP", 1, 1000000, 256, AT(per_ip)},
+    {"--header-timeout", "FTMD_HEADER_TIMEOUT", 1, 3600, 10,
+     AT(header_timeout)},
+    {"--idle-timeout", "FTMD_IDLE_TIMEOUT", 1, 3600, 15, AT(idle_timeout)},
+    {"--write-timeout", "FTMD_WRITE_TIMEOUT", 1, 3600, 60, AT(write_timeout)},
+    {"--body-rate", "FTMD_BODY_RATE", 1, 1u << 30, 1024, AT(body_rate)},
+    {"--drain-seconds", "FTMD_DRAIN_SECONDS", 1, 3600, 5, AT(drain_seconds)},
 };
+enum { NOPTIONS = sizeof options / sizeof *options };
 
 static int fail(char *err, size_t errlen, const char *what, const char *flag,
                 const char *value)
@@ -57,21 +85,23 @@ static int fail(char *err, size_t errlen, const char *what, const char *flag,
     return -1;
 }
 
-/* Stores value for option id in *c; from names --flag or its variable. */
-static int set(ftmd_server_config *c, option_id id, const char *value,
+static int set_bind(ftmd_server_config *c, const char *value,
+                    const char *from, char *err, size_t errlen)
+{
+    unsigned char addr[16];
+    if (strlen(value) >= sizeof c->bind ||
+        (inet_pton(AF_INET, value, addr) != 1 &&
+         inet_pton(AF_INET6, value, addr) != 1))
+        return fail(err, errlen, "not a numeric IPv4 or IPv6 address", from,
+                    value);
+    strcpy(c->bind, value);
+    return 0;
+}
+
+/* Stores value for option o in *c; from names --flag or its variable. */
+static int set(ftmd_server_config *c, const option *o, const char *value,
                const char *from, char *err, size_t errlen)
 {
-    const option *o = &options[id];
-    if (id == OPT_BIND) {
-        unsigned char addr[16];
-        if (strlen(value) >= sizeof c->bind ||
-            (inet_pton(AF_INET, value, addr) != 1 &&
-             inet_pton(AF_INET6, value, addr) != 1))
-            return fail(err, errlen, "not a numeric IPv4 or IPv6 address",
-                        from, value);
-        strcpy(c->bind, value);
-        return 0;
-    }
     char *end;
     errno = 0;
     unsigned long v = strtoul(value, &end, 10);
@@ -82,10 +112,7 @@ static int set(ftmd_server_config *c, option_id id, const char *value,
                  o->hi);
         return fail(err, errlen, range, from, value);
     }
-    unsigned *field[] = {[OPT_PORT] = &c->port, [OPT_THREADS] = &c->threads,
-                         [OPT_CACHE_MB] = &c->cache_mb,
-                         [OPT_QUEUE_WAIT] = &c->queue_wait};
-    *field[id] = (unsigned)v;
+    *(unsigned *)((char *)c + o->offset) = (unsigned)v;
     return 0;
 }
 
@@ -102,19 +129,31 @@ static int match(const char *arg, const char *flag, const char **value)
 static int parse_arg(ftmd_server_config *c, int argc, char *const argv[],
                      int *i, char *err, size_t errlen)
 {
-    const char *arg = argv[*i];
-    for (option_id id = 0; id < sizeof options / sizeof *options; id++) {
-        const char *value;
-        if (!match(arg, options[id].flag, &value))
-            continue;
-        if (!value) {
-            if (*i + 1 >= argc)
-                return fail(err, errlen, "needs a value", arg, NULL);
-            value = argv[++*i];
-        }
-        return set(c, id, value, options[id].flag, err, errlen);
+    const char *arg = argv[*i], *value;
+    const option *o = NULL;
+    int bind = match(arg, "--bind", &value);
+    for (size_t k = 0; !bind && !o && k < NOPTIONS; k++)
+        if (match(arg, options[k].flag, &value))
+            o = &options[k];
+    if (!bind && !o)
+        return fail(err, errlen, "unknown option (see --help)", arg, NULL);
+    if (!value) {
+        if (*i + 1 >= argc)
+            return fail(err, errlen, "needs a value", arg, NULL);
+        value = argv[++*i];
     }
-    return fail(err, errlen, "unknown option (see --help)", arg, NULL);
+    return bind ? set_bind(c, value, "--bind", err, errlen)
+                : set(c, o, value, o->flag, err, errlen);
+}
+
+void ftmd_server_config_defaults(ftmd_server_config *c, unsigned cores)
+{
+    *c = (ftmd_server_config){.bind = "127.0.0.1"};
+    c->cores = cores ? cores : 1;
+    for (size_t k = 0; k < NOPTIONS; k++)
+        *(unsigned *)((char *)c + options[k].offset) = options[k].def;
+    c->threads = c->cores < FTMD_SERVER_MAX_THREADS ? c->cores
+                                                    : FTMD_SERVER_MAX_THREADS;
 }
 
 ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
@@ -122,14 +161,13 @@ ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
                                              char *const argv[], char *err,
                                              size_t errlen)
 {
-    *c = (ftmd_server_config){.bind = "127.0.0.1", .port = 8080,
-                              .threads = cores ? cores : 1, .cache_mb = 64,
-                              .queue_wait = 10};
-    if (c->threads > FTMD_SERVER_MAX_THREADS)
-        c->threads = FTMD_SERVER_MAX_THREADS;
-    for (option_id id = 0; id < sizeof options / sizeof *options; id++) {
-        const char *v = getenv(options[id].env);
-        if (v && *v && set(c, id, v, options[id].env, err, errlen) != 0)
+    ftmd_server_config_defaults(c, cores);
+    const char *v = getenv("FTMD_BIND");
+    if (v && *v && set_bind(c, v, "FTMD_BIND", err, errlen) != 0)
+        return FTMD_CONFIG_ERROR;
+    for (size_t k = 0; k < NOPTIONS; k++) {
+        v = getenv(options[k].env);
+        if (v && *v && set(c, &options[k], v, options[k].env, err, errlen))
             return FTMD_CONFIG_ERROR;
     }
     for (int i = 1; i < argc; i++) {

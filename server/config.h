@@ -1,23 +1,34 @@
 /* The server's settings: defaults, then the environment (FTMD_BIND,
- * FTMD_PORT, FTMD_THREADS, FTMD_CACHE_MB, FTMD_QUEUE_WAIT), then the
- * command line. */
+ * FTMD_PORT, FTMD_THREADS, ...: each option's variable is in the usage
+ * text), then the command line.  The defaults are stated once, in the
+ * option table of config.c. */
 #ifndef FTMD_SERVER_CONFIG_H
 #define FTMD_SERVER_CONFIG_H
 
 #include <stddef.h>
 
 typedef struct {
-    char bind[64];     /* numeric IPv4 or IPv6 address */
-    unsigned port;     /* 0: the system picks a free port */
-    unsigned threads;  /* computations run at once */
-    unsigned cache_mb; /* answer cache bound, MiB; 0 disables it */
-    unsigned queue_wait; /* longest wait for a computation slot, s */
-    int quiet;         /* no access log */
+    char bind[64];        /* numeric IPv4 or IPv6 address */
+    unsigned port;        /* 0: the system picks a free port */
+    unsigned threads;     /* expensive computations run at once */
+    unsigned cheap_threads; /* workers kept for cheap requests */
+    unsigned io_threads;  /* libmicrohttpd's epoll threads */
+    unsigned cache_mb;    /* answer cache bound, MiB; 0 disables it */
+    unsigned memory_mb;   /* answers in flight + request bodies + parsing */
+    unsigned queue_wait;  /* longest wait for a computation to start, s */
+    unsigned queue_max;   /* requests queued per cost class */
+    unsigned max_connections;
+    unsigned per_ip;      /* connections from one client address */
+    unsigned header_timeout; /* s from connection (or last answer) to headers */
+    unsigned idle_timeout;   /* s without a byte either way */
+    unsigned write_timeout;  /* s to send one answer */
+    unsigned body_rate;      /* bytes/s a body must average */
+    unsigned drain_seconds;  /* s given to running work on SIGTERM */
+    unsigned cores;       /* the machine's, for the sweep threads */
+    int quiet;            /* no access log */
 } ftmd_server_config;
 
 #define FTMD_SERVER_MAX_THREADS 1024u
-#define FTMD_SERVER_MAX_CACHE_MB 65536u
-#define FTMD_SERVER_MAX_QUEUE_WAIT 3600u
 
 typedef enum {
     FTMD_CONFIG_RUN,  /* start the server */
@@ -25,8 +36,11 @@ typedef enum {
     FTMD_CONFIG_ERROR /* err says what is wrong: exit 2 */
 } ftmd_config_outcome;
 
-/* Fills *c from the defaults (cores = the default thread count), the
- * environment and argv[1..argc-1]; accepts "--opt N" and "--opt=N". */
+/* The defaults alone (cores = the machine's core count). */
+void ftmd_server_config_defaults(ftmd_server_config *c, unsigned cores);
+
+/* Fills *c from the defaults, the environment and argv[1..argc-1];
+ * accepts "--opt N" and "--opt=N". */
 ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
                                              unsigned cores, int argc,
                                              char *const argv[], char *err,

@@ -1,82 +1,261 @@
-/* libmicrohttpd 0.9.75 glue.  The access handler is called several times
- * for one request: first with the headers (we allocate the exchange and
- * return), then once per piece of body (appended, *upload_data_size set to
- * 0), then with *upload_data_size == 0 once the body is complete: only then
- * is the request answered.  MHD_OPTION_NOTIFY_COMPLETED frees the exchange,
- * logs the request and counts it. */
+/* libmicrohttpd 0.9.75 glue.  For one request MHD calls, in order:
+ * the URI log callback with the raw request line (the exchange is made
+ * there, before MHD unescapes the target); the access handler with the
+ * headers (hygiene is judged, nothing of the body is read yet); the access
+ * handler once per piece of body (appended, counted against the memory
+ * budget); the access handler with *upload_data_size == 0 once the body is
+ * complete: the request goes to the service, and the connection is
+ * suspended if the answer needs a computation; the access handler again
+ * after MHD_resume_connection, to queue the answer; and
+ * MHD_OPTION_NOTIFY_COMPLETED, which logs the request, counts it and frees
+ * the exchange.  MHD_OPTION_NOTIFY_CONNECTION keeps the table of open
+ * connections that the watchdog walks. */
 #include <arpa/inet.h>
 #include <errno.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <pthread.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "http.h"
+#include "hygiene.h"
+#include "log.h"
 
 /* A client that keeps streaming past the limit is cut off once this much
  * has been thrown away, rather than read forever for its 413. */
 #define DISCARD_LIMIT (16u * FTMD_SERVICE_MAX_BODY)
+#define WATCHDOG_PERIOD_MS 250
+
+typedef enum { PHASE_HEADERS, PHASE_BODY, PHASE_WAIT, PHASE_WRITE } phase;
+
+/* One open connection, for the watchdog. */
+typedef struct conn {
+    struct conn *prev, *next;
+    MHD_socket fd;
+    phase phase;
+    struct timespec since; /* the phase's start */
+    size_t body_bytes;     /* received in PHASE_BODY */
+    int cut;               /* shut down by the watchdog */
+} conn;
 
 struct ftmd_http {
     struct MHD_Daemon *daemon;
     ftmd_service *service;
-    int quiet;
-    MHD_socket quiesced; /* the listening socket, once taken back */
+    ftmd_server_config cfg;
+    MHD_socket listen_fd; /* once taken back by MHD_quiesce_daemon */
     pthread_mutex_t lock;
-    pthread_cond_t idle; /* signalled when inflight drops to 0 */
+    pthread_cond_t idle; /* signalled when inflight drops */
+    pthread_cond_t tick; /* the watchdog's sleep */
     unsigned inflight;   /* exchanges from first call to completion */
+    conn *conns;
+    unsigned open;       /* connections in the table */
+    unsigned long long accepted;
+    int stopping;
+    pthread_t watchdog;
 };
 
-/* One request, from its headers to its completion. */
+typedef enum { X_HEADERS, X_BODY, X_WAITING, X_READY, X_SENT } state;
+
+/* One request, from its request line to its completion. */
 typedef struct {
     ftmd_http *http;
+    struct MHD_Connection *connection;
+    conn *conn;
     struct timespec start;
-    char method[16];
-    char *path;
+    ftmd_hygiene hygiene; /* started on the raw request line */
+    char target[256];     /* the raw target, escaped, for the log */
+    char method[32];      /* escaped, for the log */
     char *body;
-    size_t length, cap, discarded;
+    size_t length, cap, discarded, charged;
     int too_large;
     int late; /* arrived while draining */
+    state state;
+    int suspended;
+    ftmd_service_reply reply; /* from the service, while X_READY */
     /* What was answered, for the log and the metrics. */
     int status;
     size_t bytes;
     const char *label;
 } exchange;
 
+static void now(struct timespec *t) { clock_gettime(CLOCK_MONOTONIC, t); }
+
 static double seconds_since(const struct timespec *t0)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (t.tv_nsec - t0->tv_nsec);
+    now(&t);
+    return (double)(t.tv_sec - t0->tv_sec) +
+           1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
 }
 
-static exchange *exchange_new(ftmd_http *h, const char *method,
-                              const char *url)
+static void deadline_hit(ftmd_http *h, const char *kind)
 {
-    exchange *x = calloc(1, sizeof *x);
-    if (!x || !(x->path = strdup(url))) {
-        free(x);
-        return NULL;
+    ftmd_metrics_event(ftmd_service_metrics(h->service),
+                       "ftmd_deadlines_total", "kind", kind);
+}
+
+static void set_phase(ftmd_http *h, conn *k, phase p)
+{
+    if (!k)
+        return;
+    pthread_mutex_lock(&h->lock);
+    k->phase = p;
+    k->body_bytes = 0;
+    now(&k->since);
+    pthread_mutex_unlock(&h->lock);
+}
+
+/* ------------------------------------------------------- connections */
+
+static void on_connection(void *cls, struct MHD_Connection *c,
+                          void **socket_context,
+                          enum MHD_ConnectionNotificationCode code)
+{
+    ftmd_http *h = cls;
+    conn *k = *socket_context;
+    if (code == MHD_CONNECTION_NOTIFY_STARTED) {
+        const union MHD_ConnectionInfo *i =
+            MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+        if (!i || !(k = calloc(1, sizeof *k)))
+            return; /* untracked: only MHD's idle timeout applies */
+        k->fd = i->connect_fd;
+        k->phase = PHASE_HEADERS;
+        now(&k->since);
+        pthread_mutex_lock(&h->lock);
+        k->next = h->conns;
+        if (h->conns)
+            h->conns->prev = k;
+        h->conns = k;
+        h->open++;
+        h->accepted++;
+        pthread_mutex_unlock(&h->lock);
+        *socket_context = k;
+        return;
     }
+    if (!k)
+        return;
+    /* MHD closes the socket only after this: the watchdog, which shuts
+     * sockets down under the lock, never touches a closed one. */
+    pthread_mutex_lock(&h->lock);
+    if (k->prev)
+        k->prev->next = k->next;
+    else
+        h->conns = k->next;
+    if (k->next)
+        k->next->prev = k->prev;
+    h->open--;
+    pthread_mutex_unlock(&h->lock);
+    free(k);
+    *socket_context = NULL;
+}
+
+/* The kind of deadline k has passed, or NULL. */
+static const char *overdue(const ftmd_http *h, const conn *k,
+                           const struct timespec *t)
+{
+    double age = (double)(t->tv_sec - k->since.tv_sec) +
+                 1e-9 * (double)(t->tv_nsec - k->since.tv_nsec);
+    const ftmd_server_config *c = &h->cfg;
+    switch (k->phase) {
+    case PHASE_HEADERS:
+        return age > c->header_timeout ? "header" : NULL;
+    case PHASE_BODY:
+        /* The header timeout is also the grace before the rate counts. */
+        return age > c->header_timeout &&
+                       (double)k->body_bytes < age * c->body_rate
+                   ? "body-rate"
+                   : NULL;
+    case PHASE_WRITE:
+        return age > c->write_timeout ? "write" : NULL;
+    case PHASE_WAIT:
+        break;
+    }
+    return NULL;
+}
+
+static void *watchdog(void *arg)
+{
+    ftmd_http *h = arg;
+    pthread_mutex_lock(&h->lock);
+    while (!h->stopping) {
+        struct timespec t;
+        now(&t);
+        for (conn *k = h->conns; k; k = k->next) {
+            const char *kind = k->cut ? NULL : overdue(h, k, &t);
+            if (!kind)
+                continue;
+            /* MHD sees the end of the stream and closes the connection. */
+            shutdown(k->fd, SHUT_RDWR);
+            k->cut = 1;
+            deadline_hit(h, kind);
+        }
+        t.tv_nsec += WATCHDOG_PERIOD_MS * 1000000L;
+        if (t.tv_nsec >= 1000000000L) {
+            t.tv_sec++;
+            t.tv_nsec -= 1000000000L;
+        }
+        pthread_cond_timedwait(&h->tick, &h->lock, &t);
+    }
+    pthread_mutex_unlock(&h->lock);
+    return NULL;
+}
+
+/* --------------------------------------------------------- exchanges */
+
+static void *on_request_line(void *cls, const char *uri,
+                             struct MHD_Connection *c)
+{
+    ftmd_http *h = cls;
+    exchange *x = calloc(1, sizeof *x);
+    if (!x)
+        return NULL;
     x->http = h;
-    clock_gettime(CLOCK_MONOTONIC, &x->start);
-    snprintf(x->method, sizeof x->method, "%s", method);
-    x->late = atomic_load(&h->service->draining);
+    x->connection = c;
+    now(&x->start);
+    const union MHD_ConnectionInfo *i =
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+    x->conn = i ? i->socket_context : NULL;
+    ftmd_log_escape(x->target, sizeof x->target, uri, strlen(uri));
+    /* The method is judged with the headers. */
+    ftmd_hygiene_start(&x->hygiene, uri);
+    x->late = ftmd_service_draining(h->service);
     pthread_mutex_lock(&h->lock);
     h->inflight++;
     pthread_mutex_unlock(&h->lock);
     return x;
 }
 
+static void exchange_free(exchange *x)
+{
+    ftmd_http *h = x->http;
+    if (x->charged)
+        ftmd_budget_give(ftmd_service_budget(h->service), x->charged);
+    ftmd_service_reply_free(&x->reply);
+    free(x->body);
+    free(x);
+    pthread_mutex_lock(&h->lock);
+    h->inflight--;
+    pthread_cond_broadcast(&h->idle);
+    pthread_mutex_unlock(&h->lock);
+}
+
 /* Appends a piece of body, or counts it as thrown away once over the
- * limit.  Returns 0 when the client should be cut off. */
+ * limit.  Returns 0 when the client should be cut off (also when the
+ * memory budget has no room for the body). */
 static int take_body(exchange *x, const char *data, size_t n)
 {
+    if (x->conn) {
+        pthread_mutex_lock(&x->http->lock);
+        x->conn->body_bytes += n;
+        pthread_mutex_unlock(&x->http->lock);
+    }
     if (!x->too_large && x->length + n > FTMD_SERVICE_MAX_BODY) {
         x->too_large = 1;
         free(x->body);
@@ -93,6 +272,12 @@ static int take_body(exchange *x, const char *data, size_t n)
             cap *= 2;
         if (cap > FTMD_SERVICE_MAX_BODY)
             cap = FTMD_SERVICE_MAX_BODY;
+        ftmd_budget *b = ftmd_service_budget(x->http->service);
+        if (cap > x->charged) {
+            if (ftmd_budget_take(b, cap - x->charged) != 0)
+                return 0;
+            x->charged = cap;
+        }
         char *grown = realloc(x->body, cap);
         if (!grown)
             return 0;
@@ -104,25 +289,21 @@ static int take_body(exchange *x, const char *data, size_t n)
     return 1;
 }
 
-static int announced_too_large(struct MHD_Connection *c)
-{
-    const char *v = MHD_lookup_connection_value(c, MHD_HEADER_KIND,
-                                                MHD_HTTP_HEADER_CONTENT_LENGTH);
-    /* MHD itself refuses a Content-Length that is not a number. */
-    return v && strtoull(v, NULL, 10) > FTMD_SERVICE_MAX_BODY;
-}
+static void release_body(void *cls) { ftmd_body_unref(cls); }
 
-/* Queues rep (taking its body) and remembers what was sent. */
+/* Queues rep (taking its body) and remembers what was sent; close asks MHD
+ * to close the connection after it. */
 static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
-                                  ftmd_service_reply *rep)
+                                  ftmd_service_reply *rep, int close)
 {
+    ftmd_body *b = rep->body;
+    rep->body = NULL;
     struct MHD_Response *r =
-        rep->body ? MHD_create_response_from_buffer(rep->length, rep->body,
-                                                    MHD_RESPMEM_MUST_FREE)
-                  : MHD_create_response_from_buffer(0, "",
-                                                    MHD_RESPMEM_PERSISTENT);
+        b ? MHD_create_response_from_buffer_with_free_callback_cls(
+                b->length, (void *)b->data, release_body, b)
+          : MHD_create_response_from_buffer(0, "", MHD_RESPMEM_PERSISTENT);
     if (!r) {
-        ftmd_service_reply_free(rep);
+        ftmd_body_unref(b);
         return MHD_NO;
     }
     if (rep->status != 304)
@@ -137,49 +318,89 @@ static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
         snprintf(seconds, sizeof seconds, "%u", rep->retry_after);
         MHD_add_response_header(r, MHD_HTTP_HEADER_RETRY_AFTER, seconds);
     }
-    if (atomic_load(&x->http->service->draining))
+    if (close || ftmd_service_draining(x->http->service))
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONNECTION, "close");
     enum MHD_Result ok = MHD_queue_response(c, (unsigned)rep->status, r);
     MHD_destroy_response(r);
     x->status = rep->status;
-    x->bytes = rep->length;
+    x->bytes = b ? b->length : 0;
     x->label = rep->label;
+    x->state = X_SENT;
+    set_phase(x->http, x->conn, PHASE_WRITE);
     return ok;
 }
 
-static enum MHD_Result send_too_large(struct MHD_Connection *c, exchange *x)
+static enum MHD_Result refuse(struct MHD_Connection *c, exchange *x,
+                              int status, const char *why)
 {
     ftmd_service_reply rep;
-    ftmd_service_too_large(x->path, &rep);
-    return send_reply(c, x, &rep);
+    ftmd_service_refuse(x->http->service, status, why, &rep);
+    return send_reply(c, x, &rep, 1);
 }
 
-static enum MHD_Result on_request(void *cls, struct MHD_Connection *c,
-                                  const char *url, const char *method,
-                                  const char *version, const char *upload,
-                                  size_t *upload_size, void **con_cls)
+static enum MHD_Result judge_header(void *cls, enum MHD_ValueKind kind,
+                                    const char *key, size_t key_size,
+                                    const char *value, size_t value_size)
 {
-    (void)version;
-    ftmd_http *h = cls;
-    exchange *x = *con_cls;
-    if (!x) {
-        if (!(x = exchange_new(h, method, url)))
-            return MHD_NO;
-        *con_cls = x;
-        /* Refused before the body is read; MHD then closes the
-         * connection after the answer. */
-        return announced_too_large(c) ? send_too_large(c, x) : MHD_YES;
+    (void)kind;
+    ftmd_hygiene_header(cls, key, key_size, value, value_size);
+    return MHD_YES;
+}
+
+/* The headers are in: hygiene, then the limits on the announced body. */
+static enum MHD_Result on_headers(struct MHD_Connection *c, exchange *x,
+                                  const char *url, const char *method,
+                                  const char *version)
+{
+    x->state = X_BODY;
+    ftmd_log_escape(x->method, sizeof x->method, method, strlen(method));
+    set_phase(x->http, x->conn, PHASE_BODY);
+    ftmd_hygiene *hy = &x->hygiene;
+    ftmd_hygiene_method(hy, method);
+    MHD_get_connection_values_n(c, MHD_HEADER_KIND, judge_header, hy);
+    int status = ftmd_hygiene_verdict(hy, strcmp(version, "HTTP/1.1") == 0);
+    if (status)
+        return refuse(c, x, status, hy->fault);
+    const char *cl = MHD_lookup_connection_value(
+        c, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_LENGTH);
+    /* MHD itself refuses a Content-Length that is not a number. */
+    if (cl && strtoull(cl, NULL, 10) > FTMD_SERVICE_MAX_BODY) {
+        ftmd_service_reply rep;
+        ftmd_service_too_large(x->http->service,
+                               ftmd_hygiene_origin_form(url), &rep);
+        return send_reply(c, x, &rep, 1);
     }
-    if (*upload_size) {
-        int go_on = take_body(x, upload, *upload_size);
-        *upload_size = 0;
-        return go_on ? MHD_YES : MHD_NO;
+    return MHD_YES;
+}
+
+/* The answer of a computation, on a pool thread. */
+static void on_answer(void *ctx, ftmd_service_reply *reply)
+{
+    exchange *x = ctx;
+    ftmd_http *h = x->http;
+    pthread_mutex_lock(&h->lock);
+    x->reply = *reply;
+    x->state = X_READY;
+    if (x->suspended) {
+        x->suspended = 0;
+        MHD_resume_connection(x->connection);
     }
-    if (x->too_large)
-        return send_too_large(c, x);
+    pthread_mutex_unlock(&h->lock);
+}
+
+static enum MHD_Result on_body_complete(struct MHD_Connection *c,
+                                        exchange *x, const char *url,
+                                        const char *method)
+{
+    const char *path = ftmd_hygiene_origin_form(url);
+    if (x->too_large) {
+        ftmd_service_reply rep;
+        ftmd_service_too_large(x->http->service, path, &rep);
+        return send_reply(c, x, &rep, 1);
+    }
     ftmd_service_request req = {
         .method = method,
-        .path = url,
+        .path = path,
         .body = x->body ? x->body : "",
         .length = x->length,
         .if_none_match = MHD_lookup_connection_value(
@@ -187,46 +408,119 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c,
         .late = x->late,
     };
     ftmd_service_reply rep;
-    ftmd_service_answer(h->service, &req, &rep);
-    return send_reply(c, x, &rep);
+    x->state = X_WAITING;
+    if (ftmd_service_begin(x->http->service, &req, on_answer, x, &rep))
+        return send_reply(c, x, &rep, 0);
+    ftmd_http *h = x->http;
+    set_phase(h, x->conn, PHASE_WAIT);
+    pthread_mutex_lock(&h->lock);
+    int ready = x->state == X_READY;
+    if (!ready) {
+        MHD_suspend_connection(c);
+        x->suspended = 1;
+    }
+    pthread_mutex_unlock(&h->lock);
+    if (ready) {
+        rep = x->reply;
+        x->reply.body = NULL;
+        return send_reply(c, x, &rep, 0);
+    }
+    return MHD_YES;
 }
 
-/* The access log line: method path status bytes microseconds.  The path
- * comes from the client: bytes outside printable ASCII are written as '?'
- * so that one request is always one line. */
-static void log_exchange(const exchange *x, double seconds)
+static enum MHD_Result on_request(void *cls, struct MHD_Connection *c,
+                                  const char *url, const char *method,
+                                  const char *version, const char *upload,
+                                  size_t *upload_size, void **con_cls)
 {
-    char path[256];
-    size_t i = 0;
-    for (const char *p = x->path; *p && i < sizeof path - 1; p++)
-        path[i++] = (*p > ' ' && *p < 127) ? *p : '?';
-    path[i] = '\0';
-    fprintf(stderr, "%s %s %d %zu %.0f\n", x->method, path, x->status,
-            x->bytes, seconds * 1e6);
+    (void)cls;
+    exchange *x = *con_cls;
+    if (!x)
+        return MHD_NO; /* out of memory at the request line */
+    switch (x->state) {
+    case X_HEADERS:
+        return on_headers(c, x, url, method, version);
+    case X_BODY:
+        if (*upload_size) {
+            int go_on = take_body(x, upload, *upload_size);
+            *upload_size = 0;
+            return go_on ? MHD_YES : MHD_NO;
+        }
+        return on_body_complete(c, x, url, method);
+    case X_READY: {
+        ftmd_service_reply rep = x->reply;
+        x->reply.body = NULL;
+        return send_reply(c, x, &rep, 0);
+    }
+    case X_WAITING:
+    case X_SENT:
+        break;
+    }
+    return MHD_YES;
 }
 
+/* The access log line: method target status bytes microseconds, both
+ * strings from the client escaped (server/log.h). */
 static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls,
                          enum MHD_RequestTerminationCode toe)
 {
-    (void)c, (void)toe;
+    (void)c;
     ftmd_http *h = cls;
     exchange *x = *con_cls;
     if (!x)
         return;
     *con_cls = NULL;
     double seconds = seconds_since(&x->start);
+    if (toe == MHD_REQUEST_TERMINATED_TIMEOUT_REACHED)
+        deadline_hit(h, "idle");
     if (x->status)
-        ftmd_metrics_observe(&h->service->metrics, x->label, x->status,
-                             seconds);
-    if (!h->quiet)
-        log_exchange(x, seconds);
-    free(x->body);
-    free(x->path);
-    free(x);
+        ftmd_metrics_observe(ftmd_service_metrics(h->service), x->label,
+                             x->status, seconds);
+    if (!h->cfg.quiet)
+        ftmd_log("%s %s %d %zu %.0f", x->method[0] ? x->method : "-",
+                 x->target, x->status, x->bytes, seconds * 1e6);
+    set_phase(h, x->conn, PHASE_HEADERS);
+    exchange_free(x);
+}
+
+/* MHD's own messages go through the log too: never a blocking write. */
+static void mhd_log(void *cls, const char *fmt, va_list ap)
+{
+    (void)cls;
+    char line[512];
+    vsnprintf(line, sizeof line, fmt, ap);
+    size_t n = strlen(line);
+    while (n && line[n - 1] == '\n')
+        line[--n] = '\0';
+    for (size_t i = 0; i < n; i++)
+        if ((unsigned char)line[i] < 0x20 || (unsigned char)line[i] >= 0x7f)
+            line[i] = '?';
+    ftmd_log("ftmd-server: libmicrohttpd: %s", line);
+}
+
+static void render_http(void *ctx, FILE *f)
+{
+    ftmd_http *h = ctx;
     pthread_mutex_lock(&h->lock);
-    if (--h->inflight == 0)
-        pthread_cond_broadcast(&h->idle);
+    unsigned open = h->open, inflight = h->inflight;
+    unsigned long long accepted = h->accepted;
     pthread_mutex_unlock(&h->lock);
+    fprintf(f,
+            "# HELP ftmd_connections_open Connections open now.\n"
+            "# TYPE ftmd_connections_open gauge\n"
+            "ftmd_connections_open %u\n"
+            "# HELP ftmd_connections_total Connections accepted.\n"
+            "# TYPE ftmd_connections_total counter\n"
+            "ftmd_connections_total %llu\n"
+            "# HELP ftmd_requests_in_flight Requests from their request "
+            "line to their completion.\n"
+            "# TYPE ftmd_requests_in_flight gauge\n"
+            "ftmd_requests_in_flight %u\n"
+            "# HELP ftmd_log_dropped_total Log lines dropped: the log "
+            "buffer was full.\n"
+            "# TYPE ftmd_log_dropped_total counter\n"
+            "ftmd_log_dropped_total %llu\n",
+            open, accepted, inflight, ftmd_log_dropped());
 }
 
 /* c->bind is numeric (checked by the config parser). */
@@ -255,25 +549,55 @@ static int sync_init(ftmd_http *h)
     pthread_condattr_t a;
     if (pthread_condattr_init(&a) != 0)
         return -1;
-    /* Drain deadlines are measured on the monotonic clock. */
+    /* Deadlines are measured on the monotonic clock. */
     int bad = pthread_condattr_setclock(&a, CLOCK_MONOTONIC) != 0 ||
               pthread_cond_init(&h->idle, &a) != 0;
+    if (!bad && pthread_cond_init(&h->tick, &a) != 0) {
+        pthread_cond_destroy(&h->idle);
+        bad = 1;
+    }
     pthread_condattr_destroy(&a);
     if (bad)
         return -1;
     if (pthread_mutex_init(&h->lock, NULL) != 0) {
         pthread_cond_destroy(&h->idle);
+        pthread_cond_destroy(&h->tick);
         return -1;
     }
     return 0;
 }
 
+static void sync_destroy(ftmd_http *h)
+{
+    pthread_cond_destroy(&h->idle);
+    pthread_cond_destroy(&h->tick);
+    pthread_mutex_destroy(&h->lock);
+}
+
+/* A descriptor per connection, and a few more: raised as far as the hard
+ * limit allows; the connection limit is lowered to fit what remains. */
+static unsigned connections_that_fit(unsigned wanted)
+{
+    struct rlimit r;
+    if (getrlimit(RLIMIT_NOFILE, &r) != 0)
+        return wanted;
+    rlim_t need = (rlim_t)wanted + 64;
+    if (r.rlim_cur < need) {
+        r.rlim_cur = r.rlim_max == RLIM_INFINITY || r.rlim_max >= need
+                         ? need
+                         : r.rlim_max;
+        setrlimit(RLIMIT_NOFILE, &r);
+        getrlimit(RLIMIT_NOFILE, &r);
+    }
+    if (r.rlim_cur != RLIM_INFINITY && r.rlim_cur < need)
+        return r.rlim_cur > 128 ? (unsigned)(r.rlim_cur - 64) : 64;
+    return wanted;
+}
+
 ftmd_http *ftmd_http_start(const ftmd_server_config *c, ftmd_service *s,
                            char *err, size_t errlen)
 {
-    unsigned flags = MHD_USE_THREAD_PER_CONNECTION |
-                     MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_AUTO |
-                     MHD_USE_ITC /* for MHD_quiesce_daemon */ |
+    unsigned flags = MHD_USE_EPOLL_INTERNAL_THREAD | MHD_ALLOW_SUSPEND_RESUME |
                      MHD_USE_ERROR_LOG;
     struct sockaddr_storage ss;
     if (address_of(c, &ss, &flags) != 0) {
@@ -287,24 +611,37 @@ ftmd_http *ftmd_http_start(const ftmd_server_config *c, ftmd_service *s,
         return NULL;
     }
     h->service = s;
-    h->quiet = c->quiet;
-    h->quiesced = MHD_INVALID_SOCKET;
+    h->cfg = *c;
+    h->cfg.max_connections = connections_that_fit(c->max_connections);
+    h->listen_fd = MHD_INVALID_SOCKET;
+    if (pthread_create(&h->watchdog, NULL, watchdog, h) != 0) {
+        sync_destroy(h);
+        free(h);
+        snprintf(err, errlen, "cannot start a thread");
+        return NULL;
+    }
     h->daemon = MHD_start_daemon(
         flags, (uint16_t)c->port, NULL, NULL, on_request, h,
+        MHD_OPTION_EXTERNAL_LOGGER, mhd_log, h,
         MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
-        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)FTMD_HTTP_TIMEOUT_S,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned)FTMD_HTTP_CONNECTION_LIMIT,
-        MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)FTMD_HTTP_PER_IP_LIMIT,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned)c->io_threads,
+        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)c->idle_timeout,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned)h->cfg.max_connections,
+        MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)c->per_ip,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)FTMD_HTTP_MEMORY_LIMIT,
+        MHD_OPTION_LISTEN_BACKLOG_SIZE, 1024u,
+        /* 1: an HTTP/1.1 request without Host is 400, no blank in a URI */
+        MHD_OPTION_STRICT_FOR_CLIENT, 1,
+        MHD_OPTION_URI_LOG_CALLBACK, on_request_line, h,
+        MHD_OPTION_NOTIFY_CONNECTION, on_connection, h,
         MHD_OPTION_NOTIFY_COMPLETED, on_completed, h, MHD_OPTION_END);
     if (!h->daemon) {
         snprintf(err, errlen, "cannot listen on %s port %u: %s", c->bind,
                  c->port, strerror(errno));
-        pthread_cond_destroy(&h->idle);
-        pthread_mutex_destroy(&h->lock);
-        free(h);
+        ftmd_http_stop(h);
         return NULL;
     }
+    ftmd_service_metrics_hook(s, render_http, h);
     return h;
 }
 
@@ -315,35 +652,65 @@ unsigned ftmd_http_port(const ftmd_http *h)
     return i ? i->port : 0;
 }
 
-unsigned ftmd_http_drain(ftmd_http *h, double seconds)
+/* Waits until no more than target requests are in flight or the deadline
+ * passes; returns how many are. */
+static unsigned wait_inflight(ftmd_http *h, unsigned target,
+                              const struct timespec *deadline)
 {
-    atomic_store(&h->service->draining, 1);
-    h->quiesced = MHD_quiesce_daemon(h->daemon);
-    struct timespec deadline;
-    clock_gettime(CLOCK_MONOTONIC, &deadline);
-    double whole = (double)(long)seconds;
-    deadline.tv_sec += (time_t)whole;
-    deadline.tv_nsec += (long)((seconds - whole) * 1e9);
-    if (deadline.tv_nsec >= 1000000000L) {
-        deadline.tv_sec++;
-        deadline.tv_nsec -= 1000000000L;
-    }
     pthread_mutex_lock(&h->lock);
     int rc = 0;
-    while (h->inflight && rc != ETIMEDOUT)
-        rc = pthread_cond_timedwait(&h->idle, &h->lock, &deadline);
+    while (h->inflight > target && rc != ETIMEDOUT)
+        rc = pthread_cond_timedwait(&h->idle, &h->lock, deadline);
     unsigned left = h->inflight;
     pthread_mutex_unlock(&h->lock);
     return left;
 }
 
+static struct timespec after(double seconds)
+{
+    struct timespec t;
+    now(&t);
+    double whole = (double)(long)seconds;
+    t.tv_sec += (time_t)whole;
+    t.tv_nsec += (long)((seconds - whole) * 1e9);
+    if (t.tv_nsec >= 1000000000L) {
+        t.tv_sec++;
+        t.tv_nsec -= 1000000000L;
+    }
+    return t;
+}
+
+unsigned ftmd_http_drain(ftmd_http *h, double seconds)
+{
+    ftmd_service_drain(h->service);
+    h->listen_fd = MHD_quiesce_daemon(h->daemon);
+    /* Refused by the kernel from now on, rather than accepted into the
+     * backlog and reset at exit.  Closed only at stop: MHD's threads may
+     * still hold the descriptor. */
+    if (h->listen_fd != MHD_INVALID_SOCKET)
+        shutdown(h->listen_fd, SHUT_RDWR);
+    ftmd_log("ftmd-server: draining");
+    struct timespec deadline = after(seconds);
+    if (wait_inflight(h, 0, &deadline) == 0)
+        return 0;
+    /* What is still queued gets its 503 now; what runs cannot be
+     * interrupted and stays unanswered. */
+    ftmd_service_cancel_queued(h->service);
+    deadline = after(1.0);
+    return wait_inflight(h, ftmd_service_running(h->service), &deadline);
+}
+
 void ftmd_http_stop(ftmd_http *h)
 {
-    MHD_stop_daemon(h->daemon);
-    /* Closed only now: MHD's threads may use it until they are stopped. */
-    if (h->quiesced != MHD_INVALID_SOCKET)
-        close(h->quiesced);
-    pthread_cond_destroy(&h->idle);
-    pthread_mutex_destroy(&h->lock);
+    if (h->daemon)
+        MHD_stop_daemon(h->daemon);
+    if (h->listen_fd != MHD_INVALID_SOCKET)
+        close(h->listen_fd);
+    pthread_mutex_lock(&h->lock);
+    h->stopping = 1;
+    pthread_cond_signal(&h->tick);
+    pthread_mutex_unlock(&h->lock);
+    pthread_join(h->watchdog, NULL);
+    sync_destroy(h);
     free(h);
 }

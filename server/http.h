@@ -1,9 +1,12 @@
 /* The HTTP transport: a libmicrohttpd daemon feeding ftmd_service.
  *
- * Threading: one thread per connection.  A computation runs on its own
- * connection's thread (holding one of the service's slots), so a slow
- * design or sweep never stalls /healthz or any other connection; the
- * connection limit bounds the threads. */
+ * Threading: a few I/O threads (MHD's epoll thread pool, --io-threads)
+ * serve every connection; a connection whose request needs a computation
+ * is suspended (MHD_suspend_connection) while the service's compute pool
+ * works, and resumed with the answer, so an idle or waiting connection
+ * costs memory, not a thread.  A watchdog thread enforces the deadlines
+ * libmicrohttpd lacks (headers, body rate, writing) by shutting the
+ * socket down. */
 #ifndef FTMD_SERVER_HTTP_H
 #define FTMD_SERVER_HTTP_H
 
@@ -12,12 +15,10 @@
 #include "config.h"
 #include "service.h"
 
-/* Connections (so threads) at once, and from one client address: one
- * client holding connections open (slowloris) cannot take them all. */
-#define FTMD_HTTP_CONNECTION_LIMIT 1024u
-#define FTMD_HTTP_PER_IP_LIMIT 256u
-#define FTMD_HTTP_TIMEOUT_S 30u              /* idle connection */
-#define FTMD_HTTP_MEMORY_LIMIT (64u * 1024u) /* MHD's pool: headers, I/O */
+/* MHD's per-connection pool: the request line, the headers and the I/O
+ * buffers.  10000 idle connections take at most 160 MiB of it, and in
+ * practice a page each (the pool is touched only as bytes arrive). */
+#define FTMD_HTTP_MEMORY_LIMIT (16u * 1024u)
 
 typedef struct ftmd_http ftmd_http;
 
@@ -28,9 +29,11 @@ ftmd_http *ftmd_http_start(const ftmd_server_config *c, ftmd_service *s,
 /* The port listened on (the one chosen when c->port was 0). */
 unsigned ftmd_http_port(const ftmd_http *h);
 
-/* Stops accepting connections, makes /readyz answer 503 and waits up to
- * seconds for the requests in flight to be answered.  Returns how many are
- * still running (0: all done). */
+/* Stops listening at once (new connections are refused by the kernel),
+ * makes /readyz answer 503, and waits up to seconds for the requests in
+ * flight to be answered; then answers whatever is still queued 503
+ * shutting-down and waits for those answers to be sent.  Returns how many
+ * requests are still unanswered (0: none was dropped). */
 unsigned ftmd_http_drain(ftmd_http *h, double seconds);
 
 /* Closes every connection and frees h.  Waits for running handlers, so call

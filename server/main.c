@@ -1,5 +1,6 @@
 /* ftmd-server: the HTTP/JSON service.  Starts the daemon, prints where it
- * listens, waits for SIGTERM or SIGINT, then drains and exits 0. */
+ * listens, waits for a stopping signal, then drains and exits: 0 when every
+ * accepted request was answered, 1 when some were not. */
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -7,14 +8,29 @@
 
 #include "config.h"
 #include "http.h"
+#include "log.h"
 #include "service.h"
-
-#define DRAIN_SECONDS 5.0
 
 static unsigned cores(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     return n > 0 ? (unsigned)n : 1;
+}
+
+/* Waits for SIGTERM, SIGINT or SIGQUIT (all of which drain); SIGHUP and
+ * SIGUSR1 are taken here too, so that they never kill the process, and
+ * ignored: the log is stderr, there is nothing to reopen. */
+static int wait_for_stop(const sigset_t *set)
+{
+    for (;;) {
+        int sig = 0;
+        if (sigwait(set, &sig) != 0)
+            continue;
+        if (sig == SIGTERM || sig == SIGINT || sig == SIGQUIT)
+            return sig;
+        ftmd_log("ftmd-server: %s ignored",
+                 sig == SIGHUP ? "SIGHUP" : "SIGUSR1");
+    }
 }
 
 int main(int argc, char **argv)
@@ -33,26 +49,31 @@ int main(int argc, char **argv)
         break;
     }
 
-    /* Blocked here, before any thread exists, so that every MHD thread
-     * inherits the mask and the signals reach only sigwait below. */
-    sigset_t stop;
-    sigemptyset(&stop);
-    sigaddset(&stop, SIGTERM);
-    sigaddset(&stop, SIGINT);
-    pthread_sigmask(SIG_BLOCK, &stop, NULL);
+    /* Blocked here, before any thread exists, so that every thread
+     * inherits the mask and the signals reach only sigwait. */
+    sigset_t set;
+    sigemptyset(&set);
+    int signals[] = {SIGTERM, SIGINT, SIGQUIT, SIGHUP, SIGUSR1};
+    for (size_t i = 0; i < sizeof signals / sizeof *signals; i++)
+        sigaddset(&set, signals[i]);
+    pthread_sigmask(SIG_BLOCK, &set, NULL);
     signal(SIGPIPE, SIG_IGN);
-
-    ftmd_service service;
-    if (ftmd_service_init(&service, cfg.threads,
-                          (size_t)cfg.cache_mb << 20) != 0) {
-        fprintf(stderr, "ftmd-server: out of memory\n");
+    if (ftmd_log_start(2) != 0) {
+        fprintf(stderr, "ftmd-server: cannot start the log\n");
         return 1;
     }
-    service.slot_wait_s = cfg.queue_wait;
-    ftmd_http *http = ftmd_http_start(&cfg, &service, err, sizeof err);
+
+    ftmd_service *service = ftmd_service_new(&cfg);
+    if (!service) {
+        ftmd_log("ftmd-server: out of memory or threads");
+        ftmd_log_stop(1);
+        return 1;
+    }
+    ftmd_http *http = ftmd_http_start(&cfg, service, err, sizeof err);
     if (!http) {
-        fprintf(stderr, "ftmd-server: %s\n", err);
-        ftmd_service_destroy(&service);
+        ftmd_log("ftmd-server: %s", err);
+        ftmd_service_free(service);
+        ftmd_log_stop(1);
         return 1;
     }
     int v6 = strchr(cfg.bind, ':') != NULL;
@@ -60,24 +81,24 @@ int main(int argc, char **argv)
            cfg.bind, v6 ? "]" : "", ftmd_http_port(http));
     fflush(stdout);
 
-    int sig = 0;
-    sigwait(&stop, &sig);
-    fprintf(stderr, "ftmd-server: %s, draining\n",
-            sig == SIGINT ? "SIGINT" : "SIGTERM");
-    unsigned left = ftmd_http_drain(http, DRAIN_SECONDS);
+    int sig = wait_for_stop(&set);
+    ftmd_log("ftmd-server: %s", sig == SIGINT    ? "SIGINT"
+                                : sig == SIGQUIT ? "SIGQUIT"
+                                                 : "SIGTERM");
+    unsigned left = ftmd_http_drain(http, cfg.drain_seconds);
     if (left) {
-        /* Their threads cannot be interrupted mid-computation, and both
-         * stopping the daemon and exit()'s library destructors would wait
-         * for them: leave at once. */
-        fprintf(stderr,
-                "ftmd-server: %u request(s) still running after %.0f s, "
-                "exiting\n",
-                left, DRAIN_SECONDS);
-        fflush(NULL);
-        _exit(0);
+        /* Their computations cannot be interrupted, and both stopping the
+         * daemon and exit()'s library destructors would wait for them:
+         * leave at once, saying so. */
+        ftmd_log("ftmd-server: %u request(s) left unanswered after %u s, "
+                 "exiting 1",
+                 left, cfg.drain_seconds);
+        ftmd_log_stop(1);
+        _exit(1);
     }
     ftmd_http_stop(http);
-    ftmd_service_destroy(&service);
-    fprintf(stderr, "ftmd-server: stopped\n");
+    ftmd_service_free(service);
+    ftmd_log("ftmd-server: stopped");
+    ftmd_log_stop(1);
     return 0;
 }

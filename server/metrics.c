@@ -54,6 +54,43 @@ void ftmd_metrics_observe(ftmd_metrics *m, const char *path, int status,
     pthread_mutex_unlock(&m->lock);
 }
 
+void ftmd_metrics_event(ftmd_metrics *m, const char *family,
+                        const char *label_name, const char *label)
+{
+    pthread_mutex_lock(&m->lock);
+    size_t i = 0;
+    while (i < m->nevents && (strcmp(m->events[i].family, family) != 0 ||
+                              strcmp(m->events[i].label, label) != 0))
+        i++;
+    if (i < FTMD_METRICS_EVENTS) {
+        if (i == m->nevents)
+            m->events[m->nevents++] = (ftmd_metrics_event_count){
+                .family = family, .label_name = label_name, .label = label};
+        m->events[i].count++;
+    }
+    pthread_mutex_unlock(&m->lock);
+}
+
+void ftmd_metrics_render_events(ftmd_metrics *m, FILE *f)
+{
+    pthread_mutex_lock(&m->lock);
+    for (size_t i = 0; i < m->nevents; i++) {
+        const char *family = m->events[i].family;
+        size_t first = 0;
+        while (strcmp(m->events[first].family, family) != 0)
+            first++;
+        if (first != i)
+            continue; /* printed with its family's first pair */
+        fprintf(f, "# TYPE %s counter\n", family);
+        for (size_t k = i; k < m->nevents; k++)
+            if (strcmp(m->events[k].family, family) == 0)
+                fprintf(f, "%s{%s=\"%s\"} %llu\n", family,
+                        m->events[k].label_name, m->events[k].label,
+                        (unsigned long long)m->events[k].count);
+    }
+    pthread_mutex_unlock(&m->lock);
+}
+
 /* Label values are route names: no quote, backslash or newline to escape. */
 static void render_locked(ftmd_metrics *m, FILE *f)
 {

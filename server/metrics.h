@@ -7,6 +7,7 @@
 #include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "cache.h"
 
@@ -25,8 +26,19 @@ typedef struct {
     uint64_t count;
 } ftmd_metrics_series;
 
+/* Labelled event counters (refusals by reason, deadlines by kind): a
+ * family and a label, both static strings; at most this many pairs. */
+#define FTMD_METRICS_EVENTS 64
+
+typedef struct {
+    const char *family, *label_name, *label;
+    uint64_t count;
+} ftmd_metrics_event_count;
+
 typedef struct {
     pthread_mutex_t lock;
+    size_t nevents;
+    ftmd_metrics_event_count events[FTMD_METRICS_EVENTS];
     size_t nseries;
     ftmd_metrics_series series[FTMD_METRICS_SERIES];
     uint64_t bucket[FTMD_METRICS_BUCKETS]; /* not cumulative here */
@@ -41,6 +53,14 @@ void ftmd_metrics_destroy(ftmd_metrics *m);
  * asset name). */
 void ftmd_metrics_observe(ftmd_metrics *m, const char *path, int status,
                           double seconds);
+
+/* Counts one event: family{label_name="label"} (all static strings), for
+ * instance ("ftmd_refusals_total", "reason", "queue-full"). */
+void ftmd_metrics_event(ftmd_metrics *m, const char *family,
+                        const char *label_name, const char *label);
+
+/* The events' exposition lines, grouped by family. */
+void ftmd_metrics_render_events(ftmd_metrics *m, FILE *f);
 
 /* The exposition text, malloc'ed, NUL-terminated, length in *length;
  * cache may be NULL (the cache series are then left out).  NULL when out of

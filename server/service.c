@@ -1,7 +1,8 @@
 /* Routing and handlers.  A path names either a route of the table below or
  * an embedded asset; anything else is 404, and a known path asked with
  * another method is 405 with the methods it has in Allow. */
-#include <errno.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,8 +10,22 @@
 
 #include "api.h"
 #include "assets.h"
-#include "hash.h"
+#include "cost.h"
+#include "pool.h"
 #include "service.h"
+
+struct ftmd_service {
+    ftmd_cache *cache;
+    ftmd_metrics metrics;
+    ftmd_budget budget;
+    ftmd_pool *pool;
+    unsigned queue_wait_s;
+    unsigned sweep_threads; /* threads one time-domain sweep may use */
+    atomic_int draining;
+    ftmd_body **assets; /* one body per embedded asset, made once */
+    void (*metrics_fn)(void *, FILE *);
+    void *metrics_ctx;
+};
 
 typedef struct route route;
 typedef void handler(ftmd_service *s, const ftmd_service_request *req,
@@ -19,20 +34,18 @@ typedef void handler(ftmd_service *s, const ftmd_service_request *req,
 struct route {
     const char *method; /* GET routes answer HEAD too */
     const char *path;
-    handler *fn;
-    const char *arg; /* the api endpoint, or the asset of "/" */
+    handler *fn;        /* NULL: a computation, answered through the pool */
+    const char *arg;    /* the api endpoint, or the asset of "/" */
 };
 
-static handler compute, asset, healthz, readyz, metrics;
+static handler asset, healthz, readyz, metrics;
 
 static const route routes[] = {
-    {.method = "POST", .path = "/response", .fn = compute, .arg = "response"},
-    {.method = "POST", .path = "/limit-friction", .fn = compute,
-     .arg = "limit-friction"},
-    {.method = "POST", .path = "/design", .fn = compute, .arg = "design"},
-    {.method = "POST", .path = "/inverse-design", .fn = compute,
-     .arg = "inverse-design"},
-    {.method = "POST", .path = "/simulate", .fn = compute, .arg = "simulate"},
+    {.method = "POST", .path = "/response", .arg = "response"},
+    {.method = "POST", .path = "/limit-friction", .arg = "limit-friction"},
+    {.method = "POST", .path = "/design", .arg = "design"},
+    {.method = "POST", .path = "/inverse-design", .arg = "inverse-design"},
+    {.method = "POST", .path = "/simulate", .arg = "simulate"},
     {.method = "GET", .path = "/", .fn = asset, .arg = "/index.html"},
     {.method = "GET", .path = "/healthz", .fn = healthz},
     {.method = "GET", .path = "/readyz", .fn = readyz},
@@ -43,136 +56,246 @@ enum { NROUTES = sizeof routes / sizeof *routes };
 /* An embedded asset is an implicit GET route of its own path. */
 static const route asset_route = {.method = "GET", .fn = asset};
 
-int ftmd_service_init(ftmd_service *s, unsigned threads, size_t cache_bytes)
-{
-    memset(s, 0, sizeof *s);
-    atomic_init(&s->draining, 0);
-    s->slot_wait_s = FTMD_SERVICE_SLOT_WAIT_S;
-    s->cache = ftmd_cache_new(cache_bytes);
-    if (!s->cache)
-        return -1;
-    if (ftmd_metrics_init(&s->metrics) != 0) {
-        ftmd_cache_free(s->cache);
-        return -1;
-    }
-    if (sem_init(&s->slots, 0, threads) != 0) {
-        ftmd_metrics_destroy(&s->metrics);
-        ftmd_cache_free(s->cache);
-        return -1;
-    }
-    return 0;
-}
+static const char refusals[] = "ftmd_refusals_total";
 
-void ftmd_service_destroy(ftmd_service *s)
+static void refused(ftmd_service *s, const char *reason)
 {
-    sem_destroy(&s->slots);
-    ftmd_metrics_destroy(&s->metrics);
-    ftmd_cache_free(s->cache);
-}
-
-void ftmd_service_reply_free(ftmd_service_reply *r)
-{
-    free(r->body);
-    r->body = NULL;
-    r->length = 0;
-}
-
-static const ftmd_asset *asset_find(const char *path)
-{
-    for (size_t i = 0; i < ftmd_asset_count; i++)
-        if (strcmp(ftmd_assets[i].path, path) == 0)
-            return &ftmd_assets[i];
-    return NULL;
+    ftmd_metrics_event(&s->metrics, refusals, "reason", reason);
 }
 
 /* ---------------------------------------------------------- replies */
 
-static void reply_answer(ftmd_service_reply *out, ftmd_api_answer *a)
+static void reply_answer(ftmd_service *s, ftmd_service_reply *out,
+                         ftmd_api_answer *a)
 {
     out->status = a->status;
     out->content_type = ftmd_api_is_problem(a) ? "application/problem+json"
                                                : "application/json";
-    out->body = a->body;
-    out->length = a->length;
+    out->body = a->body ? ftmd_body_adopt(a->body, a->length, &s->budget)
+                        : NULL;
     a->body = NULL;
+    if (!out->body) {
+        /* The last resort: a constant, which needs no allocation. */
+        static const char oom[] =
+            "{\"type\":\"/problems/out-of-memory\",\"title\":\"Out of "
+            "memory\",\"status\":503,\"detail\":\"out of memory\"}\n";
+        static ftmd_body constant = {.refs = 1u << 30, /* never freed */
+                                     .length = sizeof oom - 1,
+                                     .data = oom};
+        out->status = 503;
+        out->content_type = "application/problem+json";
+        out->body = ftmd_body_ref(&constant);
+        out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
+    }
 }
 
-static void reply_problem(ftmd_service_reply *out, ftmd_api_problem_type type,
-                          const char *detail)
+static void reply_problem(ftmd_service *s, ftmd_service_reply *out,
+                          ftmd_api_problem_type type, const char *detail)
 {
     ftmd_api_answer a;
     ftmd_api_problem(type, NULL, detail, &a);
-    reply_answer(out, &a);
+    reply_answer(s, out, &a);
+    if (type == FTMD_PROBLEM_OVER_BUDGET ||
+        type == FTMD_PROBLEM_SHUTTING_DOWN ||
+        type == FTMD_PROBLEM_OUT_OF_MEMORY)
+        out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
 }
 
-/* A copy of length bytes; out of memory turns the reply into a 503. */
-static void reply_copy(ftmd_service_reply *out, const char *content_type,
-                       const void *data, size_t length)
+static void reply_text(ftmd_service *s, ftmd_service_reply *out,
+                       const char *text)
 {
-    out->body = malloc(length + 1);
-    if (!out->body) {
-        reply_problem(out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+    out->status = 200;
+    out->content_type = "application/json";
+    out->body = ftmd_body_static(text, strlen(text));
+    if (!out->body)
+        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+}
+
+void ftmd_service_reply_free(ftmd_service_reply *r)
+{
+    ftmd_body_unref(r->body);
+    r->body = NULL;
+}
+
+/* ------------------------------------------------------ computations */
+
+/* One computation from its body to its answer; job is first, so that the
+ * pool's job is the task. */
+typedef struct {
+    ftmd_job job;
+    ftmd_service *s;
+    const route *r;
+    const char *body;
+    size_t length;
+    size_t reserved; /* budget taken for decoding, given back at the end */
+    ftmd_api_request *parsed;
+    ftmd_service_done *done;
+    void *ctx;
+    ftmd_service_reply reply;
+} task;
+
+static void apply_etag(const char *method, const char *if_none_match,
+                       ftmd_service_reply *out);
+
+/* Computations are POSTs: their 200 gets an ETag, never a 304. */
+static void task_finish(task *t)
+{
+    apply_etag("POST", NULL, &t->reply);
+    if (t->parsed)
+        ftmd_api_request_free(t->parsed);
+    ftmd_budget_give(&t->s->budget, t->reserved);
+    ftmd_service_reply reply = t->reply;
+    ftmd_service_done *done = t->done;
+    void *ctx = t->ctx;
+    free(t);
+    done(ctx, &reply);
+}
+
+static void task_refuse(task *t, ftmd_api_problem_type type,
+                        const char *reason, const char *detail)
+{
+    refused(t->s, reason);
+    reply_problem(t->s, &t->reply, type, detail);
+    task_finish(t);
+}
+
+/* Expired or cancelled in a queue: the request is answered 503 at once. */
+static void task_unstarted(task *t, ftmd_job_event e)
+{
+    char detail[96];
+    if (e == FTMD_JOB_CANCELLED) {
+        task_refuse(t, FTMD_PROBLEM_SHUTTING_DOWN, "shutting-down",
+                    "the server is shutting down; retry elsewhere");
         return;
     }
-    memcpy(out->body, data, length);
-    out->body[length] = '\0';
-    out->length = length;
-    out->status = 200;
-    out->content_type = content_type;
+    snprintf(detail, sizeof detail,
+             "no computation could start within %u s; retry later",
+             t->s->queue_wait_s);
+    task_refuse(t, FTMD_PROBLEM_OVER_BUDGET, "queue-wait", detail);
 }
 
-static void reply_text(ftmd_service_reply *out, const char *text)
+static void task_run(ftmd_job *j, ftmd_job_event e)
 {
-    reply_copy(out, "application/json", text, strlen(text));
+    task *t = (task *)j;
+    if (e != FTMD_JOB_RUN) {
+        task_unstarted(t, e);
+        return;
+    }
+    ftmd_api_answer a = {0};
+    ftmd_api_request_run(t->parsed, &a);
+    reply_answer(t->s, &t->reply, &a);
+    if (t->reply.status == 200) {
+        ftmd_body_tag(t->reply.body);
+        ftmd_cache_put(t->s->cache, ftmd_api_request_key(t->parsed),
+                       t->reply.body);
+    }
+    task_finish(t);
+}
+
+/* Decoded, not in the cache: run now if cheap, else queue it. */
+static void task_dispatch(task *t)
+{
+    ftmd_cost cost = ftmd_cost_of(ftmd_api_request_key(t->parsed));
+    if (cost.cls == FTMD_CHEAP) {
+        task_run(&t->job, FTMD_JOB_RUN);
+        return;
+    }
+    if (ftmd_budget_tight(&t->s->budget, cost.answer_bytes)) {
+        task_refuse(t, FTMD_PROBLEM_OUT_OF_MEMORY, "memory",
+                    "the server's memory for answers is spent; retry later");
+        return;
+    }
+    t->job.fn = task_run;
+    if (ftmd_pool_submit(t->s->pool, &t->job, FTMD_EXPENSIVE) != 0)
+        task_refuse(t, FTMD_PROBLEM_OVER_BUDGET, "queue-full",
+                    "every queue slot for long computations is taken; "
+                    "retry later");
+}
+
+static void task_decode(ftmd_job *j, ftmd_job_event e)
+{
+    task *t = (task *)j;
+    if (e != FTMD_JOB_RUN) {
+        task_unstarted(t, e);
+        return;
+    }
+    size_t need = ftmd_cost_decode_bytes(t->body, t->length);
+    if (need > FTMD_COST_MAX_DECODE) {
+        char detail[96];
+        snprintf(detail, sizeof detail,
+                 "decoding this body would take over %u MiB",
+                 FTMD_COST_MAX_DECODE >> 20);
+        refused(t->s, "decode-size");
+        reply_problem(t->s, &t->reply, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+        task_finish(t);
+        return;
+    }
+    if (ftmd_budget_take(&t->s->budget, need) != 0) {
+        task_refuse(t, FTMD_PROBLEM_OUT_OF_MEMORY, "memory",
+                    "the server's memory for requests is spent; retry later");
+        return;
+    }
+    t->reserved = need;
+    ftmd_api_answer a = {0};
+    t->parsed = ftmd_api_request_new(t->r->arg, t->body, t->length, &a);
+    if (!t->parsed) {
+        reply_answer(t->s, &t->reply, &a);
+        task_finish(t);
+        return;
+    }
+    ftmd_body *hit = ftmd_cache_get(t->s->cache,
+                                    ftmd_api_request_key(t->parsed));
+    if (hit) {
+        t->reply.status = 200;
+        t->reply.content_type = "application/json";
+        t->reply.body = hit;
+        task_finish(t);
+        return;
+    }
+    task_dispatch(t);
+}
+
+static int compute(ftmd_service *s, const ftmd_service_request *req,
+                   const route *r, ftmd_service_done *done, void *ctx,
+                   ftmd_service_reply *out)
+{
+    if (req->late || atomic_load(&s->draining)) {
+        refused(s, "shutting-down");
+        reply_problem(s, out, FTMD_PROBLEM_SHUTTING_DOWN,
+                      "the server is shutting down; retry elsewhere");
+        return 1;
+    }
+    task *t = calloc(1, sizeof *t);
+    if (!t) {
+        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        return 1;
+    }
+    *t = (task){.s = s, .r = r, .body = req->body, .length = req->length,
+                .done = done, .ctx = ctx};
+    t->reply.label = out->label;
+    t->job.fn = task_decode;
+    clock_gettime(CLOCK_MONOTONIC, &t->job.deadline);
+    t->job.deadline.tv_sec += (time_t)s->queue_wait_s;
+    if (ftmd_pool_submit(s->pool, &t->job, FTMD_CHEAP) == 0)
+        return 0;
+    free(t);
+    refused(s, "queue-full");
+    reply_problem(s, out, FTMD_PROBLEM_OVER_BUDGET,
+                  "every queue slot is taken; retry later");
+    return 1;
 }
 
 /* -------------------------------------------------------- handlers */
 
-/* Waits up to s->slot_wait_s for a computation slot; 0 when one was taken.
- * sem_timedwait measures its deadline on the realtime clock.  Signals are
- * blocked in server threads, so EINTR only comes from a debugger. */
-static int slot_take(ftmd_service *s)
+static const ftmd_asset *asset_find(const char *path, size_t *index)
 {
-    struct timespec deadline;
-    clock_gettime(CLOCK_REALTIME, &deadline);
-    deadline.tv_sec += (time_t)s->slot_wait_s;
-    int rc;
-    while ((rc = sem_timedwait(&s->slots, &deadline)) != 0 && errno == EINTR)
-        ;
-    return rc;
-}
-
-static void compute(ftmd_service *s, const ftmd_service_request *req,
-                    const route *r, ftmd_service_reply *out)
-{
-    if (req->late) {
-        reply_problem(out, FTMD_PROBLEM_SHUTTING_DOWN,
-                      "the server is shutting down; retry elsewhere");
-        return;
-    }
-    ftmd_api_answer a = {0};
-    ftmd_api_request *parsed =
-        ftmd_api_request_new(r->arg, req->body, req->length, &a);
-    if (parsed) {
-        const char *key = ftmd_api_request_key(parsed);
-        if (ftmd_cache_get(s->cache, key, &a.body, &a.length)) {
-            a.status = 200;
-        } else if (slot_take(s) == 0) {
-            ftmd_api_request_run(parsed, &a);
-            sem_post(&s->slots);
-            if (a.status == 200)
-                ftmd_cache_put(s->cache, key, a.body, a.length);
-        } else {
-            char detail[96];
-            snprintf(detail, sizeof detail,
-                     "every computation slot was busy for %u s; retry later",
-                     s->slot_wait_s);
-            ftmd_api_problem(FTMD_PROBLEM_OVER_BUDGET, NULL, detail, &a);
-            out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
+    for (size_t i = 0; i < ftmd_asset_count; i++)
+        if (strcmp(ftmd_assets[i].path, path) == 0) {
+            if (index)
+                *index = i;
+            return &ftmd_assets[i];
         }
-        ftmd_api_request_free(parsed);
-    }
-    reply_answer(out, &a);
+    return NULL;
 }
 
 static const char *content_type_of(const char *path)
@@ -200,20 +323,22 @@ static const char *content_type_of(const char *path)
 static void asset(ftmd_service *s, const ftmd_service_request *req,
                   const route *r, ftmd_service_reply *out)
 {
-    (void)s;
-    const ftmd_asset *a = asset_find(r->arg ? r->arg : req->path);
+    size_t i;
+    const ftmd_asset *a = asset_find(r->arg ? r->arg : req->path, &i);
     if (!a) {
-        reply_problem(out, FTMD_PROBLEM_NOT_FOUND, "asset not built in");
+        reply_problem(s, out, FTMD_PROBLEM_NOT_FOUND, "asset not built in");
         return;
     }
-    reply_copy(out, content_type_of(a->path), a->data, a->length);
+    out->status = 200;
+    out->content_type = content_type_of(a->path);
+    out->body = ftmd_body_ref(s->assets[i]);
 }
 
 static void healthz(ftmd_service *s, const ftmd_service_request *req,
                     const route *r, ftmd_service_reply *out)
 {
-    (void)s, (void)req, (void)r;
-    reply_text(out, "{\"status\":\"ok\"}\n");
+    (void)req, (void)r;
+    reply_text(s, out, "{\"status\":\"ok\"}\n");
 }
 
 static void readyz(ftmd_service *s, const ftmd_service_request *req,
@@ -221,10 +346,49 @@ static void readyz(ftmd_service *s, const ftmd_service_request *req,
 {
     (void)req, (void)r;
     if (atomic_load(&s->draining))
-        reply_problem(out, FTMD_PROBLEM_SHUTTING_DOWN,
+        reply_problem(s, out, FTMD_PROBLEM_SHUTTING_DOWN,
                       "draining in-flight requests before exiting");
     else
-        reply_text(out, "{\"status\":\"ready\"}\n");
+        reply_text(s, out, "{\"status\":\"ready\"}\n");
+}
+
+static void render_pool(ftmd_service *s, FILE *f)
+{
+    static const char *const names[FTMD_COST_CLASSES] = {"cheap",
+                                                         "expensive"};
+    ftmd_pool_stats st;
+    ftmd_pool_stats_get(s->pool, &st);
+    const struct {
+        const char *name, *type, *help;
+    } families[] = {
+        {"ftmd_queue_length", "gauge", "Requests waiting for a worker."},
+        {"ftmd_computations_running", "gauge", "Requests on a worker now."},
+        {"ftmd_queue_started_total", "counter", "Requests a worker took."},
+        {"ftmd_queue_wait_seconds_total", "counter",
+         "Time the started requests waited, summed."},
+        {"ftmd_queue_expired_total", "counter",
+         "Requests answered 503 for not starting in time (or draining)."},
+        {"ftmd_queue_full_total", "counter", "Requests refused: queue full."},
+    };
+    for (size_t k = 0; k < sizeof families / sizeof *families; k++) {
+        fprintf(f, "# HELP %s %s\n# TYPE %s %s\n", families[k].name,
+                families[k].help, families[k].name, families[k].type);
+        for (int c = 0; c < FTMD_COST_CLASSES; c++) {
+            double v[] = {st.queued[c], st.running[c], (double)st.started[c],
+                          st.waited[c], (double)st.expired[c],
+                          (double)st.full[c]};
+            fprintf(f, "%s{class=\"%s\"} %.9g\n", families[k].name, names[c],
+                    v[k]);
+        }
+    }
+    fprintf(f,
+            "# HELP ftmd_memory_bytes Bytes counted against --memory-mb: "
+            "bodies, decoding, answers.\n# TYPE ftmd_memory_bytes gauge\n"
+            "ftmd_memory_bytes %zu\n"
+            "# HELP ftmd_memory_limit_bytes The --memory-mb ceiling.\n"
+            "# TYPE ftmd_memory_limit_bytes gauge\n"
+            "ftmd_memory_limit_bytes %zu\n",
+            ftmd_budget_used(&s->budget), s->budget.limit);
 }
 
 static void metrics(ftmd_service *s, const ftmd_service_request *req,
@@ -233,14 +397,27 @@ static void metrics(ftmd_service *s, const ftmd_service_request *req,
     (void)req, (void)r;
     size_t n;
     char *text = ftmd_metrics_render(&s->metrics, s->cache, &n);
-    if (!text) {
-        reply_problem(out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+    char *more = NULL;
+    size_t extra = 0;
+    FILE *f = text ? open_memstream(&more, &extra) : NULL;
+    if (f) {
+        fwrite(text, 1, n, f);
+        ftmd_metrics_render_events(&s->metrics, f);
+        render_pool(s, f);
+        if (s->metrics_fn)
+            s->metrics_fn(s->metrics_ctx, f);
+    }
+    free(text);
+    if (!f || fclose(f) != 0 || !more) {
+        free(more);
+        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
         return;
     }
     out->status = 200;
     out->content_type = "text/plain; version=0.0.4; charset=utf-8";
-    out->body = text;
-    out->length = n;
+    out->body = ftmd_body_adopt(more, extra, &s->budget);
+    if (!out->body)
+        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
 }
 
 /* --------------------------------------------------------- routing */
@@ -268,7 +445,7 @@ static const route *route_find(const char *method, const char *path,
     }
     if (*known)
         return NULL;
-    const ftmd_asset *a = asset_find(path);
+    const ftmd_asset *a = asset_find(path, NULL);
     if (!a)
         return NULL;
     *known = 1;
@@ -309,45 +486,87 @@ static int etag_listed(const char *header, const char *etag)
     return 0;
 }
 
-/* Every 200 gets a strong ETag, a hash of its body.  A GET or HEAD whose
- * If-None-Match lists it gets 304 without a body (§15.4.5); for POST the
- * precondition is not evaluated, since its failure would have to be a 412
- * (§13.1.2), which would tell a client nothing it can use. */
-static void apply_etag(const ftmd_service_request *req,
+/* Every 200 gets a strong ETag, a hash of its body made once with the
+ * body.  A GET or HEAD whose If-None-Match lists it gets 304 without a body
+ * (§15.4.5); for POST the precondition is not evaluated, since its failure
+ * would have to be a 412 (§13.1.2), which would tell a client nothing it
+ * can use. */
+static void apply_etag(const char *method, const char *if_none_match,
                        ftmd_service_reply *out)
 {
-    if (out->status != 200)
+    if (out->status != 200 || !out->body)
         return;
-    snprintf(out->etag, sizeof out->etag, "\"%016llx\"",
-             (unsigned long long)ftmd_hash(out->body, out->length));
-    if (strcmp(req->method, "POST") == 0 || !req->if_none_match ||
-        !etag_listed(req->if_none_match, out->etag))
+    if (!out->body->etag[0])
+        ftmd_body_tag(out->body);
+    memcpy(out->etag, out->body->etag, sizeof out->etag);
+    if (strcmp(method, "POST") == 0 || !if_none_match ||
+        !etag_listed(if_none_match, out->etag))
         return;
     ftmd_service_reply_free(out);
     out->status = 304;
 }
 
-void ftmd_service_answer(ftmd_service *s, const ftmd_service_request *req,
-                         ftmd_service_reply *out)
+int ftmd_service_begin(ftmd_service *s, const ftmd_service_request *req,
+                       ftmd_service_done *done, void *ctx,
+                       ftmd_service_reply *out)
 {
     *out = (ftmd_service_reply){0};
     int known;
     const route *r = route_find(req->method, req->path, &known, &out->label);
+    if (r && !r->fn)
+        return compute(s, req, r, done, ctx, out);
     if (r) {
         r->fn(s, req, r, out);
-        apply_etag(req, out);
+        apply_etag(req->method, req->if_none_match, out);
     } else if (known) {
         char detail[160];
         snprintf(detail, sizeof detail, "%s takes %s", out->label,
                  allow_of(req->path));
-        reply_problem(out, FTMD_PROBLEM_METHOD, detail);
+        reply_problem(s, out, FTMD_PROBLEM_METHOD, detail);
         out->allow = allow_of(req->path);
     } else {
-        reply_problem(out, FTMD_PROBLEM_NOT_FOUND, "no such path");
+        reply_problem(s, out, FTMD_PROBLEM_NOT_FOUND, "no such path");
     }
+    return 1;
 }
 
-void ftmd_service_too_large(const char *path, ftmd_service_reply *out)
+/* ------------------------------------------- waiting for an answer */
+
+typedef struct {
+    pthread_mutex_t lock;
+    pthread_cond_t ready;
+    int done;
+    ftmd_service_reply reply;
+} waiter;
+
+static void wake(void *ctx, ftmd_service_reply *reply)
+{
+    waiter *w = ctx;
+    pthread_mutex_lock(&w->lock);
+    w->reply = *reply;
+    w->done = 1;
+    pthread_cond_signal(&w->ready);
+    pthread_mutex_unlock(&w->lock);
+}
+
+void ftmd_service_answer(ftmd_service *s, const ftmd_service_request *req,
+                         ftmd_service_reply *out)
+{
+    waiter w = {.lock = PTHREAD_MUTEX_INITIALIZER,
+                .ready = PTHREAD_COND_INITIALIZER};
+    if (ftmd_service_begin(s, req, wake, &w, out))
+        return;
+    pthread_mutex_lock(&w.lock);
+    while (!w.done)
+        pthread_cond_wait(&w.ready, &w.lock);
+    pthread_mutex_unlock(&w.lock);
+    *out = w.reply;
+}
+
+/* ------------------------------------------------------- refusals */
+
+void ftmd_service_too_large(ftmd_service *s, const char *path,
+                            ftmd_service_reply *out)
 {
     int known;
     *out = (ftmd_service_reply){0};
@@ -355,5 +574,118 @@ void ftmd_service_too_large(const char *path, ftmd_service_reply *out)
     char detail[96];
     snprintf(detail, sizeof detail, "the body is over %u bytes",
              FTMD_SERVICE_MAX_BODY);
-    reply_problem(out, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+    refused(s, "body-too-large");
+    reply_problem(s, out, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+}
+
+void ftmd_service_refuse(ftmd_service *s, int status, const char *detail,
+                         ftmd_service_reply *out)
+{
+    *out = (ftmd_service_reply){.label = "other"};
+    static const struct {
+        int status;
+        const char *type, *title, *reason;
+    } kinds[] = {
+        {400, "bad-request", "Bad request", "framing"},
+        {501, "not-implemented", "Not implemented", "transfer-coding"},
+    };
+    for (size_t i = 0; i < sizeof kinds / sizeof *kinds; i++) {
+        if (kinds[i].status != status)
+            continue;
+        char *text = NULL;
+        size_t n = 0;
+        FILE *f = open_memstream(&text, &n);
+        if (f) {
+            /* detail is ours: a literal without quotes or backslashes. */
+            fprintf(f,
+                    "{\"type\":\"/problems/%s\",\"title\":\"%s\","
+                    "\"status\":%d,\"detail\":\"%s\"}\n",
+                    kinds[i].type, kinds[i].title, status, detail);
+            fclose(f);
+        }
+        refused(s, kinds[i].reason);
+        ftmd_api_answer a = {.status = status, .body = text, .length = n};
+        reply_answer(s, out, &a);
+        out->content_type = "application/problem+json";
+        return;
+    }
+    refused(s, "memory");
+    reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, detail);
+}
+
+/* ------------------------------------------------------- lifetime */
+
+static int assets_make(ftmd_service *s)
+{
+    s->assets = calloc(ftmd_asset_count ? ftmd_asset_count : 1,
+                       sizeof *s->assets);
+    if (!s->assets)
+        return -1;
+    for (size_t i = 0; i < ftmd_asset_count; i++) {
+        s->assets[i] = ftmd_body_static(ftmd_assets[i].data,
+                                        ftmd_assets[i].length);
+        if (!s->assets[i])
+            return -1;
+        ftmd_body_tag(s->assets[i]);
+    }
+    return 0;
+}
+
+ftmd_service *ftmd_service_new(const ftmd_server_config *c)
+{
+    ftmd_service *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    atomic_init(&s->draining, 0);
+    s->queue_wait_s = c->queue_wait;
+    /* The cores left to each expensive worker, so that a full pool of
+     * sweeps does not oversubscribe the machine. */
+    s->sweep_threads = c->cores > c->threads ? c->cores / c->threads : 1;
+    ftmd_budget_init(&s->budget, (size_t)c->memory_mb << 20);
+    unsigned workers[FTMD_COST_CLASSES] = {[FTMD_CHEAP] = c->cheap_threads,
+                                           [FTMD_EXPENSIVE] = c->threads};
+    int metrics_ok = ftmd_metrics_init(&s->metrics) == 0;
+    if (!metrics_ok || !(s->cache = ftmd_cache_new((size_t)c->cache_mb << 20)) ||
+        assets_make(s) != 0 ||
+        !(s->pool = ftmd_pool_new(workers, c->queue_max))) {
+        if (!metrics_ok)
+            memset(&s->metrics, 0, sizeof s->metrics);
+        ftmd_service_free(s);
+        return NULL;
+    }
+    return s;
+}
+
+void ftmd_service_free(ftmd_service *s)
+{
+    if (!s)
+        return;
+    ftmd_pool_free(s->pool);
+    for (size_t i = 0; s->assets && i < ftmd_asset_count; i++)
+        ftmd_body_unref(s->assets[i]);
+    free(s->assets);
+    ftmd_cache_free(s->cache);
+    ftmd_metrics_destroy(&s->metrics);
+    free(s);
+}
+
+void ftmd_service_drain(ftmd_service *s) { atomic_store(&s->draining, 1); }
+int ftmd_service_draining(ftmd_service *s) { return atomic_load(&s->draining); }
+void ftmd_service_cancel_queued(ftmd_service *s)
+{
+    ftmd_pool_cancel_queued(s->pool);
+}
+unsigned ftmd_service_running(ftmd_service *s)
+{
+    return ftmd_pool_running(s->pool);
+}
+ftmd_cache *ftmd_service_cache(ftmd_service *s) { return s->cache; }
+ftmd_budget *ftmd_service_budget(ftmd_service *s) { return &s->budget; }
+ftmd_metrics *ftmd_service_metrics(ftmd_service *s) { return &s->metrics; }
+
+void ftmd_service_metrics_hook(ftmd_service *s, void (*fn)(void *, FILE *),
+                               void *ctx)
+{
+    s->metrics_fn = fn;
+    s->metrics_ctx = ctx;
 }

@@ -1,4 +1,4 @@
-/* The answer cache (server/cache.c): hits and copies, LRU eviction order, the
+/* The answer cache (server/cache.c): hits share the stored body, LRU eviction order, the
  * byte bound, and consistency under concurrent use.  Capacities are built
  * from ftmd_cache_entry_cost, so each expected eviction follows from the
  * documented accounting rather than from a measured figure. */
@@ -10,25 +10,63 @@
 #include "cache.h"
 #include "support.h"
 
+/* Stores a copy of n bytes of text (the cache keeps its own reference). */
+static int put(ftmd_cache *c, const char *key, const char *text, size_t n)
+{
+    char *data = malloc(n + 1);
+    assert_non_null(data);
+    memcpy(data, text, n);
+    data[n] = '\0';
+    ftmd_body *b = ftmd_body_adopt(data, n, NULL);
+    assert_non_null(b);
+    int stored = ftmd_cache_put(c, key, b);
+    ftmd_body_unref(b);
+    return stored;
+}
+
 static void expect_hit(ftmd_cache *c, const char *key, const char *body)
 {
-    char *got = NULL;
-    size_t n = 0;
-    if (!ftmd_cache_get(c, key, &got, &n))
+    ftmd_body *got = ftmd_cache_get(c, key);
+    if (!got)
         fail_msg("expected a hit for %s", key);
-    assert_int_equal(n, strlen(body));
-    assert_string_equal(got, body);
-    free(got);
+    assert_int_equal(got->length, strlen(body));
+    assert_string_equal(got->data, body);
+    ftmd_body_unref(got);
 }
 
 static void expect_miss(ftmd_cache *c, const char *key)
 {
-    char *got = NULL;
-    size_t n = 0;
-    if (ftmd_cache_get(c, key, &got, &n)) {
-        free(got);
+    ftmd_body *got = ftmd_cache_get(c, key);
+    if (got) {
+        ftmd_body_unref(got);
         fail_msg("expected a miss for %s", key);
     }
+}
+
+/* Two hits are the stored body itself, not copies (the memory bound of the
+ * server relies on it), and the body outlives its eviction while a
+ * reference is held. */
+static void hits_share_one_body(void **state)
+{
+    (void)state;
+    size_t cost = ftmd_cache_entry_cost("a", 3);
+    ftmd_cache *c = ftmd_cache_new(cost);
+    char *data = malloc(4);
+    assert_non_null(data);
+    memcpy(data, "abc", 4);
+    ftmd_body *stored = ftmd_body_adopt(data, 3, NULL);
+    assert_int_equal(ftmd_cache_put(c, "a", stored), 1);
+    ftmd_body *h1 = ftmd_cache_get(c, "a"), *h2 = ftmd_cache_get(c, "a");
+    assert_ptr_equal(h1, stored);
+    assert_ptr_equal(h2, stored);
+    assert_ptr_equal(h1->data, data);
+    assert_int_equal(put(c, "b", "xyz", 3), 1); /* evicts "a" */
+    expect_miss(c, "a");
+    assert_string_equal(h1->data, "abc");
+    ftmd_body_unref(h1);
+    ftmd_body_unref(h2);
+    ftmd_body_unref(stored);
+    ftmd_cache_free(c);
 }
 
 static void miss_then_hit_returns_the_stored_body(void **state)
@@ -37,7 +75,7 @@ static void miss_then_hit_returns_the_stored_body(void **state)
     ftmd_cache *c = ftmd_cache_new(1 << 20);
     assert_non_null(c);
     expect_miss(c, "design\n{}");
-    assert_int_equal(ftmd_cache_put(c, "design\n{}", "{\"mu\":0.1}\n", 11), 1);
+    assert_int_equal(put(c, "design\n{}", "{\"mu\":0.1}\n", 11), 1);
     expect_hit(c, "design\n{}", "{\"mu\":0.1}\n");
     ftmd_cache_stats s;
     ftmd_cache_stats_get(c, &s);
@@ -55,16 +93,16 @@ static void least_recently_used_is_evicted_first(void **state)
     (void)state;
     size_t cost = ftmd_cache_entry_cost("k1", 2);
     ftmd_cache *c = ftmd_cache_new(3 * cost);
-    ftmd_cache_put(c, "k1", "v1", 2);
-    ftmd_cache_put(c, "k2", "v2", 2);
-    ftmd_cache_put(c, "k3", "v3", 2);
+    put(c, "k1", "v1", 2);
+    put(c, "k2", "v2", 2);
+    put(c, "k3", "v3", 2);
     expect_hit(c, "k1", "v1"); /* k2 is now the oldest */
-    ftmd_cache_put(c, "k4", "v4", 2);
+    put(c, "k4", "v4", 2);
     expect_miss(c, "k2");
     expect_hit(c, "k3", "v3");
     expect_hit(c, "k1", "v1");
     expect_hit(c, "k4", "v4");
-    ftmd_cache_put(c, "k5", "v5", 2); /* oldest now: k3 */
+    put(c, "k5", "v5", 2); /* oldest now: k3 */
     expect_miss(c, "k3");
     ftmd_cache_free(c);
 }
@@ -84,7 +122,7 @@ static void bytes_never_exceed_the_capacity(void **state)
         char key[16];
         snprintf(key, sizeof key, "key-%d", i);
         size_t n = (size_t)(i * 37) % 900; /* 0 .. 899 bytes */
-        assert_int_equal(ftmd_cache_put(c, key, body, n), 1);
+        assert_int_equal(put(c, key, body, n), 1);
         ftmd_cache_stats_get(c, &s);
         assert_true(s.bytes <= CAP);
         memcpy(want, body, n);
@@ -92,7 +130,7 @@ static void bytes_never_exceed_the_capacity(void **state)
         expect_hit(c, key, want); /* the newest entry is never evicted */
     }
     size_t before = s.entries;
-    assert_int_equal(ftmd_cache_put(c, "huge", body, CAP), 0);
+    assert_int_equal(put(c, "huge", body, CAP), 0);
     ftmd_cache_stats_get(c, &s);
     assert_int_equal(s.entries, before);
     ftmd_cache_free(c);
@@ -102,8 +140,8 @@ static void replacing_a_key_keeps_one_entry(void **state)
 {
     (void)state;
     ftmd_cache *c = ftmd_cache_new(1 << 16);
-    ftmd_cache_put(c, "k", "first", 5);
-    ftmd_cache_put(c, "k", "second!", 7);
+    put(c, "k", "first", 5);
+    put(c, "k", "second!", 7);
     expect_hit(c, "k", "second!");
     ftmd_cache_stats s;
     ftmd_cache_stats_get(c, &s);
@@ -117,7 +155,7 @@ static void zero_capacity_stores_nothing(void **state)
     (void)state;
     ftmd_cache *c = ftmd_cache_new(0);
     assert_non_null(c);
-    assert_int_equal(ftmd_cache_put(c, "k", "v", 1), 0);
+    assert_int_equal(put(c, "k", "v", 1), 0);
     expect_miss(c, "k");
     ftmd_cache_free(c);
 }
@@ -132,7 +170,7 @@ static void many_entries_stay_reachable(void **state)
     for (int i = 0; i < 5000; i++) {
         snprintf(key, sizeof key, "k%d", i);
         snprintf(body, sizeof body, "b%d", i);
-        ftmd_cache_put(c, key, body, strlen(body));
+        put(c, key, body, strlen(body));
     }
     for (int i = 0; i < 5000; i++) {
         snprintf(key, sizeof key, "k%d", i);
@@ -164,14 +202,13 @@ static void *hammer(void *arg)
         int k = (int)((w->seed >> 16) % KEYS);
         snprintf(key, sizeof key, "key-%03d", k);
         body_of(k, want);
-        char *got = NULL;
-        size_t n = 0;
-        if (ftmd_cache_get(w->cache, key, &got, &n)) {
-            if (n != strlen(want) || strcmp(got, want) != 0)
+        ftmd_body *got = ftmd_cache_get(w->cache, key);
+        if (got) {
+            if (got->length != strlen(want) || strcmp(got->data, want) != 0)
                 w->wrong++;
-            free(got);
+            ftmd_body_unref(got);
         } else {
-            ftmd_cache_put(w->cache, key, want, strlen(want));
+            put(w->cache, key, want, strlen(want));
         }
     }
     return NULL;
@@ -206,6 +243,7 @@ static void concurrent_use_stays_consistent(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(hits_share_one_body),
         cmocka_unit_test(miss_then_hit_returns_the_stored_body),
         cmocka_unit_test(least_recently_used_is_evicted_first),
         cmocka_unit_test(bytes_never_exceed_the_capacity),

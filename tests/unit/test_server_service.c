@@ -12,8 +12,11 @@
 
 static int setup(void **state)
 {
-    ftmd_service *s = malloc(sizeof *s);
-    if (!s || ftmd_service_init(s, 2, 1 << 20) != 0)
+    ftmd_server_config c;
+    ftmd_server_config_defaults(&c, 2);
+    c.cache_mb = 1;
+    ftmd_service *s = ftmd_service_new(&c);
+    if (!s)
         return -1;
     *state = s;
     return 0;
@@ -21,8 +24,7 @@ static int setup(void **state)
 
 static int teardown(void **state)
 {
-    ftmd_service_destroy(*state);
-    free(*state);
+    ftmd_service_free(*state);
     return 0;
 }
 
@@ -44,7 +46,7 @@ static void expect_problem(ftmd_service_reply *r, int status,
 {
     assert_int_equal(r->status, status);
     assert_string_equal(r->content_type, "application/problem+json");
-    assert_non_null(strstr(r->body, type));
+    assert_non_null(strstr(r->body->data, type));
     ftmd_service_reply_free(r);
 }
 
@@ -88,12 +90,11 @@ static void compute_answers_as_the_api_and_caches(void **state)
     assert_int_equal(r1.status, 200);
     assert_string_equal(r1.content_type, "application/json");
     assert_string_equal(r1.label, "/design");
-    assert_int_equal(r1.length, want.length);
-    assert_memory_equal(r1.body, want.body, want.length);
-    assert_int_equal(r2.length, want.length);
-    assert_memory_equal(r2.body, want.body, want.length);
+    assert_int_equal(r1.body->length, want.length);
+    assert_memory_equal(r1.body->data, want.body, want.length);
+    assert_ptr_equal(r2.body, r1.body); /* the hit is the stored body */
     ftmd_cache_stats st;
-    ftmd_cache_stats_get(s->cache, &st);
+    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
     assert_int_equal(st.hits, 1);
     assert_int_equal(st.misses, 1);
     ftmd_api_answer_free(&want);
@@ -107,7 +108,7 @@ static void refusals_are_not_cached(void **state)
     ftmd_service_reply r = ask(s, "POST", "/design", "{\"r\":-1,\"fe\":1}", NULL);
     expect_problem(&r, 422, "/problems/invalid-field");
     ftmd_cache_stats st;
-    ftmd_cache_stats_get(s->cache, &st);
+    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
     assert_int_equal(st.entries, 0);
 }
 
@@ -146,7 +147,7 @@ static void draining_turns_readyz_and_late_work_into_503(void **state)
     ftmd_service_reply r = ask(s, "GET", "/readyz", NULL, NULL);
     assert_int_equal(r.status, 200);
     ftmd_service_reply_free(&r);
-    atomic_store(&s->draining, 1);
+    ftmd_service_drain(s);
     r = ask(s, "GET", "/readyz", NULL, NULL);
     expect_problem(&r, 503, "/problems/shutting-down");
     r = ask(s, "GET", "/healthz", NULL, NULL);
@@ -160,9 +161,8 @@ static void draining_turns_readyz_and_late_work_into_503(void **state)
 
 static void too_large_is_413(void **state)
 {
-    (void)state;
     ftmd_service_reply r;
-    ftmd_service_too_large("/design", &r);
+    ftmd_service_too_large(*state, "/design", &r);
     assert_string_equal(r.label, "/design");
     expect_problem(&r, 413, "/problems/body-too-large");
 }

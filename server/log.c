@@ -1,0 +1,160 @@
+/* A ring of FTMD_LOG_BUFFER bytes under one mutex; the writer copies out a
+ * contiguous run and writes it without the lock.  The state is the
+ * process's one log, so it is a module-level singleton (server/ may hold
+ * globals; core/ and api/ do not). */
+#include <errno.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "log.h"
+
+static struct {
+    pthread_mutex_t lock;
+    pthread_cond_t more, empty;
+    char ring[FTMD_LOG_BUFFER];
+    size_t head, used; /* head: first queued byte */
+    unsigned long long dropped;
+    int fd, running, stopping, writing;
+    pthread_t thread;
+} L = {.lock = PTHREAD_MUTEX_INITIALIZER,
+       .more = PTHREAD_COND_INITIALIZER,
+       .empty = PTHREAD_COND_INITIALIZER,
+       .fd = 2};
+
+static void write_all(int fd, const char *p, size_t n)
+{
+    while (n) {
+        ssize_t k = write(fd, p, n);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            return;
+        p += k, n -= (size_t)k;
+    }
+}
+
+static void *writer(void *arg)
+{
+    (void)arg;
+    char chunk[16384];
+    pthread_mutex_lock(&L.lock);
+    for (;;) {
+        while (!L.used && !L.stopping)
+            pthread_cond_wait(&L.more, &L.lock);
+        if (!L.used)
+            break;
+        size_t n = FTMD_LOG_BUFFER - L.head;
+        if (n > L.used)
+            n = L.used;
+        if (n > sizeof chunk)
+            n = sizeof chunk;
+        memcpy(chunk, L.ring + L.head, n);
+        L.head = (L.head + n) % FTMD_LOG_BUFFER;
+        L.used -= n;
+        L.writing = 1;
+        pthread_mutex_unlock(&L.lock);
+        write_all(L.fd, chunk, n);
+        pthread_mutex_lock(&L.lock);
+        L.writing = 0;
+        if (!L.used)
+            pthread_cond_broadcast(&L.empty);
+    }
+    pthread_cond_broadcast(&L.empty);
+    pthread_mutex_unlock(&L.lock);
+    return NULL;
+}
+
+int ftmd_log_start(int fd)
+{
+    L.fd = fd;
+    L.running = pthread_create(&L.thread, NULL, writer, NULL) == 0;
+    return L.running ? 0 : -1;
+}
+
+void ftmd_log(const char *fmt, ...)
+{
+    char line[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(line, sizeof line - 1, fmt, ap);
+    va_end(ap);
+    if (n < 0)
+        return;
+    size_t len = (size_t)n < sizeof line - 1 ? (size_t)n : sizeof line - 2;
+    line[len++] = '\n';
+    pthread_mutex_lock(&L.lock);
+    if (!L.running) {
+        pthread_mutex_unlock(&L.lock);
+        write_all(L.fd, line, len);
+        return;
+    }
+    if (FTMD_LOG_BUFFER - L.used < len) {
+        L.dropped++;
+    } else {
+        size_t tail = (L.head + L.used) % FTMD_LOG_BUFFER;
+        size_t first = FTMD_LOG_BUFFER - tail < len ? FTMD_LOG_BUFFER - tail
+                                                    : len;
+        memcpy(L.ring + tail, line, first);
+        memcpy(L.ring, line + first, len - first);
+        L.used += len;
+        pthread_cond_signal(&L.more);
+    }
+    pthread_mutex_unlock(&L.lock);
+}
+
+unsigned long long ftmd_log_dropped(void)
+{
+    pthread_mutex_lock(&L.lock);
+    unsigned long long n = L.dropped;
+    pthread_mutex_unlock(&L.lock);
+    return n;
+}
+
+void ftmd_log_stop(double seconds)
+{
+    if (!L.running)
+        return;
+    struct timespec deadline;
+    clock_gettime(CLOCK_REALTIME, &deadline);
+    deadline.tv_sec += (time_t)seconds;
+    pthread_mutex_lock(&L.lock);
+    L.stopping = 1;
+    pthread_cond_signal(&L.more);
+    int rc = 0;
+    while ((L.used || L.writing) && rc == 0)
+        rc = pthread_cond_timedwait(&L.empty, &L.lock, &deadline);
+    int done = !L.used && !L.writing;
+    L.running = 0;
+    pthread_mutex_unlock(&L.lock);
+    /* A writer stuck on a reader that never reads is left behind. */
+    if (done)
+        pthread_join(L.thread, NULL);
+    else
+        pthread_detach(L.thread);
+}
+
+void ftmd_log_escape(char *dst, size_t size, const char *src, size_t n)
+{
+    static const char hex[] = "0123456789abcdef";
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char ch = (unsigned char)src[i];
+        int plain = ch > 0x20 && ch < 0x7f && ch != '\\';
+        if (k + (plain ? 1 : 4) >= size)
+            break;
+        if (plain) {
+            dst[k++] = (char)ch;
+        } else {
+            dst[k++] = '\\';
+            dst[k++] = 'x';
+            dst[k++] = hex[ch >> 4];
+            dst[k++] = hex[ch & 15];
+        }
+    }
+    if (size)
+        dst[k] = '\0';
+}

@@ -1,0 +1,272 @@
+/* One mutex guards both queues; workers wait on one condition each class
+ * can signal, the reaper on its own with a timeout at the earliest
+ * deadline.  A job's fn always runs without the lock held. */
+#include <pthread.h>
+#include <stdlib.h>
+
+#include "pool.h"
+
+typedef struct {
+    ftmd_job *head, *tail;
+    unsigned length;
+} queue;
+
+struct ftmd_pool {
+    pthread_mutex_t lock;
+    pthread_cond_t work, reap;
+    queue q[FTMD_COST_CLASSES];
+    unsigned max_queued;
+    int stopping; /* 1: refuse submissions; 2: threads exit */
+    ftmd_pool_stats stats;
+    unsigned nthreads;
+    pthread_t *threads;
+};
+
+typedef struct {
+    ftmd_pool *pool;
+    ftmd_cost_class cls;
+} worker_arg;
+
+static int before(const struct timespec *a, const struct timespec *b)
+{
+    return a->tv_sec < b->tv_sec ||
+           (a->tv_sec == b->tv_sec && a->tv_nsec < b->tv_nsec);
+}
+
+static double seconds_between(const struct timespec *a,
+                              const struct timespec *b)
+{
+    return (double)(b->tv_sec - a->tv_sec) +
+           1e-9 * (double)(b->tv_nsec - a->tv_nsec);
+}
+
+static ftmd_job *pop(queue *q)
+{
+    ftmd_job *j = q->head;
+    if (j) {
+        q->head = j->next;
+        if (!q->head)
+            q->tail = NULL;
+        q->length--;
+    }
+    return j;
+}
+
+/* The job a worker of class c takes next, or NULL. */
+static ftmd_job *take(ftmd_pool *p, ftmd_cost_class c, ftmd_cost_class *from)
+{
+    ftmd_cost_class order[2] = {c, FTMD_CHEAP};
+    for (int i = 0; i < (c == FTMD_CHEAP ? 1 : 2); i++) {
+        ftmd_job *j = pop(&p->q[order[i]]);
+        if (j) {
+            *from = order[i];
+            return j;
+        }
+    }
+    return NULL;
+}
+
+static void *worker(void *arg)
+{
+    worker_arg a = *(worker_arg *)arg;
+    free(arg);
+    ftmd_pool *p = a.pool;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        ftmd_cost_class from;
+        ftmd_job *j = take(p, a.cls, &from);
+        if (!j) {
+            if (p->stopping == 2)
+                break;
+            pthread_cond_wait(&p->work, &p->lock);
+            continue;
+        }
+        struct timespec now;
+        clock_gettime(CLOCK_MONOTONIC, &now);
+        p->stats.queued[from]--;
+        p->stats.running[from]++;
+        p->stats.started[from]++;
+        p->stats.waited[from] += seconds_between(&j->queued, &now);
+        pthread_mutex_unlock(&p->lock);
+        j->fn(j, FTMD_JOB_RUN);
+        pthread_mutex_lock(&p->lock);
+        p->stats.running[from]--;
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+/* Hands back, without the lock, every job of the queues that expired (or
+ * all of them when e is FTMD_JOB_CANCELLED).  FIFO with one wait for all:
+ * the oldest job of a queue is the first to expire. */
+static void hand_back(ftmd_pool *p, ftmd_job_event e)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    for (int c = 0; c < FTMD_COST_CLASSES; c++) {
+        queue *q = &p->q[c];
+        while (q->head && (e == FTMD_JOB_CANCELLED ||
+                           !before(&now, &q->head->deadline))) {
+            ftmd_job *j = pop(q);
+            p->stats.queued[c]--;
+            p->stats.expired[c]++;
+            pthread_mutex_unlock(&p->lock);
+            j->fn(j, e);
+            pthread_mutex_lock(&p->lock);
+        }
+    }
+}
+
+static void *reaper(void *arg)
+{
+    ftmd_pool *p = arg;
+    pthread_mutex_lock(&p->lock);
+    while (p->stopping != 2) {
+        hand_back(p, FTMD_JOB_EXPIRED);
+        const struct timespec *next = NULL;
+        for (int c = 0; c < FTMD_COST_CLASSES; c++)
+            if (p->q[c].head &&
+                (!next || before(&p->q[c].head->deadline, next)))
+                next = &p->q[c].head->deadline;
+        if (next) {
+            struct timespec at = *next;
+            pthread_cond_timedwait(&p->reap, &p->lock, &at);
+        } else {
+            pthread_cond_wait(&p->reap, &p->lock);
+        }
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+static int sync_init(ftmd_pool *p)
+{
+    pthread_condattr_t a;
+    if (pthread_condattr_init(&a) != 0)
+        return -1;
+    int bad = pthread_condattr_setclock(&a, CLOCK_MONOTONIC) != 0 ||
+              pthread_cond_init(&p->reap, &a) != 0;
+    pthread_condattr_destroy(&a);
+    if (bad)
+        return -1;
+    if (pthread_cond_init(&p->work, NULL) != 0) {
+        pthread_cond_destroy(&p->reap);
+        return -1;
+    }
+    if (pthread_mutex_init(&p->lock, NULL) != 0) {
+        pthread_cond_destroy(&p->reap);
+        pthread_cond_destroy(&p->work);
+        return -1;
+    }
+    return 0;
+}
+
+static int spawn(ftmd_pool *p, ftmd_cost_class c)
+{
+    worker_arg *a = malloc(sizeof *a);
+    if (!a)
+        return -1;
+    *a = (worker_arg){.pool = p, .cls = c};
+    if (pthread_create(&p->threads[p->nthreads], NULL, worker, a) != 0) {
+        free(a);
+        return -1;
+    }
+    p->nthreads++;
+    return 0;
+}
+
+ftmd_pool *ftmd_pool_new(const unsigned workers[FTMD_COST_CLASSES],
+                         unsigned max_queued)
+{
+    ftmd_pool *p = calloc(1, sizeof *p);
+    unsigned n = 1 + workers[FTMD_CHEAP] + workers[FTMD_EXPENSIVE];
+    if (!p || sync_init(p) != 0) {
+        free(p);
+        return NULL;
+    }
+    p->max_queued = max_queued;
+    if (!(p->threads = calloc(n, sizeof *p->threads)) ||
+        pthread_create(&p->threads[0], NULL, reaper, p) != 0) {
+        free(p->threads);
+        p->threads = NULL;
+        ftmd_pool_free(p);
+        return NULL;
+    }
+    p->nthreads = 1;
+    for (int c = 0; c < FTMD_COST_CLASSES; c++)
+        for (unsigned i = 0; i < workers[c]; i++)
+            if (spawn(p, (ftmd_cost_class)c) != 0) {
+                ftmd_pool_free(p);
+                return NULL;
+            }
+    return p;
+}
+
+int ftmd_pool_submit(ftmd_pool *p, ftmd_job *j, ftmd_cost_class c)
+{
+    pthread_mutex_lock(&p->lock);
+    queue *q = &p->q[c];
+    if (p->stopping || q->length >= p->max_queued) {
+        p->stats.full[c] += !p->stopping;
+        pthread_mutex_unlock(&p->lock);
+        return -1;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &j->queued);
+    j->next = NULL;
+    if (q->tail)
+        q->tail->next = j;
+    else
+        q->head = j;
+    q->tail = j;
+    q->length++;
+    p->stats.queued[c]++;
+    /* Every worker may take a cheap job, only some an expensive one. */
+    pthread_cond_broadcast(&p->work);
+    if (q->head == j)
+        pthread_cond_signal(&p->reap);
+    pthread_mutex_unlock(&p->lock);
+    return 0;
+}
+
+void ftmd_pool_cancel_queued(ftmd_pool *p)
+{
+    pthread_mutex_lock(&p->lock);
+    if (!p->stopping)
+        p->stopping = 1;
+    hand_back(p, FTMD_JOB_CANCELLED);
+    pthread_mutex_unlock(&p->lock);
+}
+
+unsigned ftmd_pool_running(ftmd_pool *p)
+{
+    pthread_mutex_lock(&p->lock);
+    unsigned n = p->stats.running[FTMD_CHEAP] + p->stats.running[FTMD_EXPENSIVE];
+    pthread_mutex_unlock(&p->lock);
+    return n;
+}
+
+void ftmd_pool_stats_get(ftmd_pool *p, ftmd_pool_stats *out)
+{
+    pthread_mutex_lock(&p->lock);
+    *out = p->stats;
+    pthread_mutex_unlock(&p->lock);
+}
+
+void ftmd_pool_free(ftmd_pool *p)
+{
+    if (!p)
+        return;
+    ftmd_pool_cancel_queued(p);
+    pthread_mutex_lock(&p->lock);
+    p->stopping = 2;
+    pthread_cond_broadcast(&p->work);
+    pthread_cond_signal(&p->reap);
+    pthread_mutex_unlock(&p->lock);
+    for (unsigned i = 0; i < p->nthreads; i++)
+        pthread_join(p->threads[i], NULL);
+    free(p->threads);
+    pthread_cond_destroy(&p->work);
+    pthread_cond_destroy(&p->reap);
+    pthread_mutex_destroy(&p->lock);
+    free(p);
+}
