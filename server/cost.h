@@ -1,5 +1,5 @@
 /* Admission by cost: what a parsed request will cost, estimated from its
- * canonical key (ftmd_api_request_key: the endpoint, a newline, then the
+ * canonical key (fapi_request_key: the endpoint, a newline, then the
  * normalized request printed compactly with sorted keys and every default
  * filled), before it runs.  The estimate picks the queue (cheap work never
  * waits behind expensive work) and the memory its answer will take. */

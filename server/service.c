@@ -20,7 +20,8 @@ struct ftmd_service {
     ftmd_budget budget;
     ftmd_pool *pool;
     unsigned queue_wait_s;
-    unsigned sweep_threads; /* threads one time-domain sweep may use */
+    unsigned cores;
+    atomic_uint computing; /* computations running now */
     atomic_int draining;
     ftmd_body **assets; /* one body per embedded asset, made once */
     void (*metrics_fn)(void *, FILE *);
@@ -66,10 +67,10 @@ static void refused(ftmd_service *s, const char *reason)
 /* ---------------------------------------------------------- replies */
 
 static void reply_answer(ftmd_service *s, ftmd_service_reply *out,
-                         ftmd_api_answer *a)
+                         fapi_answer *a)
 {
     out->status = a->status;
-    out->content_type = ftmd_api_is_problem(a) ? "application/problem+json"
+    out->content_type = fapi_is_problem(a) ? "application/problem+json"
                                                : "application/json";
     out->body = a->body ? ftmd_body_adopt(a->body, a->length, &s->budget)
                         : NULL;
@@ -90,14 +91,14 @@ static void reply_answer(ftmd_service *s, ftmd_service_reply *out,
 }
 
 static void reply_problem(ftmd_service *s, ftmd_service_reply *out,
-                          ftmd_api_problem_type type, const char *detail)
+                          fapi_problem_type type, const char *detail)
 {
-    ftmd_api_answer a;
-    ftmd_api_problem(type, NULL, detail, &a);
+    fapi_answer a;
+    fapi_problem(type, NULL, detail, &a);
     reply_answer(s, out, &a);
-    if (type == FTMD_PROBLEM_OVER_BUDGET ||
-        type == FTMD_PROBLEM_SHUTTING_DOWN ||
-        type == FTMD_PROBLEM_OUT_OF_MEMORY)
+    if (type == FAPI_PROBLEM_OVER_BUDGET ||
+        type == FAPI_PROBLEM_SHUTTING_DOWN ||
+        type == FAPI_PROBLEM_OUT_OF_MEMORY)
         out->retry_after = FTMD_SERVICE_RETRY_AFTER_S;
 }
 
@@ -108,7 +109,7 @@ static void reply_text(ftmd_service *s, ftmd_service_reply *out,
     out->content_type = "application/json";
     out->body = ftmd_body_static(text, strlen(text));
     if (!out->body)
-        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(s, out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
 }
 
 void ftmd_service_reply_free(ftmd_service_reply *r)
@@ -128,7 +129,7 @@ typedef struct {
     const char *body;
     size_t length;
     size_t reserved; /* budget taken for decoding, given back at the end */
-    ftmd_api_request *parsed;
+    fapi_request *parsed;
     ftmd_service_done *done;
     void *ctx;
     ftmd_service_reply reply;
@@ -142,7 +143,7 @@ static void task_finish(task *t)
 {
     apply_etag("POST", NULL, &t->reply);
     if (t->parsed)
-        ftmd_api_request_free(t->parsed);
+        fapi_request_free(t->parsed);
     ftmd_budget_give(&t->s->budget, t->reserved);
     ftmd_service_reply reply = t->reply;
     ftmd_service_done *done = t->done;
@@ -151,7 +152,7 @@ static void task_finish(task *t)
     done(ctx, &reply);
 }
 
-static void task_refuse(task *t, ftmd_api_problem_type type,
+static void task_refuse(task *t, fapi_problem_type type,
                         const char *reason, const char *detail)
 {
     refused(t->s, reason);
@@ -164,14 +165,27 @@ static void task_unstarted(task *t, ftmd_job_event e)
 {
     char detail[96];
     if (e == FTMD_JOB_CANCELLED) {
-        task_refuse(t, FTMD_PROBLEM_SHUTTING_DOWN, "shutting-down",
+        task_refuse(t, FAPI_PROBLEM_SHUTTING_DOWN, "shutting-down",
                     "the server is shutting down; retry elsewhere");
         return;
     }
     snprintf(detail, sizeof detail,
              "no computation could start within %u s; retry later",
              t->s->queue_wait_s);
-    task_refuse(t, FTMD_PROBLEM_OVER_BUDGET, "queue-wait", detail);
+    task_refuse(t, FAPI_PROBLEM_OVER_BUDGET, "queue-wait", detail);
+}
+
+/* The threads a time-domain sweep may use: the cores the other running
+ * computations leave, at least one.  Alone a sweep takes every core; with
+ * the pool full each takes one, so that the workers never oversubscribe the
+ * machine.  Answers do not depend on it (the sweep is bit for bit the same
+ * on any number of threads). */
+static fapi_context context_begin(ftmd_service *s)
+{
+    unsigned others = atomic_fetch_add(&s->computing, 1);
+    fapi_context ctx = {.threads = s->cores > others + 1 ? s->cores - others
+                                                         : 1};
+    return ctx;
 }
 
 static void task_run(ftmd_job *j, ftmd_job_event e)
@@ -181,12 +195,14 @@ static void task_run(ftmd_job *j, ftmd_job_event e)
         task_unstarted(t, e);
         return;
     }
-    ftmd_api_answer a = {0};
-    ftmd_api_request_run(t->parsed, &a);
+    fapi_answer a = {0};
+    fapi_context ctx = context_begin(t->s);
+    fapi_request_run(t->parsed, &ctx, &a);
+    atomic_fetch_sub(&t->s->computing, 1);
     reply_answer(t->s, &t->reply, &a);
     if (t->reply.status == 200) {
         ftmd_body_tag(t->reply.body);
-        ftmd_cache_put(t->s->cache, ftmd_api_request_key(t->parsed),
+        ftmd_cache_put(t->s->cache, fapi_request_key(t->parsed),
                        t->reply.body);
     }
     task_finish(t);
@@ -195,19 +211,19 @@ static void task_run(ftmd_job *j, ftmd_job_event e)
 /* Decoded, not in the cache: run now if cheap, else queue it. */
 static void task_dispatch(task *t)
 {
-    ftmd_cost cost = ftmd_cost_of(ftmd_api_request_key(t->parsed));
+    ftmd_cost cost = ftmd_cost_of(fapi_request_key(t->parsed));
     if (cost.cls == FTMD_CHEAP) {
         task_run(&t->job, FTMD_JOB_RUN);
         return;
     }
     if (ftmd_budget_tight(&t->s->budget, cost.answer_bytes)) {
-        task_refuse(t, FTMD_PROBLEM_OUT_OF_MEMORY, "memory",
+        task_refuse(t, FAPI_PROBLEM_OUT_OF_MEMORY, "memory",
                     "the server's memory for answers is spent; retry later");
         return;
     }
     t->job.fn = task_run;
     if (ftmd_pool_submit(t->s->pool, &t->job, FTMD_EXPENSIVE) != 0)
-        task_refuse(t, FTMD_PROBLEM_OVER_BUDGET, "queue-full",
+        task_refuse(t, FAPI_PROBLEM_OVER_BUDGET, "queue-full",
                     "every queue slot for long computations is taken; "
                     "retry later");
 }
@@ -226,25 +242,25 @@ static void task_decode(ftmd_job *j, ftmd_job_event e)
                  "decoding this body would take over %u MiB",
                  FTMD_COST_MAX_DECODE >> 20);
         refused(t->s, "decode-size");
-        reply_problem(t->s, &t->reply, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+        reply_problem(t->s, &t->reply, FAPI_PROBLEM_BODY_TOO_LARGE, detail);
         task_finish(t);
         return;
     }
     if (ftmd_budget_take(&t->s->budget, need) != 0) {
-        task_refuse(t, FTMD_PROBLEM_OUT_OF_MEMORY, "memory",
+        task_refuse(t, FAPI_PROBLEM_OUT_OF_MEMORY, "memory",
                     "the server's memory for requests is spent; retry later");
         return;
     }
     t->reserved = need;
-    ftmd_api_answer a = {0};
-    t->parsed = ftmd_api_request_new(t->r->arg, t->body, t->length, &a);
+    fapi_answer a = {0};
+    t->parsed = fapi_request_new(t->r->arg, t->body, t->length, &a);
     if (!t->parsed) {
         reply_answer(t->s, &t->reply, &a);
         task_finish(t);
         return;
     }
     ftmd_body *hit = ftmd_cache_get(t->s->cache,
-                                    ftmd_api_request_key(t->parsed));
+                                    fapi_request_key(t->parsed));
     if (hit) {
         t->reply.status = 200;
         t->reply.content_type = "application/json";
@@ -261,13 +277,13 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
 {
     if (req->late || atomic_load(&s->draining)) {
         refused(s, "shutting-down");
-        reply_problem(s, out, FTMD_PROBLEM_SHUTTING_DOWN,
+        reply_problem(s, out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "the server is shutting down; retry elsewhere");
         return 1;
     }
     task *t = calloc(1, sizeof *t);
     if (!t) {
-        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(s, out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
         return 1;
     }
     *t = (task){.s = s, .r = r, .body = req->body, .length = req->length,
@@ -280,7 +296,7 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
         return 0;
     free(t);
     refused(s, "queue-full");
-    reply_problem(s, out, FTMD_PROBLEM_OVER_BUDGET,
+    reply_problem(s, out, FAPI_PROBLEM_OVER_BUDGET,
                   "every queue slot is taken; retry later");
     return 1;
 }
@@ -326,7 +342,7 @@ static void asset(ftmd_service *s, const ftmd_service_request *req,
     size_t i;
     const ftmd_asset *a = asset_find(r->arg ? r->arg : req->path, &i);
     if (!a) {
-        reply_problem(s, out, FTMD_PROBLEM_NOT_FOUND, "asset not built in");
+        reply_problem(s, out, FAPI_PROBLEM_NOT_FOUND, "asset not built in");
         return;
     }
     out->status = 200;
@@ -346,7 +362,7 @@ static void readyz(ftmd_service *s, const ftmd_service_request *req,
 {
     (void)req, (void)r;
     if (atomic_load(&s->draining))
-        reply_problem(s, out, FTMD_PROBLEM_SHUTTING_DOWN,
+        reply_problem(s, out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "draining in-flight requests before exiting");
     else
         reply_text(s, out, "{\"status\":\"ready\"}\n");
@@ -410,14 +426,14 @@ static void metrics(ftmd_service *s, const ftmd_service_request *req,
     free(text);
     if (!f || fclose(f) != 0 || !more) {
         free(more);
-        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(s, out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
         return;
     }
     out->status = 200;
     out->content_type = "text/plain; version=0.0.4; charset=utf-8";
     out->body = ftmd_body_adopt(more, extra, &s->budget);
     if (!out->body)
-        reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, "out of memory");
+        reply_problem(s, out, FAPI_PROBLEM_OUT_OF_MEMORY, "out of memory");
 }
 
 /* --------------------------------------------------------- routing */
@@ -522,10 +538,10 @@ int ftmd_service_begin(ftmd_service *s, const ftmd_service_request *req,
         char detail[160];
         snprintf(detail, sizeof detail, "%s takes %s", out->label,
                  allow_of(req->path));
-        reply_problem(s, out, FTMD_PROBLEM_METHOD, detail);
+        reply_problem(s, out, FAPI_PROBLEM_METHOD, detail);
         out->allow = allow_of(req->path);
     } else {
-        reply_problem(s, out, FTMD_PROBLEM_NOT_FOUND, "no such path");
+        reply_problem(s, out, FAPI_PROBLEM_NOT_FOUND, "no such path");
     }
     return 1;
 }
@@ -575,7 +591,7 @@ void ftmd_service_too_large(ftmd_service *s, const char *path,
     snprintf(detail, sizeof detail, "the body is over %u bytes",
              FTMD_SERVICE_MAX_BODY);
     refused(s, "body-too-large");
-    reply_problem(s, out, FTMD_PROBLEM_BODY_TOO_LARGE, detail);
+    reply_problem(s, out, FAPI_PROBLEM_BODY_TOO_LARGE, detail);
 }
 
 void ftmd_service_refuse(ftmd_service *s, int status, const char *detail,
@@ -604,13 +620,13 @@ void ftmd_service_refuse(ftmd_service *s, int status, const char *detail,
             fclose(f);
         }
         refused(s, kinds[i].reason);
-        ftmd_api_answer a = {.status = status, .body = text, .length = n};
+        fapi_answer a = {.status = status, .body = text, .length = n};
         reply_answer(s, out, &a);
         out->content_type = "application/problem+json";
         return;
     }
     refused(s, "memory");
-    reply_problem(s, out, FTMD_PROBLEM_OUT_OF_MEMORY, detail);
+    reply_problem(s, out, FAPI_PROBLEM_OUT_OF_MEMORY, detail);
 }
 
 /* ------------------------------------------------------- lifetime */
@@ -638,9 +654,8 @@ ftmd_service *ftmd_service_new(const ftmd_server_config *c)
         return NULL;
     atomic_init(&s->draining, 0);
     s->queue_wait_s = c->queue_wait;
-    /* The cores left to each expensive worker, so that a full pool of
-     * sweeps does not oversubscribe the machine. */
-    s->sweep_threads = c->cores > c->threads ? c->cores / c->threads : 1;
+    s->cores = c->cores ? c->cores : 1;
+    atomic_init(&s->computing, 0);
     ftmd_budget_init(&s->budget, (size_t)c->memory_mb << 20);
     unsigned workers[FTMD_COST_CLASSES] = {[FTMD_CHEAP] = c->cheap_threads,
                                            [FTMD_EXPENSIVE] = c->threads};
