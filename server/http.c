@@ -630,8 +630,6 @@ ftmd_http *ftmd_http_start(const ftmd_server_config *c, ftmd_service *s,
         MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)c->per_ip,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)FTMD_HTTP_MEMORY_LIMIT,
         MHD_OPTION_LISTEN_BACKLOG_SIZE, 1024u,
-        /* 1: an HTTP/1.1 request without Host is 400, no blank in a URI */
-        MHD_OPTION_STRICT_FOR_CLIENT, 1,
         MHD_OPTION_URI_LOG_CALLBACK, on_request_line, h,
         MHD_OPTION_NOTIFY_CONNECTION, on_connection, h,
         MHD_OPTION_NOTIFY_COMPLETED, on_completed, h, MHD_OPTION_END);

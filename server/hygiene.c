@@ -85,6 +85,9 @@ void ftmd_hygiene_header(ftmd_hygiene *h, const char *key, size_t key_size,
 
 int ftmd_hygiene_verdict(ftmd_hygiene *h, int http11)
 {
+    /* After the last line, the NULs of its end and of the blank line. */
+    if (h->expected && h->expected[0] != '\0')
+        fault(h, 400, "a NUL byte in the headers");
     if (h->content_length > 1)
         fault(h, 400, "more than one Content-Length");
     if (h->content_length && h->transfer_encoding)

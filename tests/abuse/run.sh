@@ -84,6 +84,66 @@ check "three pipelined requests get three 200s ($(cat "$TMP/codes"))" \
 grep -c -xF "$(cat "$TMP/want")" <(tr -d '\r' <"$TMP/r") >"$TMP/count"
 check "both pipelined designs are the CLI's answer" test "$(cat "$TMP/count")" = 2
 
+# ------------------------------------------------- framing and hygiene
+# Each is refused before any body is read, and the connection is closed
+# after the answer (RFC 9112 §6.3, §11.2: a framing error leaves the rest of
+# the stream meaningless), so a smuggled second request is never run:
+# every case ends with a pipelined GET /healthz that must get no answer.
+# Statuses: 400 (RFC 9112 §6.3, §5.1, §3.2, §3.2), 501 for an unknown
+# transfer coding (RFC 9112 §6.1).  ask NAME WANT RAW: RAW is a printf
+# format, sent with the smuggled request after it.
+SMUGGLED='GET /healthz HTTP/1.1\r\nHost: t\r\n\r\n'
+ask() {
+    printf "$3$SMUGGLED" | "$TCPC" send "$PORT" -t 3 >"$TMP/r"
+    local got answers
+    got=$(first_status "$TMP/r")
+    answers=$(tr -d '\r' <"$TMP/r" | grep -c '^HTTP/1\.1 ')
+    check "$1: $2 and the connection closed (got ${got:-close}, $answers answer(s))" \
+        test "$got $answers" = "$2 1"
+}
+P='POST /design HTTP/1.1\r\nHost: t\r\n'
+ask "two different Content-Length" 400 "${P}Content-Length: 2\r\nContent-Length: 30\r\n\r\n{}"
+ask "two equal Content-Length" 400 "${P}Content-Length: 2\r\nContent-Length: 2\r\n\r\n{}"
+ask "Content-Length with Transfer-Encoding" 400 "${P}Content-Length: 5\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n"
+ask "whitespace before a colon" 400 "${P}Content-Length : 2\r\n\r\n{}"
+ask "an unknown transfer coding" 501 "${P}Transfer-Encoding: gzip\r\n\r\n{}"
+ask "chunked, then gzip" 501 "${P}Transfer-Encoding: chunked, gzip\r\n\r\n{}"
+ask "two Transfer-Encoding" 400 "${P}Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n"
+ask "%%00 in the path" 400 'GET /healthz%%00.php HTTP/1.1\r\nHost: t\r\n\r\n'
+ask "a raw NUL in the path" 400 'GET /healthz\0.php HTTP/1.1\r\nHost: t\r\n\r\n'
+ask "a raw NUL in a header value" 400 'GET /healthz HTTP/1.1\r\nHost: t\r\nX-A: a\0b\r\n\r\n'
+ask "a raw NUL in a middle header" 400 'GET /healthz HTTP/1.1\r\nX-A: a\0b\r\nHost: t\r\n\r\n'
+ask "a control byte in a header value" 400 'GET /healthz HTTP/1.1\r\nHost: t\r\nX-A: a\001b\r\n\r\n'
+ask "a control byte in the method" 400 'G\001T /healthz HTTP/1.1\r\nHost: t\r\n\r\n'
+ask "a blank in the target" 400 'GET /heal thz HTTP/1.1\r\nHost: t\r\n\r\n'
+ask "a folded header line" 400 'GET /healthz HTTP/1.1\r\nHost: t\r\nX-A: a\r\n b\r\n\r\n'
+ask "HTTP/1.1 without Host" 400 'GET /healthz HTTP/1.1\r\n\r\n'
+ask "HTTP/1.1 with two Host" 400 'GET /healthz HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n'
+# The absolute form is served (RFC 9112 §3.2.2), as the origin form.
+printf 'GET http://t/healthz HTTP/1.1\r\nHost: t\r\nConnection: close\r\n\r\n' |
+    "$TCPC" send "$PORT" -t 3 >"$TMP/r"
+check "an absolute-form target is served (got $(first_status "$TMP/r"))" \
+    test "$(first_status "$TMP/r")" = 200
+# The server reads no query: 6000 parameters are 414 (MHD's pool holds
+# them all), never a close without an answer.
+q=$(for i in $(seq 6000); do printf 'a%d=1&' "$i"; done)
+printf 'GET /healthz?%s HTTP/1.1\r\nHost: t\r\n\r\n' "$q" | "$TCPC" send "$PORT" -t 3 >"$TMP/r"
+got=$(first_status "$TMP/r")
+check "6000 query parameters get an answer, 414 (got ${got:-close})" test "$got" = 414
+# The access log escapes what a client sends (server/log.h): one request
+# is one line, a control byte or blank is \xHH.
+stop_server
+start_server || bail "the server restarts with its access log"
+printf 'G\033T /a\033[2Jb HTTP/1.1\r\nHost: t\r\n\r\n' | "$TCPC" send "$PORT" -t 2 >/dev/null
+printf 'GET /x%%0aPOST HTTP/1.1\r\nHost: t\r\n\r\n' | "$TCPC" send "$PORT" -t 2 >/dev/null
+stop_server # the log is written out before the exit
+check "a control byte in the method and target is logged escaped" \
+    grep -qF 'G\x1bT /a\x1b[2Jb 400' "$TMP/log"
+check "no raw control byte reaches the log" \
+    test "$(tr -d '\n' <"$TMP/log" | LC_ALL=C grep -c '[[:cntrl:]]')" = 0
+start_server --quiet || bail "the server restarts quiet"
+healthy "after the framing errors"
+
 # ------------------------------------------------------------- chunked
 chunk() { printf '%x%s\r\n%s\r\n' "${#1}" "${2-}" "$1"; } # DATA [EXTENSION]
 post_chunked() { printf 'POST /design HTTP/1.1\r\nHost: t\r\nTransfer-Encoding: chunked\r\nConnection: close\r\n\r\n'; }
