@@ -123,6 +123,10 @@ static void *reaper(void *arg)
     pthread_mutex_lock(&p->lock);
     while (p->stopping != 2) {
         hand_back(p, FTMD_JOB_EXPIRED);
+        /* hand_back let go of the lock: a stop may have come meanwhile
+         * (new jobs are seen below). */
+        if (p->stopping == 2)
+            break;
         const struct timespec *next = NULL;
         for (int c = 0; c < FTMD_COST_CLASSES; c++)
             if (p->q[c].head &&
