@@ -275,7 +275,9 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
                    const route *r, ftmd_service_done *done, void *ctx,
                    ftmd_service_reply *out)
 {
-    if (req->late || atomic_load(&s->draining)) {
+    /* What arrived before the drain is still computed (or refused 503 when
+     * the drain's deadline comes while it waits in a queue). */
+    if (req->late) {
         refused(s, "shutting-down");
         reply_problem(s, out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "the server is shutting down; retry elsewhere");

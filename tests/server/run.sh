@@ -162,72 +162,96 @@ stop_server
 check "SIGTERM on an idle server exits 0" test "$RC" -eq 0
 
 # --------------------------------------------------------------- threading
-# A time-domain sweep of 1800 frequencies takes about a second here (2000
-# is over the api's budget of integration steps); four of them (distinct,
-# so none is a cache hit) keep both slots busy while /healthz must still
-# answer within 50 ms.
+# /healthz is answered while computations run.  No timing: the test reads
+# /metrics before and after the probe, and the probe counts only when no
+# computation finished in between (started - running unchanged), so a
+# computation was running all along.  Four simulations of 90000 periods
+# (distinct, so none is a cache hit) keep both expensive workers busy.
 heavy() { # heavy MU OUTPUT: the request, in the background
-    c -o "$2" -w '%{http_code}' -d '{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":'"$1"',"fe":1},"omega":{"from":0.5,"to":1.5,"points":1800},"method":"time-domain"}' \
-        "$URL/response" >"$2.code" &
+    c --max-time 120 -o "$2" -w '%{http_code}' -d '{"system":{"r":0.1,"omega_a":1,"xi1":0,"xi2":0,"mu":'"$1"',"fe":1},"omega":0.05,"periods":90000,"record_periods":1,"samples_per_period":4}' \
+        "$URL/simulate" >"$2.code" &
 }
-start_server --quiet --threads 2 || not_ok "the server restarts"
+# done_and_running: "finished running" of the expensive class.
+done_and_running() {
+    c "$URL/metrics" | awk '
+        /^ftmd_queue_started_total\{class="expensive"\}/ { s = $2 }
+        /^ftmd_computations_running\{class="expensive"\}/ { r = $2 }
+        END { print s - r, r }'
+}
+# (--queue-wait: the last two wait for the first two, however slow.)
+start_server --quiet --threads 2 --queue-wait 600 || not_ok "the server restarts"
 jobs_=()
-for mu in 0.21 0.22 0.23 0.24; do
+for mu in 1000 1001 1002 1003; do
     heavy "$mu" "$TMP/heavy$mu"
     jobs_+=($!)
 done
-sleep 0.3
-# Seven probes; their median must be within 50 ms (one slow probe on a
-# machine shared with other work says little; a typical one says it all).
-probes=""
-for _ in 1 2 3 4 5 6 7; do
-    probes="$probes $(c -o /dev/null -w '%{time_total}' "$URL/healthz")"
-    sleep 0.05
+during=0
+for _ in $(seq 400); do
+    read -r done0 running0 < <(done_and_running)
+    [ "${running0:-0}" -ge 1 ] || { sleep 0.05; continue; }
+    probe=$(status "$URL/healthz")
+    read -r done1 running1 < <(done_and_running)
+    if [ "$done1" = "$done0" ] && [ "$running1" -ge 1 ]; then
+        during=1
+        break
+    fi
 done
-median=$(printf '%s\n' $probes | sort -g | sed -n 4p)
-slowest=$(printf '%s\n' $probes | sort -g | tail -n 1)
-running=0
-for j in "${jobs_[@]}"; do kill -0 "$j" 2>/dev/null && running=$((running + 1)); done
-check "the heavy requests were still running during the probes ($running of 4)" \
-    test "$running" -ge 2
-check "/healthz answers within 50 ms under load (median ${median} s, slowest ${slowest} s)" \
-    awk -v t="$median" 'BEGIN { exit !(t < 0.05) }'
+check "/healthz is 200 while computations run (${probe:-no probe})" \
+    test "$during $probe" = "1 200"
 wait "${jobs_[@]}"
-check "the four heavy requests answered 200" \
-    test "$(cat "$TMP"/heavy*.code | tr -d '\n')" = 200200200200
+codes=$(cat "$TMP"/heavy*.code | tr -d '\n')
+check "the four heavy requests answered 200 ($codes)" test "$codes" = 200200200200
 check "--quiet writes no access log" \
     test -z "$(grep -E '^(GET|POST) ' "$TMP/log")"
+stop_server
 
 # ------------------------------------------------------------------- drain
-# A heavy request in flight and an idle keep-alive connection; SIGTERM;
-# then on the open connection /readyz is 503, a new connection is not
-# served, the in-flight request completes and the server exits 0.
-# (a serial computation of about 1.7 s: undamped and stuck, it never settles)
-c -o "$TMP/inflight" -w '%{http_code}' -d '{"system":{"r":0.1,"omega_a":1,"xi1":0,"xi2":0,"mu":1000,"fe":1},"omega":0.05,"periods":90000,"record_periods":1,"samples_per_period":4}' \
-    "$URL/simulate" >"$TMP/inflight.code" &
-inflight=$!
+# A request in flight whose length the test sets (its body is sent in two
+# halves, the second only after the checks), an idle keep-alive connection;
+# SIGTERM; once the server logs that it drains: /readyz is 503 on the open
+# connection, a new connection is refused, the request in flight, finished
+# now, is answered with the CLI's answer, and the server exits 0.  Every
+# step waits for an event, none for a duration.
+start_server --drain-seconds 60 || not_ok "the server restarts for the drain"
+d='{"r":0.05,"fe":0.5,"xi1":0.01}'
+printf '%s' "$d" | "$CLI" design >"$TMP/cli"
 exec 3<>"/dev/tcp/127.0.0.1/$PORT"
 printf 'GET /healthz HTTP/1.1\r\nHost: t\r\n\r\n' >&3
-IFS= read -r -t 5 first <&3
+IFS= read -r -t 30 first <&3
 check "the keep-alive connection is served" test "${first%$'\r'}" = "HTTP/1.1 200 OK"
-while IFS= read -r -t 5 line <&3 && [ "${line%$'\r'}" != "" ]; do :; done
+while IFS= read -r -t 30 line <&3 && [ "${line%$'\r'}" != "" ]; do :; done
 head -c 16 <&3 >/dev/null # {"status":"ok"}\n
-sleep 0.2
-check "the heavy request is in flight when SIGTERM comes" kill -0 "$inflight"
+exec 4<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'POST /design HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\nConnection: close\r\n\r\n%s' \
+    "${#d}" "${d:0:10}" >&4
+# In flight: this request and the /metrics request asking.
+for _ in $(seq 600); do
+    [ "$(metric ftmd_requests_in_flight)" -ge 2 ] 2>/dev/null && break
+    sleep 0.05
+done
+check "the half-sent request is in flight when SIGTERM comes" \
+    test "$(metric ftmd_requests_in_flight)" -ge 2
 kill -TERM "$PID"
-sleep 0.2
+for _ in $(seq 600); do
+    grep -q 'draining' "$TMP/log" && break
+    sleep 0.05
+done
+check "it logs that it drains" grep -q 'draining' "$TMP/log"
 printf 'GET /readyz HTTP/1.1\r\nHost: t\r\n\r\n' >&3
-IFS= read -r -t 5 line <&3
+IFS= read -r -t 30 line <&3
 check "/readyz is 503 while draining" \
     test "${line%$'\r'}" = "HTTP/1.1 503 Service Unavailable"
 exec 3<&-
-check "a new connection is not served while draining" \
-    test "$(status "$URL/healthz" --max-time 1)" = 000
-wait "$inflight"
-check "the in-flight request completed with 200" test "$(cat "$TMP/inflight.code")" = 200
+check "a new connection is refused while draining" \
+    test "$(status "$URL/healthz" --max-time 5)" = 000
+printf '%s' "${d:10}" >&4
+tr -d '\r' <&4 >"$TMP/inflight"
+exec 4<&-
+check "the request in flight is answered 200" \
+    test "$(head -n 1 "$TMP/inflight")" = "HTTP/1.1 200 OK"
+check "with the CLI's answer" cmp -s "$TMP/cli" <(sed '1,/^$/d' "$TMP/inflight")
 wait_exit
 check "the drained server exits 0" test "$RC" -eq 0
-check "it said it drained" grep -q 'draining' "$TMP/log"
 
 echo
 summary
