@@ -238,42 +238,151 @@ stop_server
 check "after all that, SIGTERM exits 0 (no thread held)" test "$RC" -eq 0
 
 # ------------------------------------------------ a full compute queue
-# One computation slot and a 1 s wait for it: of six heavy time-domain
-# sweeps sent at once (about 1 s of compute each here), one runs and those
-# still waiting after 1 s are refused with 503 over-budget and Retry-After;
-# none waits for ever.
-start_server --quiet --threads 1 --queue-wait 1 || not_ok "the server restarts"
+# One expensive worker and room for one request in its queue: of twenty
+# distinct time-domain sweeps sent at once, each is answered 200 or 503
+# over-budget with Retry-After, never anything else or nothing, and some
+# are refused (decoding one takes a small fraction of computing one, on any
+# machine, so the queue overflows).
+start_server --quiet --threads 1 --queue-max 1 --queue-wait 600 || not_ok "the server restarts"
+sweep() { # MU: a distinct time-domain sweep
+    printf '{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":0.%s,"fe":1},"omega":{"from":0.5,"to":1.5,"points":1800},"method":"time-domain"}' "$1"
+}
 jobs_=()
-for mu in 21 22 23 24 25 26; do
-    c --max-time 60 -D "$TMP/q$mu.h" -o "$TMP/q$mu" -w '%{http_code} %{time_total}' \
-        -d "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,\"xi2\":0.01,\"mu\":0.$mu,\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":1800},\"method\":\"time-domain\"}" \
-        "$URL/response" >"$TMP/q$mu.code" &
+for mu in $(seq 21 40); do
+    c --max-time 120 -D "$TMP/q$mu.h" -o "$TMP/q$mu" -w '%{http_code}' \
+        -d "$(sweep "$mu")" "$URL/response" >"$TMP/q$mu.code" &
     jobs_+=($!)
 done
 wait "${jobs_[@]}"
-ok200=0 busy=0 bad=0 slowest=0 fastest=99
-for mu in 21 22 23 24 25 26; do
-    read -r got t <"$TMP/q$mu.code"
-    case $got in
+ok200=0 busy=0 bad=0
+for mu in $(seq 21 40); do
+    case $(cat "$TMP/q$mu.code") in
     200) ok200=$((ok200 + 1)) ;;
     503) if grep -qi '^Retry-After: [1-9]' "$TMP/q$mu.h" &&
         grep -q '"type":"/problems/over-budget"' "$TMP/q$mu"; then
             busy=$((busy + 1))
-            slowest=$(awk -v a="$slowest" -v b="$t" 'BEGIN { print (b > a) ? b : a }')
-            fastest=$(awk -v a="$fastest" -v b="$t" 'BEGIN { print (b < a) ? b : a }')
         else bad=$((bad + 1)); fi ;;
     *) bad=$((bad + 1)) ;;
     esac
 done
-check "six heavy requests on one slot: some 200 ($ok200), some 503 ($busy), nothing else ($bad)" \
+check "twenty sweeps on one worker, one queue slot: some 200 ($ok200), some 503 + Retry-After ($busy), nothing else ($bad)" \
     test "$ok200" -ge 1 -a "$busy" -ge 1 -a "$bad" -eq 0
-# Bounds: the 1 s wait, plus up to 9 s of parsing and scheduling on a
-# loaded machine.
-check "each 503 has Retry-After and came after the 1 s wait, not much later (${fastest}-${slowest} s)" \
-    awk -v a="$fastest" -v b="$slowest" 'BEGIN { exit !(a >= 0.95 && b < 10) }'
+check "the refusals are counted by reason" \
+    grep -q '^ftmd_refusals_total{reason="queue-full"} [1-9]' <(c "$URL/metrics")
 healthy "after the full queue"
 stop_server
 check "and it exits 0 on SIGTERM" test "$RC" -eq 0
+
+# ------------------------------------------- SIGTERM with a full queue
+# Six sweeps on one worker; once one runs and another waits (read from
+# /metrics), SIGTERM with a 1 s drain: every request is answered 200 or
+# 503 (queued ones get shutting-down), and the exit status says whether
+# any was left: 0 when none, 1 with a log line counting them when a
+# computation outlived the drain.  Whichever happens, the two agree.
+start_server --threads 1 --queue-wait 600 --drain-seconds 1 || not_ok "the server restarts"
+jobs_=()
+for mu in $(seq 41 46); do
+    c --max-time 120 -o "$TMP/t$mu" -w '%{http_code}' -d "$(sweep "$mu")" \
+        "$URL/response" >"$TMP/t$mu.code" &
+    jobs_+=($!)
+done
+for _ in $(seq 600); do
+    c "$URL/metrics" | grep -q '^ftmd_queue_length{class="expensive"} [1-9]' && break
+    sleep 0.05
+done
+check "a sweep waits in the queue when SIGTERM comes" \
+    grep -q '^ftmd_queue_length{class="expensive"} [1-9]' <(c "$URL/metrics")
+kill -TERM "$PID"
+wait "${jobs_[@]}"
+wait_exit
+answered=0 lost=0 other=0
+for mu in $(seq 41 46); do
+    case $(cat "$TMP/t$mu.code") in
+    200 | 503) answered=$((answered + 1)) ;;
+    000) lost=$((lost + 1)) ;;
+    *) other=$((other + 1)) ;;
+    esac
+done
+said=$(sed -n 's/^ftmd-server: \([0-9]*\) request(s) left unanswered.*/\1/p' "$TMP/log")
+check "SIGTERM with a full queue: $answered answered 200/503, $lost unanswered, exit $RC, log says ${said:-none}" \
+    test "$other" -eq 0 -a \( "$lost $RC ${said:-0}" = "0 0 0" -o \( "$RC" -eq 1 -a "${said:-0}" -eq "$lost" \) \)
+check "every queued sweep was answered (503 shutting-down or 200)" \
+    test "$answered" -ge 5
+
+# ---------------------------------------------------------- deadlines
+# --header-timeout 1: connections that trickle a header line a second are
+# closed by the server (the watchdog), counted in /metrics; a body slower
+# than --body-rate after that grace too; and a client that stops reading a
+# large answer is cut at --write-timeout.
+start_server --quiet --header-timeout 1 --body-rate 100000 --write-timeout 1 ||
+    not_ok "the server restarts with short deadlines"
+"$TCPC" hold "$PORT" 20 4 -s 127.0.0.3 >"$TMP/hold3"
+check "20 trickling connections are closed by the header deadline ($(sed -n 's/^alive //p' "$TMP/hold3") alive)" \
+    test "$(sed -n 's/^alive //p' "$TMP/hold3")" = 0
+check "the header deadline is counted" \
+    grep -Eq '^ftmd_deadlines_total\{kind="header"\} ([2-9][0-9]|[1-9][0-9][0-9])' <(c "$URL/metrics")
+exec 5<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'POST /design HTTP/1.1\r\nHost: t\r\nContent-Length: 100000\r\n\r\n{"r":' >&5
+cat <&5 >/dev/null # returns when the server closes
+exec 5<&-
+check "a body slower than --body-rate is cut off" \
+    grep -q '^ftmd_deadlines_total{kind="body-rate"} 1' <(c "$URL/metrics")
+big='{"system":{"r":0.1,"omega_a":1,"xi1":0.01,"xi2":0.01,"mu":0.3,"fe":1},"omega":{"from":0.5,"to":1.5,"points":100000}}'
+exec 6<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'POST /response HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\n\r\n%s' "${#big}" "$big" >&6
+for _ in $(seq 1200); do
+    c "$URL/metrics" | grep -q '^ftmd_deadlines_total{kind="write"} 1' && break
+    sleep 0.05
+done
+exec 6<&-
+check "a client that does not read a 12 MB answer is cut at the write deadline" \
+    grep -q '^ftmd_deadlines_total{kind="write"} 1' <(c "$URL/metrics")
+healthy "after the deadlines"
+stop_server
+
+# ------------------------------------------- hostile bodies and memory
+# Twenty concurrent 1 MiB bodies of empty arrays (jansson would build about
+# 350000 arrays, 50-80 MB, for each) are refused 413 before decoding
+# (server/cost.h: the decode bound is 16 MiB), and the peak RSS stays under
+# the 256 MiB of the README's container example.
+start_server --quiet || not_ok "the server restarts"
+{ printf '['; for _ in $(seq 1000); do printf '[],'; done; } >"$TMP/k"
+: >"$TMP/arrays"
+while [ "$(stat -c %s "$TMP/arrays")" -lt 1040000 ]; do cat "$TMP/k" >>"$TMP/arrays"; done
+printf '[]]' >>"$TMP/arrays"
+jobs_=()
+for i in $(seq 20); do
+    c -o "$TMP/m$i" -w '%{http_code}\n' --data-binary "@$TMP/arrays" "$URL/design" >"$TMP/m$i.code" &
+    jobs_+=($!)
+done
+wait "${jobs_[@]}"
+check "twenty 1 MiB bodies of arrays are 413 ($(cat "$TMP"/m*.code | sort | uniq -c | tr -s ' \n' ' '))" \
+    test "$(cat "$TMP"/m*.code | sort -u)" = 413
+check "  saying why" grep -q 'decoding this body would take over 16 MiB' "$TMP/m1"
+hwm=$(awk '/^VmHWM:/ { print $2 }' "/proc/$PID/status")
+check "the peak RSS stayed under 256 MiB (${hwm} kB)" test "${hwm:-999999}" -lt 262144
+healthy "after the hostile bodies"
+stop_server
+
+# ------------------------------------------- a log nobody reads
+# stderr is a pipe nobody reads: the access log fills it, then the log's
+# own buffer, then lines are dropped and counted; the service never stalls.
+mkfifo "$TMP/fifo"
+exec 7<>"$TMP/fifo" # held open, never read
+: >"$TMP/out"
+"$SERVER" --port 0 >"$TMP/out" 2>"$TMP/fifo" &
+PID=$!
+wait_port 127.0.0.1 "$TMP/out" || not_ok "the server starts with a stuck stderr"
+long=$(repeat a 200)
+for i in $(seq 3000); do echo "url = \"$URL/$long$i\""; echo 'output = "/dev/null"'; done >"$TMP/many.cfg"
+c -K "$TMP/many.cfg"
+check "with stderr unread, 3000 requests later /healthz is still answered" \
+    test "$(code "$URL/healthz")" = 200
+check "and the dropped log lines are counted" \
+    grep -q '^ftmd_log_dropped_total [1-9]' <(c "$URL/metrics")
+stop_server
+check "and SIGTERM still stops it, the log unwritten (exit $RC)" test "$RC" -eq 0
+exec 7<&-
 
 # ------------------------------------------------------- a short soak
 # bench/load/run.sh for 5 s at 64 connections (the 60 s figures are in
