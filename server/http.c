@@ -56,6 +56,7 @@ struct ftmd_http {
     unsigned inflight;   /* exchanges from first call to completion */
     conn *conns;
     unsigned open;       /* connections in the table */
+    struct exchange *waiting; /* suspended for a computation */
     unsigned long long accepted;
     int stopping;
     pthread_t watchdog;
@@ -64,7 +65,10 @@ struct ftmd_http {
 typedef enum { X_HEADERS, X_BODY, X_WAITING, X_READY, X_SENT } state;
 
 /* One request, from its request line to its completion. */
-typedef struct {
+typedef struct exchange {
+    struct exchange *prev, *next; /* in http->waiting while suspended */
+    int abandoned; /* answered 503 at the drain's deadline, still computing */
+    int finished;  /* (abandoned) one of completion and answer came */
     ftmd_http *http;
     struct MHD_Connection *connection;
     conn *conn;
@@ -232,18 +236,24 @@ static void *on_request_line(void *cls, const char *uri,
     return x;
 }
 
+/* At completion.  An abandoned exchange's computation may still read its
+ * body: the later of this and its answer frees both. */
 static void exchange_free(exchange *x)
 {
     ftmd_http *h = x->http;
     if (x->charged)
         ftmd_budget_give(ftmd_service_budget(h->service), x->charged);
     ftmd_service_reply_free(&x->reply);
-    free(x->body);
-    free(x);
     pthread_mutex_lock(&h->lock);
+    int keep = x->abandoned && !x->finished;
+    x->finished = 1;
     h->inflight--;
     pthread_cond_broadcast(&h->idle);
     pthread_mutex_unlock(&h->lock);
+    if (!keep) {
+        free(x->body);
+        free(x);
+    }
 }
 
 /* Appends a piece of body, or counts it as thrown away once over the
@@ -374,16 +384,62 @@ static enum MHD_Result on_headers(struct MHD_Connection *c, exchange *x,
 }
 
 /* The answer of a computation, on a pool thread. */
+static void unlink_waiting(ftmd_http *h, exchange *x)
+{
+    if (x->prev)
+        x->prev->next = x->next;
+    else if (h->waiting == x)
+        h->waiting = x->next;
+    if (x->next)
+        x->next->prev = x->prev;
+    x->prev = x->next = NULL;
+}
+
+/* The answer of a computation, on a pool thread.  An abandoned exchange
+ * has had its 503: the answer goes nowhere, and the second of this and the
+ * completion frees the exchange. */
 static void on_answer(void *ctx, ftmd_service_reply *reply)
 {
     exchange *x = ctx;
     ftmd_http *h = x->http;
     pthread_mutex_lock(&h->lock);
+    if (x->abandoned) {
+        int last = x->finished;
+        x->finished = 1;
+        pthread_mutex_unlock(&h->lock);
+        ftmd_service_reply_free(reply);
+        if (last) {
+            free(x->body);
+            free(x);
+        }
+        return;
+    }
+    unlink_waiting(h, x);
     x->reply = *reply;
     x->state = X_READY;
     if (x->suspended) {
         x->suspended = 0;
         MHD_resume_connection(x->connection);
+    }
+    pthread_mutex_unlock(&h->lock);
+}
+
+/* At the drain's deadline: every request still waiting for a computation
+ * is answered 503 shutting-down now; the computation runs on, unheard. */
+static void abandon_waiting(ftmd_http *h)
+{
+    pthread_mutex_lock(&h->lock);
+    while (h->waiting) {
+        exchange *x = h->waiting;
+        unlink_waiting(h, x);
+        x->abandoned = 1;
+        x->reply.label = x->label;
+        ftmd_service_shutting_down(h->service, &x->reply);
+        x->state = X_READY;
+        if (x->suspended) {
+            x->suspended = 0;
+            MHD_resume_connection(x->connection);
+        }
     }
     pthread_mutex_unlock(&h->lock);
 }
@@ -412,12 +468,17 @@ static enum MHD_Result on_body_complete(struct MHD_Connection *c,
     if (ftmd_service_begin(x->http->service, &req, on_answer, x, &rep))
         return send_reply(c, x, &rep, 0);
     ftmd_http *h = x->http;
+    x->label = rep.label;
     set_phase(h, x->conn, PHASE_WAIT);
     pthread_mutex_lock(&h->lock);
     int ready = x->state == X_READY;
     if (!ready) {
         MHD_suspend_connection(c);
         x->suspended = 1;
+        x->next = h->waiting;
+        if (h->waiting)
+            h->waiting->prev = x;
+        h->waiting = x;
     }
     pthread_mutex_unlock(&h->lock);
     if (ready) {
@@ -691,11 +752,13 @@ unsigned ftmd_http_drain(ftmd_http *h, double seconds)
     struct timespec deadline = after(seconds);
     if (wait_inflight(h, 0, &deadline) == 0)
         return 0;
-    /* What is still queued gets its 503 now; what runs cannot be
-     * interrupted and stays unanswered. */
+    /* What is still queued gets its 503 now, and so does what waits for a
+     * computation that runs on: no accepted request goes unanswered, only
+     * a client still sending its request after the deadline. */
     ftmd_service_cancel_queued(h->service);
+    abandon_waiting(h);
     deadline = after(1.0);
-    return wait_inflight(h, ftmd_service_running(h->service), &deadline);
+    return wait_inflight(h, 0, &deadline);
 }
 
 void ftmd_http_stop(ftmd_http *h)

@@ -96,6 +96,16 @@ int main(int argc, char **argv)
         ftmd_log_stop(1);
         _exit(1);
     }
+    unsigned running = ftmd_service_running(service);
+    if (running) {
+        /* Every request was answered; what still computes is for clients
+         * told 503 already, and waiting for it would only delay the exit. */
+        ftmd_log("ftmd-server: %u computation(s) abandoned, every request "
+                 "answered",
+                 running);
+        ftmd_log_stop(1);
+        _exit(0);
+    }
     ftmd_http_stop(http);
     ftmd_service_free(service);
     ftmd_log("ftmd-server: stopped");

@@ -596,6 +596,15 @@ void ftmd_service_too_large(ftmd_service *s, const char *path,
     reply_problem(s, out, FAPI_PROBLEM_BODY_TOO_LARGE, detail);
 }
 
+void ftmd_service_shutting_down(ftmd_service *s, ftmd_service_reply *out)
+{
+    const char *label = out->label;
+    *out = (ftmd_service_reply){.label = label};
+    refused(s, "shutting-down");
+    reply_problem(s, out, FAPI_PROBLEM_SHUTTING_DOWN,
+                  "the server is shutting down; retry elsewhere");
+}
+
 void ftmd_service_refuse(ftmd_service *s, int status, const char *detail,
                          ftmd_service_reply *out)
 {

@@ -73,6 +73,10 @@ void ftmd_service_too_large(ftmd_service *s, const char *path,
 void ftmd_service_refuse(ftmd_service *s, int status, const char *detail,
                          ftmd_service_reply *out);
 
+/* The 503 shutting-down of a request whose computation the drain gave up
+ * waiting for. */
+void ftmd_service_shutting_down(ftmd_service *s, ftmd_service_reply *out);
+
 void ftmd_service_reply_free(ftmd_service_reply *r);
 
 /* Draining: /readyz turns 503 and new computations are refused. */

@@ -276,9 +276,8 @@ check "and it exits 0 on SIGTERM" test "$RC" -eq 0
 # ------------------------------------------- SIGTERM with a full queue
 # Six sweeps on one worker; once one runs and another waits (read from
 # /metrics), SIGTERM with a 1 s drain: every request is answered 200 or
-# 503 (queued ones get shutting-down), and the exit status says whether
-# any was left: 0 when none, 1 with a log line counting them when a
-# computation outlived the drain.  Whichever happens, the two agree.
+# 503 shutting-down (queued ones at the deadline, and the one whose
+# computation outlives the drain too), none is reset, and the exit is 0.
 start_server --threads 1 --queue-wait 600 --drain-seconds 1 || not_ok "the server restarts"
 jobs_=()
 for mu in $(seq 41 46); do
@@ -303,11 +302,9 @@ for mu in $(seq 41 46); do
     *) other=$((other + 1)) ;;
     esac
 done
-said=$(sed -n 's/^ftmd-server: \([0-9]*\) request(s) left unanswered.*/\1/p' "$TMP/log")
-check "SIGTERM with a full queue: $answered answered 200/503, $lost unanswered, exit $RC, log says ${said:-none}" \
-    test "$other" -eq 0 -a \( "$lost $RC ${said:-0}" = "0 0 0" -o \( "$RC" -eq 1 -a "${said:-0}" -eq "$lost" \) \)
-check "every queued sweep was answered (503 shutting-down or 200)" \
-    test "$answered" -ge 5
+check "SIGTERM with a full queue: every request answered 200/503 ($answered of 6, $lost reset, $other else)" \
+    test "$answered" -eq 6
+check "and the drained server exits 0 ($RC)" test "$RC" -eq 0
 
 # ---------------------------------------------------------- deadlines
 # --header-timeout 1: connections that trickle a header line a second are
