@@ -53,7 +53,7 @@ struct ftmd_http {
     pthread_mutex_t lock;
     pthread_cond_t idle; /* signalled when inflight drops */
     pthread_cond_t tick; /* the watchdog's sleep */
-    unsigned inflight;   /* exchanges from first call to completion */
+    unsigned inflight;   /* requests from their headers to completion */
     conn *conns;
     unsigned open;       /* connections in the table */
     struct exchange *waiting; /* suspended for a computation */
@@ -230,9 +230,6 @@ static void *on_request_line(void *cls, const char *uri,
     /* The method is judged with the headers. */
     ftmd_hygiene_start(&x->hygiene, uri);
     x->late = ftmd_service_draining(h->service);
-    pthread_mutex_lock(&h->lock);
-    h->inflight++;
-    pthread_mutex_unlock(&h->lock);
     return x;
 }
 
@@ -247,7 +244,7 @@ static void exchange_free(exchange *x)
     pthread_mutex_lock(&h->lock);
     int keep = x->abandoned && !x->finished;
     x->finished = 1;
-    h->inflight--;
+    h->inflight -= x->state != X_HEADERS;
     pthread_cond_broadcast(&h->idle);
     pthread_mutex_unlock(&h->lock);
     if (!keep) {
@@ -362,6 +359,10 @@ static enum MHD_Result on_headers(struct MHD_Connection *c, exchange *x,
                                   const char *url, const char *method,
                                   const char *version)
 {
+    ftmd_http *h = x->http;
+    pthread_mutex_lock(&h->lock);
+    h->inflight++; /* a request from now on: the drain waits for it */
+    pthread_mutex_unlock(&h->lock);
     x->state = X_BODY;
     ftmd_log_escape(x->method, sizeof x->method, method, strlen(method));
     set_phase(x->http, x->conn, PHASE_BODY);
@@ -573,8 +574,8 @@ static void render_http(void *ctx, FILE *f)
             "# HELP ftmd_connections_total Connections accepted.\n"
             "# TYPE ftmd_connections_total counter\n"
             "ftmd_connections_total %llu\n"
-            "# HELP ftmd_requests_in_flight Requests from their request "
-            "line to their completion.\n"
+            "# HELP ftmd_requests_in_flight Requests from their headers "
+            "to their completion.\n"
             "# TYPE ftmd_requests_in_flight gauge\n"
             "ftmd_requests_in_flight %u\n"
             "# HELP ftmd_log_dropped_total Log lines dropped: the log "

@@ -16,9 +16,9 @@
 #include "service.h"
 
 /* MHD's per-connection pool: the request line, the headers and the I/O
- * buffers.  10000 idle connections take at most 160 MiB of it, and in
+ * buffers.  10000 idle connections take at most 80 MiB of it, and in
  * practice a page each (the pool is touched only as bytes arrive). */
-#define FTMD_HTTP_MEMORY_LIMIT (16u * 1024u)
+#define FTMD_HTTP_MEMORY_LIMIT (8u * 1024u)
 
 typedef struct ftmd_http ftmd_http;
 
