@@ -1,8 +1,14 @@
 /* One mutex guards both queues; workers wait on one condition each class
  * can signal, the reaper on its own with a timeout at the earliest
- * deadline.  A job's fn always runs without the lock held. */
+ * deadline.  A job's fn always runs without the lock held.  Expensive
+ * workers run at a lower CPU priority (Linux: nice is per thread, and the
+ * threads a computation starts inherit it), so that on a saturated machine
+ * cheap work and the I/O threads get the cores first. */
+#define _GNU_SOURCE /* gettid, for the per-thread nice value */
 #include <pthread.h>
 #include <stdlib.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "pool.h"
 
@@ -71,6 +77,11 @@ static void *worker(void *arg)
     worker_arg a = *(worker_arg *)arg;
     free(arg);
     ftmd_pool *p = a.pool;
+    if (a.cls == FTMD_EXPENSIVE) {
+        id_t self = (id_t)gettid();
+        int nice = getpriority(PRIO_PROCESS, self) + FTMD_POOL_EXPENSIVE_NICE;
+        setpriority(PRIO_PROCESS, self, nice < 19 ? nice : 19);
+    }
     pthread_mutex_lock(&p->lock);
     for (;;) {
         ftmd_cost_class from;

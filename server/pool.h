@@ -10,6 +10,9 @@
 
 #include <time.h>
 
+/* The nice value of the expensive workers, above the process's own. */
+#define FTMD_POOL_EXPENSIVE_NICE 10
+
 typedef enum { FTMD_CHEAP, FTMD_EXPENSIVE, FTMD_COST_CLASSES } ftmd_cost_class;
 
 typedef enum {

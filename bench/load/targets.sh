@@ -96,19 +96,19 @@ flood)
     wait "${flooders[@]}"
     ;;
 memory)
-    start_server --quiet || exit 1
+    # One address for the 1000 readers that do not read: --per-ip 2000.
+    start_server --quiet --per-ip 2000 || exit 1
     big='{"physical":{"m1":2,"k1":800,"c1":0.8,"m2":0.2,"k2":76,"c2":0.08,"mu":0.3,"normal_force":10,"force":10},"frequency_hz":{"from":2,"to":4,"points":100000}}'
     curl -s -o "$TMP/big" --max-time 60 -d "$big" "$URL/response"
     echo "memory: the largest answer is $(stat -c %s "$TMP/big") bytes, RSS $(rss) kB"
     req=$(printf 'POST /response HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\n\r\n%s' "${#big}" "$big")
-    # 1000 clients that send the request and never read (5 x 200 from
-    # other addresses: tcpc hold sends a request start; here the full
-    # request, through bash, held open by sleeping subshells).
-    for a in $(seq 10 14); do
-        for _ in $(seq 200); do
-            { printf '%s' "$req"; sleep 30; } | "$TCPC" send "$PORT" -s "127.0.0.$a" -t 1 >/dev/null 2>&1 &
-        done
+    # 1000 clients that send the request and never read: descriptors of
+    # this shell, closed when it exits.
+    for _ in $(seq 1000); do
+        exec {fd}<>"/dev/tcp/127.0.0.1/$PORT"
+        printf '%s' "$req" >&"$fd"
     done
+    echo "memory: 1000 non-readers connected, $(curl -s "$URL/metrics" | sed -n 's/^ftmd_connections_open //p') connections open"
     { printf '['; for _ in $(seq 1000); do printf '[],'; done; } >"$TMP/k"
     : >"$TMP/arrays"
     while [ "$(stat -c %s "$TMP/arrays")" -lt 1040000 ]; do cat "$TMP/k" >>"$TMP/arrays"; done
