@@ -133,6 +133,9 @@ typedef struct {
     ftmd_service_done *done;
     void *ctx;
     ftmd_service_reply reply;
+    /* Decoding on the caller's (I/O) thread: the answer, if it comes at
+     * once (a refusal, a cache hit), goes here instead of to done. */
+    ftmd_service_reply *at_once;
 } task;
 
 static void apply_etag(const char *method, const char *if_none_match,
@@ -148,8 +151,12 @@ static void task_finish(task *t)
     ftmd_service_reply reply = t->reply;
     ftmd_service_done *done = t->done;
     void *ctx = t->ctx;
+    ftmd_service_reply *at_once = t->at_once;
     free(t);
-    done(ctx, &reply);
+    if (at_once)
+        *at_once = reply;
+    else
+        done(ctx, &reply);
 }
 
 static void task_refuse(task *t, fapi_problem_type type,
@@ -183,6 +190,10 @@ static void task_unstarted(task *t, ftmd_job_event e)
 static fapi_context context_begin(ftmd_service *s)
 {
     unsigned others = atomic_fetch_add(&s->computing, 1);
+    /* The hook of Server-Sent Events progress (issue 12 item 6): once the
+     * api's context carries ftmd_progress, a streaming request sets
+     * .progress here to report to its connection and to cancel when the
+     * client is gone. */
     fapi_context ctx = {.threads = s->cores > others + 1 ? s->cores - others
                                                          : 1};
     return ctx;
@@ -212,16 +223,25 @@ static void task_run(ftmd_job *j, ftmd_job_event e)
 static void task_dispatch(task *t)
 {
     ftmd_cost cost = ftmd_cost_of(fapi_request_key(t->parsed));
+    t->job.fn = task_run;
+    if (cost.cls == FTMD_CHEAP && t->at_once) {
+        /* Decoded on an I/O thread: the computation goes to a worker. */
+        t->at_once = NULL; /* from here on t may be gone at any time */
+        if (ftmd_pool_submit(t->s->pool, &t->job, FTMD_CHEAP) != 0)
+            task_refuse(t, FAPI_PROBLEM_OVER_BUDGET, "queue-full",
+                        "every queue slot is taken; retry later");
+        return;
+    }
     if (cost.cls == FTMD_CHEAP) {
         task_run(&t->job, FTMD_JOB_RUN);
         return;
     }
+    t->at_once = NULL;
     if (ftmd_budget_tight(&t->s->budget, cost.answer_bytes)) {
         task_refuse(t, FAPI_PROBLEM_OUT_OF_MEMORY, "memory",
                     "the server's memory for answers is spent; retry later");
         return;
     }
-    t->job.fn = task_run;
     if (ftmd_pool_submit(t->s->pool, &t->job, FTMD_EXPENSIVE) != 0)
         task_refuse(t, FAPI_PROBLEM_OVER_BUDGET, "queue-full",
                     "every queue slot for long computations is taken; "
@@ -294,6 +314,19 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
     t->job.fn = task_decode;
     clock_gettime(CLOCK_MONOTONIC, &t->job.deadline);
     t->job.deadline.tv_sec += (time_t)s->queue_wait_s;
+    if (req->length <= FTMD_SERVICE_INLINE_DECODE) {
+        /* A small body is decoded here, so that a cache hit or a refusal
+         * never waits for a worker (its decoding takes microseconds). */
+        ftmd_service_reply now = {.status = 0};
+        const char *label = out->label;
+        t->at_once = &now;
+        task_decode(&t->job, FTMD_JOB_RUN);
+        if (!now.status)
+            return 0; /* t went to a queue */
+        *out = now;
+        out->label = label;
+        return 1;
+    }
     if (ftmd_pool_submit(s->pool, &t->job, FTMD_CHEAP) == 0)
         return 0;
     free(t);

@@ -20,6 +20,9 @@
 /* Request bodies above this are refused with 413. */
 #define FTMD_SERVICE_MAX_BODY (1024u * 1024u)
 #define FTMD_SERVICE_RETRY_AFTER_S 5u
+/* Bodies up to this are decoded on the I/O thread that received them (a
+ * few microseconds), larger ones on a cheap worker. */
+#define FTMD_SERVICE_INLINE_DECODE 4096u
 
 typedef struct ftmd_service ftmd_service;
 
