@@ -61,14 +61,14 @@ ftmd_cost ftmd_cost_of(const char *key)
         expensive = number_of(key, "periods") > FTMD_COST_CHEAP_PERIODS;
         c.answer_bytes += samples > 0 ? (size_t)(samples * 100) : 0;
     } else {
-        /* design, inverse-design: the paper's closed form is cheap, a
-         * min-max design about 60 ms; an inverse min-max design (about 20
-         * of them), an exact peak, an optimised ξ2 or a force range is
+        /* design: the paper's closed form and a min-max design take tens
+         * of ms (with the exact peak of the answer); an inverse design
+         * (a bisection over about 20 designs, 0.1 s and more), an
+         * exact-minmax criterion, an optimised ξ2 or a force range is
          * expensive. */
-        int inverse = strncmp(key, "inverse-design", name) == 0;
-        expensive = has(key, "exact") || has(key, "\"optimize\"") ||
-                    has(key, "_range\"") ||
-                    (inverse && has(key, "\"criterion\":\"minmax\""));
+        expensive = strncmp(key, "inverse-design", name) == 0 ||
+                    has(key, "exact") || has(key, "\"optimize\"") ||
+                    has(key, "_range\"");
     }
     c.cls = expensive ? FTMD_EXPENSIVE : FTMD_CHEAP;
     return c;

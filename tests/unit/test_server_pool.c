@@ -158,6 +158,11 @@ static void costs_follow_the_documented_thresholds(void **state)
          FTMD_EXPENSIVE},
         {"inverse-design\n{\"criterion\":\"minmax\",\"fe\":1.0,\"ya\":5.0}",
          FTMD_EXPENSIVE},
+        {"inverse-design\n{\"criterion\":\"equal-resonance\",\"fe\":1.0,"
+         "\"ya\":5.0}",
+         FTMD_EXPENSIVE},
+        {"design\n{\"criterion\":\"minmax\",\"fe\":1.0,\"r\":0.1}",
+         FTMD_CHEAP},
         {"response\n{\"method\":\"equivalent\",\"omega\":{\"from\":0.5,"
          "\"points\":201.0,\"to\":1.5}}",
          FTMD_CHEAP},
