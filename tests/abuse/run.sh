@@ -30,7 +30,10 @@ first_status() { head -n 1 "$1" | tr -d '\r' | sed -n 's|^HTTP/1\.[01] \([0-9]*\
 answer_of() { printf '%s' "$1" | "$CLI" design; }
 repeat() { head -c "$2" /dev/zero | tr '\0' "$1"; } # repeat CHAR N
 
-start_server --quiet || bail "the server starts"
+# --queue-wait 600: the concurrent clients below check answers, not the
+# queue's patience, which a loaded machine would otherwise exhaust (the
+# queue itself is tested on a server of its own further down).
+start_server --quiet --queue-wait 600 || bail "the server starts"
 ok "the server starts on port $PORT"
 D='{"r":0.05,"fe":0.5,"xi1":0.01}'
 answer_of "$D" >"$TMP/want"
@@ -141,7 +144,7 @@ check "a control byte in the method and target is logged escaped" \
     grep -qF 'G\x1bT /a\x1b[2Jb 400' "$TMP/log"
 check "no raw control byte reaches the log" \
     test "$(tr -d '\n' <"$TMP/log" | LC_ALL=C grep -c '[[:cntrl:]]')" = 0
-start_server --quiet || bail "the server restarts quiet"
+start_server --quiet --queue-wait 600 || bail "the server restarts quiet"
 healthy "after the framing errors"
 
 # ------------------------------------------------------------- chunked
