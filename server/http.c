@@ -27,6 +27,7 @@
 #include "http.h"
 #include "hygiene.h"
 #include "log.h"
+#include "monotonic.h"
 
 /* A client that keeps streaming past the limit is cut off once this much
  * has been thrown away, rather than read forever for its 413. */
@@ -608,19 +609,13 @@ static int address_of(const ftmd_server_config *c,
 
 static int sync_init(ftmd_http *h)
 {
-    pthread_condattr_t a;
-    if (pthread_condattr_init(&a) != 0)
-        return -1;
     /* Deadlines are measured on the monotonic clock. */
-    int bad = pthread_condattr_setclock(&a, CLOCK_MONOTONIC) != 0 ||
-              pthread_cond_init(&h->idle, &a) != 0;
-    if (!bad && pthread_cond_init(&h->tick, &a) != 0) {
-        pthread_cond_destroy(&h->idle);
-        bad = 1;
-    }
-    pthread_condattr_destroy(&a);
-    if (bad)
+    if (ftmd_cond_init_monotonic(&h->idle) != 0)
         return -1;
+    if (ftmd_cond_init_monotonic(&h->tick) != 0) {
+        pthread_cond_destroy(&h->idle);
+        return -1;
+    }
     if (pthread_mutex_init(&h->lock, NULL) != 0) {
         pthread_cond_destroy(&h->idle);
         pthread_cond_destroy(&h->tick);

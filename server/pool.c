@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "monotonic.h"
 #include "pool.h"
 
 typedef struct {
@@ -156,13 +157,7 @@ static void *reaper(void *arg)
 
 static int sync_init(ftmd_pool *p)
 {
-    pthread_condattr_t a;
-    if (pthread_condattr_init(&a) != 0)
-        return -1;
-    int bad = pthread_condattr_setclock(&a, CLOCK_MONOTONIC) != 0 ||
-              pthread_cond_init(&p->reap, &a) != 0;
-    pthread_condattr_destroy(&a);
-    if (bad)
+    if (ftmd_cond_init_monotonic(&p->reap) != 0)
         return -1;
     if (pthread_cond_init(&p->work, NULL) != 0) {
         pthread_cond_destroy(&p->reap);
