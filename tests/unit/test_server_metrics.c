@@ -25,7 +25,9 @@ static void counts_and_buckets_are_rendered(void **state)
     ftmd_metrics_observe(&m, "/design", 422, 2.0);    /* le 5 */
     ftmd_metrics_observe(&m, "/response", 200, 100);  /* past 30: +Inf only */
     ftmd_cache *c = ftmd_cache_new(1000);
-    ftmd_cache_put(c, "k", "v", 1);
+    ftmd_body *v = ftmd_body_static("v", 1);
+    ftmd_cache_put(c, "k", v);
+    ftmd_body_unref(v);
     size_t n;
     char *text = ftmd_metrics_render(&m, c, &n);
     assert_non_null(text);
