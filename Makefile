@@ -155,3 +155,19 @@ fuzz: $(FUZZ_BIN)
 bench-peers: $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-server
 	bench/install-peers
 	bench/peers.sh $(BUILD)
+
+# --- Python client (issue 14; a self-contained block) ----------------------
+# `make install` also puts clients/python/ftmd_client under PYTHON_SITE:
+# PREFIX=/usr lands in Debian's /usr/lib/python3/dist-packages, on
+# python3's path; for another PREFIX set PYTHONPATH (or PYTHON_SITE).
+PYTHON_SITE ?= $(PREFIX)/lib/python3/dist-packages
+PY_CLIENT   := $(wildcard clients/python/ftmd_client/*.py)
+.PHONY: install-python uninstall-python
+install: install-python
+uninstall: uninstall-python
+install-python:
+	install -d $(DESTDIR)$(PYTHON_SITE)/ftmd_client
+	install -m 644 $(PY_CLIENT) $(DESTDIR)$(PYTHON_SITE)/ftmd_client/
+
+uninstall-python:
+	rm -rf $(DESTDIR)$(PYTHON_SITE)/ftmd_client

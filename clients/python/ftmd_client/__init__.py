@@ -1,0 +1,13 @@
+"""Python client of ftmd, the friction tuned mass damper design service.
+
+    from ftmd_client import Client, FtmdError
+    ftmd = Client("http://127.0.0.1:8080")   # or Client() for the local CLI
+    d = ftmd.design(r=0.1, fe=1, criterion="minmax")
+    d["omega_a"], d["mu"], d["peak"]["y1"]
+
+Standard library only (Python >= 3.11); numpy arrays in answers when numpy
+is importable.  The fields are those of docs/api.md.
+"""
+from .client import ENDPOINTS, Client, FtmdError
+
+__all__ = ["Client", "FtmdError", "ENDPOINTS"]
