@@ -4,7 +4,8 @@
 # a background job: no system service) in front of two BUILD/ftmd-server
 # instances on loopback ports.  Shows the same bytes as a direct request, a
 # cache hit for an answer another instance computed, every request answered
-# after one instance is killed; then checks deploy/k8s/*.yaml (python3-yaml)
+# after one instance is killed, a retry past an upstream answering 503;
+# then checks deploy/k8s/*.yaml (python3-yaml)
 # against the README's probes and limits.
 # Usage: tests/deploy/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
@@ -40,8 +41,12 @@ ok "two instances listen on $A_PORT and $B_PORT"
 # and its listening port replaced; a minimal main config around it.
 ng=$TMP/nginx
 mkdir -p "$ng/cache"
-sed -e "s|127.0.0.1:8081|127.0.0.1:$A_PORT|" -e "s|127.0.0.1:8082|127.0.0.1:$B_PORT|" \
-    -e "s|/var/cache/nginx/ftmd|$ng/cache|" deploy/nginx/ftmd.conf >"$ng/ftmd.conf"
+# configure PORT1 PORT2: $ng/ftmd.conf with those upstreams.
+configure() {
+    sed -e "s|127.0.0.1:8081|127.0.0.1:$1|" -e "s|127.0.0.1:8082|127.0.0.1:$2|" \
+        -e "s|/var/cache/nginx/ftmd|$ng/cache|" deploy/nginx/ftmd.conf >"$ng/ftmd.conf"
+}
+configure "$A_PORT" "$B_PORT"
 check "the test's copy differs from deploy/nginx/ftmd.conf only in ports and paths" \
     test "$(diff deploy/nginx/ftmd.conf "$ng/ftmd.conf" | grep -c '^>')" -eq 3
 
@@ -73,17 +78,27 @@ EOF
     done
     return 1
 }
-started=""
-for _ in 1 2 3 4 5; do
+# run_nginx: start_nginx on a free port; sets NPORT and LB.
+run_nginx() {
+    local _
+    for _ in 1 2 3 4 5; do
     # A free port, asked of the kernel; if another process takes it before
     # nginx binds it, nginx exits and the next round picks another.
-    NPORT=$("$PY" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-    if start_nginx "$NPORT"; then started=1; break; fi
+        NPORT=$("$PY" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+        LB=http://127.0.0.1:$NPORT
+        start_nginx "$NPORT" && return 0
+        wait "$NGINX_PID" 2>/dev/null
+    done
+    cat "$ng/error.log"
+    return 1
+}
+stop_nginx() {
+    kill -TERM "$NGINX_PID"
     wait "$NGINX_PID" 2>/dev/null
-done
-[ -n "$started" ] || { cat "$ng/error.log"; bail "nginx starts with deploy/nginx/ftmd.conf"; }
+    NGINX_PID=""
+}
+run_nginx || bail "nginx starts with deploy/nginx/ftmd.conf"
 ok "nginx runs deploy/nginx/ftmd.conf on port $NPORT"
-LB=http://127.0.0.1:$NPORT
 
 # requests_at URL: POST /design requests that instance has answered (its
 # own /metrics, never cached by nginx).
@@ -154,9 +169,51 @@ done
 check "after instance $computed is killed every request is answered (12 of 12, right bytes)" \
     test "$all" = 1
 
-kill -TERM "$NGINX_PID"
-wait "$NGINX_PID" 2>/dev/null
-NGINX_PID=""
+stop_nginx
+
+# ------------------------------------------------------ retry on a 503
+# An upstream that answers every request 503, as a busy or draining ftmd
+# does, beside the live instance: every POST must still be answered 200,
+# and the stub's log shows that nginx did try it (so the 200 is a retry).
+"$PY" -u -c '
+import http.server, json
+class Busy(http.server.BaseHTTPRequestHandler):
+    def do_POST(self):
+        self.rfile.read(int(self.headers["Content-Length"]))
+        body = json.dumps({"type": "/problems/over-budget", "status": 503}).encode()
+        self.send_response(503)
+        self.send_header("Content-Type", "application/problem+json")
+        self.send_header("Content-Length", str(len(body)))
+        self.end_headers()
+        self.wfile.write(body)
+        print("503", self.path, flush=True)
+    def log_message(self, *args):
+        pass
+server = http.server.HTTPServer(("127.0.0.1", 0), Busy)
+print("port", server.server_port, flush=True)
+server.serve_forever()' >"$TMP/stub.out" 2>"$TMP/stub.err" &
+STUB_PID=$!
+trap 'kill -KILL $A_PID $B_PID $NGINX_PID $STUB_PID 2>/dev/null; cleanup' EXIT
+for _ in $(seq 100); do
+    STUB_PORT=$(sed -n 's/^port //p' "$TMP/stub.out")
+    [ -n "$STUB_PORT" ] && break
+    sleep 0.05
+done
+[ -n "$STUB_PORT" ] || bail "the 503 stub starts"
+other_port=${other}_PORT
+configure "$STUB_PORT" "${!other_port}"
+run_nginx || bail "nginx restarts with a 503 upstream"
+all=1
+for i in 1 2 3 4; do
+    code=$(c -o /dev/null -w '%{http_code}' -d "{\"r\":0.1$i,\"fe\":1}" "$LB/design")
+    [ "$code" = 200 ] || all=0
+done
+check "beside an upstream answering 503, every POST is answered 200 (4 of 4)" test "$all" = 1
+check "nginx did send one to the 503 upstream, then retried it (non_idempotent)" \
+    test "$(grep -c '^503 /design$' "$TMP/stub.out")" -ge 1
+stop_nginx
+kill "$STUB_PID"
+wait "$STUB_PID" 2>/dev/null
 
 # ------------------------------------------------------------ kubernetes
 "$PY" tests/deploy/check_k8s.py deploy/k8s README.md --url "${!other_url}" >"$TMP/k8s.out" 2>&1
