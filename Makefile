@@ -72,8 +72,8 @@ $(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c server/assets.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Iserver -c $< -o $@
 
-$(BUILD)/ftmd: cli/ftmd.c $(LIB)
-	$(CC) $(CFLAGS) $(LIB_CFLAGS) $< $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
+$(BUILD)/ftmd: $(wildcard cli/*.c cli/*.h) $(LIB)
+	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(filter %.c,$^) $(LIB) $(LDFLAGS) $(LIB_LIBS) -o $@
 
 $(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(LIB)
 	$(CC) $(CFLAGS) $(LIB_CFLAGS) $(MHD_CFLAGS) -Iserver $< $(SRV_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(LIB_LIBS) -pthread -o $@

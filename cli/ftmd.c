@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "api.h"
+#include "batch.h"
 #include "ftmd.h"
 
 /* Requests above this size are refused like an over-large HTTP body. */
@@ -25,6 +26,8 @@ static void usage(FILE *to)
     fprintf(to,
             "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
             "(default: stdin)\n"
+            "       ftmd batch [--threads N] [FILE]   one answer line per "
+            "NDJSON request line\n"
             "       ftmd --help | --version\n"
             "exit status: 0 answered, 1 refused (problem on stdout), "
             "2 usage error\n");
@@ -128,6 +131,9 @@ int main(int argc, char **argv)
 {
     const char *arg[2] = {NULL, NULL};
     int n = 0, options = 1;
+    /* `ftmd batch` has options of its own (cli/batch.h). */
+    if (argc > 1 && !strcmp(argv[1], "batch"))
+        return cli_batch(argc - 2, argv + 2);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (options && (!strcmp(a, "--help") || !strcmp(a, "-h"))) {

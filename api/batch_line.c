@@ -1,0 +1,144 @@
+/* One NDJSON batch line: its request out, its answer line back
+ * (batch_line.h). */
+#include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "batch_line.h"
+
+static int known_endpoint(const char *name)
+{
+    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
+        if (!strcmp(name, ftmd_api_endpoint_name(i)))
+            return 1;
+    return 0;
+}
+
+static int refuse(ftmd_api_problem_type type, const char *field,
+                  const char *detail, ftmd_api_answer *refusal)
+{
+    ftmd_api_problem(type, field, detail, refusal);
+    return -1;
+}
+
+/* The members of a line: exactly "endpoint" (a known name) and "request". */
+static int check_members(json_t *root, ftmd_api_answer *refusal)
+{
+    const char *name;
+    json_t *value;
+    char text[160];
+    json_object_foreach(root, name, value) {
+        if (strcmp(name, "endpoint") && strcmp(name, "request")) {
+            snprintf(text, sizeof text, "/%.64s", name);
+            return refuse(FTMD_PROBLEM_INVALID_FIELD, text,
+                          "a batch line has only \"endpoint\" and \"request\"",
+                          refusal);
+        }
+    }
+    value = json_object_get(root, "endpoint");
+    if (!json_is_string(value))
+        return refuse(FTMD_PROBLEM_INVALID_FIELD, "/endpoint",
+                      value ? "endpoint must be a string"
+                            : "endpoint is required",
+                      refusal);
+    if (!known_endpoint(json_string_value(value))) {
+        snprintf(text, sizeof text, "no endpoint \"%.64s\"",
+                 json_string_value(value));
+        return refuse(FTMD_PROBLEM_NOT_FOUND, "/endpoint", text, refusal);
+    }
+    if (!json_object_get(root, "request"))
+        return refuse(FTMD_PROBLEM_INVALID_FIELD, "/request",
+                      "request is required", refusal);
+    return 0;
+}
+
+int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
+                     ftmd_api_answer *refusal)
+{
+    json_error_t e;
+    char text[256];
+    /* Integers as reals, as the api decodes them, so that no number
+     * overflows on the way; duplicates refused as the api refuses them. */
+    json_t *root = json_loadb(line, length,
+                              JSON_REJECT_DUPLICATES | JSON_DECODE_ANY |
+                                  JSON_DECODE_INT_AS_REAL,
+                              &e);
+    memset(item, 0, sizeof *item);
+    if (!root) {
+        snprintf(text, sizeof text, "not JSON: column %d: %s", e.column,
+                 e.text);
+        return refuse(FTMD_PROBLEM_NOT_JSON, NULL, text, refusal);
+    }
+    int rc = json_is_object(root)
+                 ? check_members(root, refusal)
+                 : refuse(FTMD_PROBLEM_INVALID_FIELD, NULL,
+                          "a batch line must be a JSON object", refusal);
+    if (rc == 0) {
+        /* 17 significant digits: every number reaches the api unchanged. */
+        item->request = json_dumps(json_object_get(root, "request"),
+                                   JSON_COMPACT | JSON_ENCODE_ANY |
+                                       JSON_REAL_PRECISION(17));
+        item->endpoint =
+            strdup(json_string_value(json_object_get(root, "endpoint")));
+        if (!item->request || !item->endpoint) {
+            fapi_batch_item_free(item);
+            rc = refuse(FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+                        "out of memory while reading the line", refusal);
+        } else {
+            item->length = strlen(item->request);
+        }
+    }
+    json_decref(root);
+    return rc;
+}
+
+void fapi_batch_item_free(fapi_batch_item *item)
+{
+    free(item->endpoint);
+    free(item->request);
+    memset(item, 0, sizeof *item);
+}
+
+void fapi_batch_wrap(const ftmd_api_answer *answer, ftmd_api_answer *line)
+{
+    static const char oom[] =
+        "{\"status\":503,\"body\":{\"type\":\"/problems/out-of-memory\","
+        "\"title\":\"Out of memory\",\"status\":503,"
+        "\"detail\":\"out of memory while answering\"}}\n";
+    size_t body = answer->length;
+    if (body && answer->body[body - 1] == '\n')
+        body--;
+    char head[40];
+    int n = snprintf(head, sizeof head, "{\"status\":%d,\"body\":",
+                     answer->status);
+    line->status = answer->status;
+    line->length = (size_t)n + body + 2;
+    line->body = answer->body ? malloc(line->length + 1) : NULL;
+    if (!line->body) {
+        line->status = 503;
+        line->length = sizeof oom - 1;
+        line->body = malloc(sizeof oom);
+        if (!line->body) {
+            line->length = 0;
+            return;
+        }
+        memcpy(line->body, oom, sizeof oom);
+        return;
+    }
+    memcpy(line->body, head, (size_t)n);
+    memcpy(line->body + n, answer->body, body);
+    memcpy(line->body + n + body, "}\n", 3);
+}
+
+void fapi_batch_line(const char *line, size_t length, ftmd_api_answer *out)
+{
+    fapi_batch_item item;
+    ftmd_api_answer answer;
+    if (fapi_batch_parse(line, length, &item, &answer) == 0) {
+        ftmd_api_handle(item.endpoint, item.request, item.length, &answer);
+        fapi_batch_item_free(&item);
+    }
+    fapi_batch_wrap(&answer, out);
+    ftmd_api_answer_free(&answer);
+}
