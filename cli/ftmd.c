@@ -14,6 +14,7 @@
 
 #include "api.h"
 #include "batch.h"
+#include "csv.h"
 #include "ftmd.h"
 
 /* Requests above this size are refused like an over-large HTTP body. */
@@ -24,8 +25,8 @@ enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 static void usage(FILE *to)
 {
     fprintf(to,
-            "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
-            "(default: stdin)\n"
+            "usage: ftmd ENDPOINT [--csv] [FILE]   answer the JSON request in "
+            "FILE (default: stdin)\n"
             "       ftmd batch [--threads N] [FILE]   one answer line per "
             "NDJSON request line\n"
             "       ftmd --help | --version\n"
@@ -89,7 +90,7 @@ static char *slurp(FILE *in, size_t *length)
     return buf;
 }
 
-static int answer(const char *endpoint, const char *path)
+static int answer(const char *endpoint, const char *path, int csv)
 {
     int stdin_input = !path || !strcmp(path, "-");
     FILE *in = stdin_input ? stdin : fopen(path, "rb");
@@ -117,6 +118,11 @@ static int answer(const char *endpoint, const char *path)
         ftmd_api_handle(endpoint, body, length, &a);
     }
     free(body);
+    if (csv) {
+        ftmd_api_answer json = a;
+        fapi_csv(endpoint, &json, &a);
+        ftmd_api_answer_free(&json);
+    }
     int refused = ftmd_api_is_problem(&a);
     int written = a.body && fwrite(a.body, 1, a.length, stdout) == a.length;
     ftmd_api_answer_free(&a);
@@ -130,7 +136,7 @@ static int answer(const char *endpoint, const char *path)
 int main(int argc, char **argv)
 {
     const char *arg[2] = {NULL, NULL};
-    int n = 0, options = 1;
+    int n = 0, options = 1, csv = 0;
     /* `ftmd batch` has options of its own (cli/batch.h). */
     if (argc > 1 && !strcmp(argv[1], "batch"))
         return cli_batch(argc - 2, argv + 2);
@@ -144,7 +150,9 @@ int main(int argc, char **argv)
             printf("ftmd %s\n", ftmd_version());
             return EXIT_ANSWERED;
         }
-        if (options && !strcmp(a, "--")) {
+        if (options && !strcmp(a, "--csv")) {
+            csv = 1;
+        } else if (options && !strcmp(a, "--")) {
             options = 0;
         } else if (options && a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "ftmd: unknown option %s\n", a);
@@ -165,5 +173,10 @@ int main(int argc, char **argv)
     }
     if (!known_endpoint(arg[0]))
         return unknown_endpoint(arg[0]);
-    return answer(arg[0], arg[1]);
+    if (csv && !fapi_csv_supported(arg[0])) {
+        fprintf(stderr, "ftmd: --csv is for response, limit-friction and "
+                        "simulate\n");
+        return EXIT_USAGE;
+    }
+    return answer(arg[0], arg[1], csv);
 }
