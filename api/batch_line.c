@@ -9,21 +9,21 @@
 
 static int known_endpoint(const char *name)
 {
-    for (size_t i = 0; i < ftmd_api_endpoint_count(); i++)
-        if (!strcmp(name, ftmd_api_endpoint_name(i)))
+    for (size_t i = 0; i < fapi_endpoint_count(); i++)
+        if (!strcmp(name, fapi_endpoint_name(i)))
             return 1;
     return 0;
 }
 
-static int refuse(ftmd_api_problem_type type, const char *field,
-                  const char *detail, ftmd_api_answer *refusal)
+static int refuse(fapi_problem_type type, const char *field,
+                  const char *detail, fapi_answer *refusal)
 {
-    ftmd_api_problem(type, field, detail, refusal);
+    fapi_problem(type, field, detail, refusal);
     return -1;
 }
 
 /* The members of a line: exactly "endpoint" (a known name) and "request". */
-static int check_members(json_t *root, ftmd_api_answer *refusal)
+static int check_members(json_t *root, fapi_answer *refusal)
 {
     const char *name;
     json_t *value;
@@ -31,30 +31,30 @@ static int check_members(json_t *root, ftmd_api_answer *refusal)
     json_object_foreach(root, name, value) {
         if (strcmp(name, "endpoint") && strcmp(name, "request")) {
             snprintf(text, sizeof text, "/%.64s", name);
-            return refuse(FTMD_PROBLEM_INVALID_FIELD, text,
+            return refuse(FAPI_PROBLEM_INVALID_FIELD, text,
                           "a batch line has only \"endpoint\" and \"request\"",
                           refusal);
         }
     }
     value = json_object_get(root, "endpoint");
     if (!json_is_string(value))
-        return refuse(FTMD_PROBLEM_INVALID_FIELD, "/endpoint",
+        return refuse(FAPI_PROBLEM_INVALID_FIELD, "/endpoint",
                       value ? "endpoint must be a string"
                             : "endpoint is required",
                       refusal);
     if (!known_endpoint(json_string_value(value))) {
         snprintf(text, sizeof text, "no endpoint \"%.64s\"",
                  json_string_value(value));
-        return refuse(FTMD_PROBLEM_NOT_FOUND, "/endpoint", text, refusal);
+        return refuse(FAPI_PROBLEM_NOT_FOUND, "/endpoint", text, refusal);
     }
     if (!json_object_get(root, "request"))
-        return refuse(FTMD_PROBLEM_INVALID_FIELD, "/request",
+        return refuse(FAPI_PROBLEM_INVALID_FIELD, "/request",
                       "request is required", refusal);
     return 0;
 }
 
 int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
-                     ftmd_api_answer *refusal)
+                     fapi_answer *refusal)
 {
     json_error_t e;
     char text[256];
@@ -68,11 +68,11 @@ int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
     if (!root) {
         snprintf(text, sizeof text, "not JSON: column %d: %s", e.column,
                  e.text);
-        return refuse(FTMD_PROBLEM_NOT_JSON, NULL, text, refusal);
+        return refuse(FAPI_PROBLEM_NOT_JSON, NULL, text, refusal);
     }
     int rc = json_is_object(root)
                  ? check_members(root, refusal)
-                 : refuse(FTMD_PROBLEM_INVALID_FIELD, NULL,
+                 : refuse(FAPI_PROBLEM_INVALID_FIELD, NULL,
                           "a batch line must be a JSON object", refusal);
     if (rc == 0) {
         /* 17 significant digits: every number reaches the api unchanged. */
@@ -83,7 +83,7 @@ int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
             strdup(json_string_value(json_object_get(root, "endpoint")));
         if (!item->request || !item->endpoint) {
             fapi_batch_item_free(item);
-            rc = refuse(FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+            rc = refuse(FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                         "out of memory while reading the line", refusal);
         } else {
             item->length = strlen(item->request);
@@ -100,7 +100,7 @@ void fapi_batch_item_free(fapi_batch_item *item)
     memset(item, 0, sizeof *item);
 }
 
-void fapi_batch_wrap(const ftmd_api_answer *answer, ftmd_api_answer *line)
+void fapi_batch_wrap(const fapi_answer *answer, fapi_answer *line)
 {
     static const char oom[] =
         "{\"status\":503,\"body\":{\"type\":\"/problems/out-of-memory\","
@@ -131,14 +131,15 @@ void fapi_batch_wrap(const ftmd_api_answer *answer, ftmd_api_answer *line)
     memcpy(line->body + n + body, "}\n", 3);
 }
 
-void fapi_batch_line(const char *line, size_t length, ftmd_api_answer *out)
+void fapi_batch_line(const char *line, size_t length, const fapi_context *ctx,
+                     fapi_answer *out)
 {
     fapi_batch_item item;
-    ftmd_api_answer answer;
+    fapi_answer answer;
     if (fapi_batch_parse(line, length, &item, &answer) == 0) {
-        ftmd_api_handle(item.endpoint, item.request, item.length, &answer);
+        fapi_handle(item.endpoint, item.request, item.length, ctx, &answer);
         fapi_batch_item_free(&item);
     }
     fapi_batch_wrap(&answer, out);
-    ftmd_api_answer_free(&answer);
+    fapi_answer_free(&answer);
 }

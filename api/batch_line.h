@@ -29,15 +29,16 @@ typedef struct {
 /* Splits line (length bytes, no newline needed) into *item: 0, or -1 with
  * the line's problem in *refusal. */
 int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
-                     ftmd_api_answer *refusal);
+                     fapi_answer *refusal);
 
 void fapi_batch_item_free(fapi_batch_item *item);
 
 /* The answer line of answer: {"status": S, "body": B}\n with the same
  * status; answer is left as it was. */
-void fapi_batch_wrap(const ftmd_api_answer *answer, ftmd_api_answer *line);
+void fapi_batch_wrap(const fapi_answer *answer, fapi_answer *line);
 
-/* parse, ftmd_api_handle, wrap: the answer line of line. */
-void fapi_batch_line(const char *line, size_t length, ftmd_api_answer *out);
+/* parse, fapi_handle with ctx, wrap: the answer line of line. */
+void fapi_batch_line(const char *line, size_t length, const fapi_context *ctx,
+                     fapi_answer *out);
 
 #endif

@@ -6,7 +6,6 @@
 #include "csv.h"
 #include "ftmd.h"
 #include "json_text.h"
-#include "problem.h"
 
 static const char *const csv_endpoints[] = {"response", "limit-friction",
                                             "simulate"};
@@ -57,10 +56,10 @@ static void put_name(FILE *out, const char *path, const char *leaf)
 /* A scalar as the JSON answer wrote it; null (unbounded) as inf. */
 static void put_scalar(FILE *out, const json_t *v)
 {
-    char text[FTMD_JSON_REAL_MAX];
+    char text[FAPI_JSON_REAL_MAX];
     switch (json_typeof(v)) {
     case JSON_REAL:
-        ftmd_json_real(text, json_real_value(v));
+        fapi_json_real(text, json_real_value(v));
         fputs(text, out);
         break;
     case JSON_INTEGER:
@@ -176,7 +175,7 @@ static void put_csv(FILE *out, const char *endpoint, const json_t *root)
     }
 }
 
-static void copy_answer(const ftmd_api_answer *from, ftmd_api_answer *to)
+static void copy_answer(const fapi_answer *from, fapi_answer *to)
 {
     to->status = from->status;
     to->length = from->length;
@@ -184,12 +183,12 @@ static void copy_answer(const ftmd_api_answer *from, ftmd_api_answer *to)
     if (to->body)
         memcpy(to->body, from->body, from->length + 1);
     else
-        ftmd_api_problem(FTMD_PROBLEM_OUT_OF_MEMORY, NULL,
+        fapi_problem(FAPI_PROBLEM_OUT_OF_MEMORY, NULL,
                          "out of memory while writing CSV", to);
 }
 
-void fapi_csv(const char *endpoint, const ftmd_api_answer *answer,
-              ftmd_api_answer *csv)
+void fapi_csv(const char *endpoint, const fapi_answer *answer,
+              fapi_answer *csv)
 {
     if (answer->status != 200) {
         copy_answer(answer, csv);
@@ -200,12 +199,12 @@ void fapi_csv(const char *endpoint, const ftmd_api_answer *answer,
     json_t *root = fapi_csv_supported(endpoint)
                        ? json_loadb(answer->body, answer->length, 0, NULL)
                        : NULL;
-    ftmd_api_problem_type failure = FTMD_PROBLEM_INTERNAL;
+    fapi_problem_type failure = FAPI_PROBLEM_INTERNAL;
     char *text = NULL;
     size_t length = 0;
     FILE *out = NULL;
     if (root) {
-        failure = FTMD_PROBLEM_OUT_OF_MEMORY;
+        failure = FAPI_PROBLEM_OUT_OF_MEMORY;
         out = open_memstream(&text, &length);
     }
     if (out) {
@@ -217,7 +216,7 @@ void fapi_csv(const char *endpoint, const ftmd_api_answer *answer,
     }
     json_decref(root);
     if (!text) {
-        ftmd_api_problem(failure, NULL,
+        fapi_problem(failure, NULL,
                          "the answer could not be written as CSV", csv);
         return;
     }

@@ -24,7 +24,7 @@ int fapi_csv_supported(const char *endpoint);
 /* *csv = the CSV of answer, a 200 answer of endpoint (status 200, body the
  * CSV text, NUL-terminated).  A problem answer is copied unchanged; an
  * answer that cannot be converted becomes a 500 problem (a bug). */
-void fapi_csv(const char *endpoint, const ftmd_api_answer *answer,
-              ftmd_api_answer *csv);
+void fapi_csv(const char *endpoint, const fapi_answer *answer,
+              fapi_answer *csv);
 
 #endif

@@ -28,7 +28,7 @@ enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 typedef struct {
     char *line; /* the input line, NULL when it was too long */
     size_t length;
-    ftmd_api_answer answer; /* the answer line */
+    fapi_answer answer; /* the answer line */
     int done;
     off_t end; /* input offset after the line, for the progress bar */
 } batch_job;
@@ -57,6 +57,7 @@ typedef struct {
 static void *worker(void *arg)
 {
     batch_queue *q = arg;
+    fapi_context ctx = {.threads = 1}; /* the parallelism is across lines */
     pthread_mutex_lock(&q->lock);
     for (;;) {
         while (q->claimed == q->queued && !q->input_ended)
@@ -66,15 +67,15 @@ static void *worker(void *arg)
         batch_job *job = &q->ring[q->claimed++ % q->slots];
         pthread_mutex_unlock(&q->lock);
         if (job->line) {
-            fapi_batch_line(job->line, job->length, &job->answer);
+            fapi_batch_line(job->line, job->length, &ctx, &job->answer);
         } else {
-            ftmd_api_answer problem;
+            fapi_answer problem;
             char detail[64];
             snprintf(detail, sizeof detail, "the line is over %u bytes",
                      MAX_LINE);
-            ftmd_api_problem(FTMD_PROBLEM_BODY_TOO_LARGE, NULL, detail, &problem);
+            fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &problem);
             fapi_batch_wrap(&problem, &job->answer);
-            ftmd_api_answer_free(&problem);
+            fapi_answer_free(&problem);
         }
         free(job->line);
         job->line = NULL;
@@ -167,7 +168,7 @@ static int write_finished(batch_queue *q, batch_io *io)
                  fwrite(job->answer.body, 1, job->answer.length, io->out) ==
                      job->answer.length;
         io->refused |= job->answer.status != 200;
-        ftmd_api_answer_free(&job->answer);
+        fapi_answer_free(&job->answer);
         pthread_mutex_lock(&q->lock);
         q->written++;
         show_progress(io, q->written, job->end, 0);
@@ -230,7 +231,7 @@ static int drain(batch_queue *q, batch_io *io, int rc)
             /* Cannot write: discard the answers as they finish. */
             batch_job *job = &q->ring[q->written % q->slots];
             if (job->done) {
-                ftmd_api_answer_free(&job->answer);
+                fapi_answer_free(&job->answer);
                 q->written++;
                 continue;
             }
@@ -287,16 +288,11 @@ static int usage(void)
     return EXIT_USAGE;
 }
 
-static unsigned online_cores(void)
-{
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (unsigned)n;
-}
-
-int cli_batch(int argc, char **argv)
+int cli_batch(int argc, char **argv, unsigned threads)
 {
     const char *path = NULL;
-    unsigned threads = online_cores();
+    if (threads > MAX_THREADS)
+        threads = MAX_THREADS;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) {
             char *end;

@@ -11,7 +11,8 @@
 #ifndef FTMD_CLI_BATCH_H
 #define FTMD_CLI_BATCH_H
 
-/* argv[0] is the first argument after "batch". */
-int cli_batch(int argc, char **argv);
+/* argv[0] is the first argument after "batch"; threads, the default of
+ * --threads, is the machine's online cores. */
+int cli_batch(int argc, char **argv, unsigned threads);
 
 #endif
