@@ -236,3 +236,9 @@ install-python:
 
 uninstall-python:
 	rm -rf $(DESTDIR)$(PYTHON_SITE)/ftmd_client
+
+# --- Compression (issue 14; a self-contained block) ------------------------
+# server/gzip.c compresses answers with zlib: the server, the server's tests
+# and fuzz_http link it.
+ZLIB_LIBS := $(shell pkg-config --libs zlib)
+MHD_LIBS  += $(ZLIB_LIBS)
