@@ -137,6 +137,37 @@ class Problems(unittest.TestCase):
             Client(URL).raw("desing", {})
 
 
+class Batch(unittest.TestCase):
+    # Expected: each answer is what the single call gives (the contract:
+    # a batch body is the endpoint's body), in the order given.
+    PAIRS = [(m.replace("_", "-"), kw) for m, kw in CALLS] + [
+        ("design", {"r": -1, "fe": 1}),
+        ("design", {"r": 0.2, "fe": 1})]
+
+    def check(self, client):
+        results = client.batch(self.PAIRS)
+        self.assertEqual(len(results), len(self.PAIRS))
+        single = Client(binary=CLI, arrays="list")
+        for (endpoint, request), got in zip(self.PAIRS, results):
+            with self.subTest(endpoint=endpoint, request=request):
+                if request.get("r") == -1:
+                    self.assertIsInstance(got, FtmdError)
+                    self.assertEqual((got.status, got.field), (422, "/r"))
+                else:
+                    self.assertEqual(got, single.call(endpoint, request))
+
+    def test_cli_batch_answers_in_order_with_refusals_in_place(self):
+        self.check(Client(binary=CLI, arrays="list"))
+
+    def test_http_batch_gives_the_same(self):
+        with Client(URL, arrays="list") as client:
+            self.check(client)
+
+    def test_unknown_endpoint_is_refused_before_sending(self):
+        with self.assertRaises(ValueError):
+            Client(binary=CLI).batch([("desing", {})])
+
+
 @unittest.skipUnless(NUMPY, "numpy made unimportable")
 class Arrays(unittest.TestCase):
     def test_numeric_lists_become_arrays(self):

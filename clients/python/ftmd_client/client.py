@@ -15,7 +15,7 @@ import shutil
 import subprocess
 import urllib.parse
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Iterable, Mapping
 
 try:  # numpy is optional: without it, answers keep plain lists.
     import numpy
@@ -188,6 +188,23 @@ class Client:
             return self._run_cli(endpoint, body)
         return self._post(endpoint, body)
 
+    def batch(self, requests: Iterable[tuple[str, Mapping[str, Any]]]) -> list:
+        """Answers many requests at once: one (endpoint, request dict) pair
+        each.  Returns, in the same order, each answer (as call() would) or,
+        for a refused one, its FtmdError (not raised: the others still
+        count).  Without a URL, one `ftmd batch` process on every core;
+        with one, POST /batch, or one request after the other on the
+        keep-alive connection when the server has no /batch."""
+        pairs = list(requests)
+        for endpoint, _ in pairs:
+            if endpoint not in ENDPOINTS:
+                raise ValueError(f"unknown endpoint {endpoint!r}")
+        if self.url is None:
+            lines = self._run_batch(pairs)
+        else:
+            lines = self._post_batch(pairs)
+        return [self._batch_result(line) for line in lines]
+
     def close(self) -> None:
         if self._connection is not None:
             self._connection.close()
@@ -210,6 +227,35 @@ class Client:
         raise RuntimeError(f"{self.binary} {endpoint} exited {done.returncode}: "
                            + done.stderr.decode(errors="replace").strip())
 
+    def _run_batch(self, pairs) -> list:
+        done = subprocess.run([self.binary, "batch"], input=_ndjson(pairs),
+                              capture_output=True, timeout=self.timeout)
+        if done.returncode not in (0, 1):  # 1: some line was refused
+            raise RuntimeError(f"{self.binary} batch exited {done.returncode}: "
+                               + done.stderr.decode(errors="replace").strip())
+        return [json.loads(line) for line in done.stdout.splitlines()]
+
+    def _post_batch(self, pairs) -> list:
+        try:
+            data = self._post("batch", _ndjson(pairs), "application/x-ndjson")
+            return [json.loads(line) for line in data.splitlines()]
+        except FtmdError as e:
+            if e.status != 404:
+                raise
+        answers = []  # a server without /batch: one request at a time
+        for endpoint, request in pairs:
+            try:
+                answers.append({"status": 200, "body": json.loads(
+                    self.raw(endpoint, request))})
+            except FtmdError as e:
+                answers.append({"status": e.status, "body": e.problem})
+        return answers
+
+    def _batch_result(self, line: Mapping[str, Any]):
+        if line["status"] != 200:
+            return FtmdError(line["body"])
+        return _to_arrays(line["body"]) if self.arrays == "numpy" else line["body"]
+
     def _connect(self) -> http.client.HTTPConnection:
         if self._connection is None:
             kind = (http.client.HTTPSConnection if self._parts.scheme == "https"
@@ -218,24 +264,26 @@ class Client:
                                     timeout=self.timeout)
         return self._connection
 
-    def _exchange(self, path: str, body: bytes) -> http.client.HTTPResponse:
+    def _exchange(self, path: str, body: bytes,
+                  kind: str) -> http.client.HTTPResponse:
         connection = self._connect()
         connection.request("POST", path, body=body, headers={
-            "Content-Type": "application/json",
-            "Accept": "application/json",
+            "Content-Type": kind,
+            "Accept": kind,
             "Accept-Encoding": "gzip"})
         return connection.getresponse()
 
-    def _post(self, endpoint: str, body: bytes) -> bytes:
+    def _post(self, endpoint: str, body: bytes,
+              kind: str = "application/json") -> bytes:
         path = self._parts.path.rstrip("/") + "/" + endpoint
         try:
-            reply = self._exchange(path, body)
+            reply = self._exchange(path, body, kind)
         except (http.client.RemoteDisconnected, ConnectionResetError,
                 BrokenPipeError):
             # The server closed an idle keep-alive connection: the request
             # (a pure computation) is safe to send again on a new one.
             self.close()
-            reply = self._exchange(path, body)
+            reply = self._exchange(path, body, kind)
         data = reply.read()
         if reply.getheader("Content-Encoding", "").lower() == "gzip":
             data = gzip.decompress(data)
@@ -250,3 +298,10 @@ class Client:
                          "status": reply.status,
                          "detail": data.decode(errors="replace")[:500]})
 
+
+def _ndjson(pairs) -> bytes:
+    """The lines of `ftmd batch` and POST /batch."""
+    return b"".join(
+        json.dumps({"endpoint": e, "request": r}, default=_encode,
+                   allow_nan=False).encode() + b"\n"
+        for e, r in pairs)
