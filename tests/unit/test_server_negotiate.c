@@ -82,24 +82,28 @@ static void gzip_codings(void **state)
 static void cache_control_by_kind_and_status(void **state)
 {
     (void)state;
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ANSWER, 200),
-                        "public, max-age=86400");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ANSWER, 422),
-                        "public, max-age=86400");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ANSWER, 503),
-                        "no-store");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ANSWER, 400),
-                        "no-cache");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ASSET, 200),
-                        "public, max-age=3600");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ASSET, 304),
-                        "public, max-age=3600");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_PAGE, 200),
-                        "no-cache");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_STATE, 200),
-                        "no-store");
-    assert_string_equal(ftmd_negotiate_cache_control(FTMD_CACHE_ASSET, 404),
-                        "no-cache");
+    /* The policy of negotiate.h: answers a day (deterministic per build),
+     * a computation's 422 too, assets an hour, the page revalidated, live
+     * state and 5xx never stored. */
+    static const struct {
+        ftmd_cache_kind kind;
+        int status;
+        const char *expected;
+    } cases[] = {
+        {FTMD_CACHE_ANSWER, 200, "public, max-age=86400"},
+        {FTMD_CACHE_ANSWER, 422, "public, max-age=86400"},
+        {FTMD_CACHE_ANSWER, 503, "no-store"},
+        {FTMD_CACHE_ANSWER, 400, "no-cache"},
+        {FTMD_CACHE_ASSET, 200, "public, max-age=3600"},
+        {FTMD_CACHE_ASSET, 304, "public, max-age=3600"},
+        {FTMD_CACHE_ASSET, 404, "no-cache"},
+        {FTMD_CACHE_PAGE, 200, "no-cache"},
+        {FTMD_CACHE_STATE, 200, "no-store"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
+        assert_string_equal(
+            ftmd_negotiate_cache_control(cases[i].kind, cases[i].status),
+            cases[i].expected);
 }
 
 int main(void)
