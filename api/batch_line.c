@@ -53,6 +53,14 @@ static int check_members(json_t *root, fapi_answer *refusal)
     return 0;
 }
 
+int fapi_batch_blank(const char *line, size_t length)
+{
+    for (size_t i = 0; i < length; i++)
+        if (!strchr(" \t\r\f\v", line[i]) || line[i] == '\0')
+            return 0;
+    return 1;
+}
+
 int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,
                      fapi_answer *refusal)
 {

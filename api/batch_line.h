@@ -26,6 +26,10 @@ typedef struct {
     size_t length;
 } fapi_batch_item;
 
+/* 1 when line (length bytes) holds only blanks: not a request, skipped by
+ * the transports rather than answered. */
+int fapi_batch_blank(const char *line, size_t length);
+
 /* Splits line (length bytes, no newline needed) into *item: 0, or -1 with
  * the line's problem in *refusal. */
 int fapi_batch_parse(const char *line, size_t length, fapi_batch_item *item,

@@ -128,14 +128,6 @@ static int read_line(FILE *in, batch_job *job)
     return 1;
 }
 
-static int blank(const batch_job *job)
-{
-    for (size_t i = 0; job->line && i < job->length; i++)
-        if (!strchr(" \t\r\f\v", job->line[i]))
-            return 0;
-    return job->line != NULL;
-}
-
 static void show_progress(batch_io *io, size_t written, off_t end, int last)
 {
     if (!io->progress)
@@ -193,7 +185,7 @@ static int feed(batch_queue *q, batch_io *io)
             rc = got;
             break;
         }
-        if (blank(&job)) {
+        if (job.line && fapi_batch_blank(job.line, job.length)) {
             free(job.line);
             continue;
         }
