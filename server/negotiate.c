@@ -3,6 +3,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "api.h"
 #include "negotiate.h"
 
 /* One member of a comma-separated header list: its first token and q. */
@@ -150,6 +151,26 @@ int ftmd_negotiate_csv(const char *accept)
 int ftmd_negotiate_gzip(const char *accept_encoding)
 {
     return ftmd_negotiate_coding(accept_encoding, "gzip") > 0;
+}
+
+ftmd_cache_kind ftmd_negotiate_kind(const char *path, const char **endpoint)
+{
+    static const char *const state[] = {"/healthz", "/readyz", "/metrics"};
+    if (endpoint)
+        *endpoint = NULL;
+    if (!path || path[0] != '/')
+        return FTMD_CACHE_ASSET;
+    for (size_t i = 0; i < fapi_endpoint_count(); i++) {
+        if (!strcmp(path + 1, fapi_endpoint_name(i))) {
+            if (endpoint)
+                *endpoint = fapi_endpoint_name(i);
+            return FTMD_CACHE_ANSWER;
+        }
+    }
+    for (size_t i = 0; i < sizeof state / sizeof *state; i++)
+        if (!strcmp(path, state[i]))
+            return FTMD_CACHE_STATE;
+    return path[1] ? FTMD_CACHE_ASSET : FTMD_CACHE_PAGE;
 }
 
 const char *ftmd_negotiate_cache_control(ftmd_cache_kind kind, int status)

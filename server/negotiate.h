@@ -37,6 +37,11 @@ typedef enum {
     FTMD_CACHE_STATE   /* /healthz, /readyz, /metrics: live state */
 } ftmd_cache_kind;
 
+/* What path serves: a computation ("/response", ... : FTMD_CACHE_ANSWER,
+ * and *endpoint its name when endpoint is not NULL), the page ("/"), live
+ * state (/healthz, /readyz, /metrics) or, for any other path, an asset. */
+ftmd_cache_kind ftmd_negotiate_kind(const char *path, const char **endpoint);
+
 /* The Cache-Control value for an answer of kind with status: a 200 (or
  * 304) by kind; a computation's 422 like its 200 (the api's refusal of that
  * request, as deterministic); other problems "no-cache"; a 5xx "no-store"

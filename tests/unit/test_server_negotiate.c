@@ -106,6 +106,24 @@ static void cache_control_by_kind_and_status(void **state)
             cases[i].expected);
 }
 
+static void kind_of_each_path(void **state)
+{
+    (void)state;
+    const char *endpoint;
+    assert_int_equal(ftmd_negotiate_kind("/limit-friction", &endpoint),
+                     FTMD_CACHE_ANSWER);
+    assert_string_equal(endpoint, "limit-friction");
+    assert_int_equal(ftmd_negotiate_kind("/simulate", NULL), FTMD_CACHE_ANSWER);
+    assert_int_equal(ftmd_negotiate_kind("/", &endpoint), FTMD_CACHE_PAGE);
+    assert_null(endpoint);
+    assert_int_equal(ftmd_negotiate_kind("/readyz", NULL), FTMD_CACHE_STATE);
+    assert_int_equal(ftmd_negotiate_kind("/metrics", NULL), FTMD_CACHE_STATE);
+    assert_int_equal(ftmd_negotiate_kind("/app.js", &endpoint), FTMD_CACHE_ASSET);
+    assert_null(endpoint);
+    assert_int_equal(ftmd_negotiate_kind("/designs", NULL), FTMD_CACHE_ASSET);
+    assert_int_equal(ftmd_negotiate_kind(NULL, NULL), FTMD_CACHE_ASSET);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -116,6 +134,7 @@ int main(void)
         cmocka_unit_test(csv_only_when_preferred_to_json),
         cmocka_unit_test(gzip_codings),
         cmocka_unit_test(cache_control_by_kind_and_status),
+        cmocka_unit_test(kind_of_each_path),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
