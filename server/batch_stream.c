@@ -14,8 +14,9 @@
 #include "batch_stream.h"
 
 typedef struct {
-    fapi_answer answer; /* the answer line, once done */
-    size_t sent;        /* bytes of it already read */
+    fapi_batch_item item; /* the line's request, while the runner has it */
+    fapi_answer answer;   /* the answer line, once done */
+    size_t sent;          /* bytes of it already read */
     int done;
 } slot;
 
@@ -111,24 +112,9 @@ size_t ftmd_batch_stream_lines(const ftmd_batch_stream *s)
     return s->lines;
 }
 
-/* The job of one line, on the runner's thread. */
-static void run_line(void *arg, int run)
+/* A line's answer line is in its slot: the reader may take it. */
+static void finish(ftmd_batch_stream *s, slot *sl)
 {
-    job_arg *a = arg;
-    ftmd_batch_stream *s = a->stream;
-    slot *sl = &s->slots[a->line % s->cfg.window];
-    if (run) {
-        fapi_batch_line(s->text + s->start[a->line], s->length[a->line],
-                        &s->cfg.ctx, &sl->answer);
-    } else {
-        fapi_answer problem;
-        fapi_problem(FAPI_PROBLEM_OVER_BUDGET, NULL,
-                     "the server could not compute this line now; send it "
-                     "again",
-                     &problem);
-        fapi_batch_wrap(&problem, &sl->answer);
-        fapi_answer_free(&problem);
-    }
     pthread_mutex_lock(&s->lock);
     sl->done = 1;
     int wake = s->waiting;
@@ -146,19 +132,51 @@ static void run_line(void *arg, int run)
     pthread_mutex_unlock(&s->lock);
 }
 
+/* The runner's answer to line a->line (ftmd_batch_done). */
+static void answered(void *token, int status, const char *body,
+                     size_t length)
+{
+    job_arg *a = token;
+    ftmd_batch_stream *s = a->stream;
+    slot *sl = &s->slots[a->line % s->cfg.window];
+    fapi_answer inner = {.status = status, .body = (char *)body,
+                         .length = length};
+    fapi_batch_wrap(&inner, &sl->answer);
+    fapi_batch_item_free(&sl->item);
+    finish(s, sl);
+}
+
+/* Hands line i to the runner, or answers it here: its problem when it is
+ * not a batch line, a 503 when the runner cannot take it. */
+static void start_line(ftmd_batch_stream *s, size_t i)
+{
+    slot *sl = &s->slots[i % s->cfg.window];
+    fapi_answer problem;
+    if (fapi_batch_parse(s->text + s->start[i], s->length[i], &sl->item,
+                         &problem) == 0) {
+        if (s->cfg.answer(s->cfg.runner, sl->item.endpoint, sl->item.request,
+                          sl->item.length, answered, &s->args[i]) == 0)
+            return;
+        fapi_batch_item_free(&sl->item);
+        fapi_problem(FAPI_PROBLEM_OVER_BUDGET, NULL,
+                     "the server could not take this line now; send it "
+                     "again",
+                     &problem);
+    }
+    fapi_batch_wrap(&problem, &sl->answer);
+    fapi_answer_free(&problem);
+    finish(s, sl);
+}
+
 /* Starts the lines the window has room for; called with the lock held,
- * which it releases around each start (an inline runner finishes the line
- * before returning). */
+ * which it releases around each start (a runner may answer at once). */
 static void start_lines(ftmd_batch_stream *s)
 {
     while (s->started < s->lines && s->started - s->reading < s->cfg.window) {
         size_t i = s->started++;
-        slot *sl = &s->slots[i % s->cfg.window];
-        *sl = (slot){0};
+        s->slots[i % s->cfg.window] = (slot){0};
         pthread_mutex_unlock(&s->lock);
-        if (s->cfg.run(s->cfg.runner, s->text + s->start[i], s->length[i],
-                       run_line, &s->args[i]) != 0)
-            run_line(&s->args[i], 0);
+        start_line(s, i);
         pthread_mutex_lock(&s->lock);
     }
 }

@@ -5,11 +5,11 @@
  * Bounded like any other request: at most FTMD_BATCH_MAX_LINES lines (more
  * is refused before anything runs); at most `window` lines computing or
  * waiting to be sent at once, so the memory held is a window of answers,
- * not the whole study; each line a job that the caller's runner places
- * (the server's compute pool: its queues, admission and deadlines apply to
- * every line as to a single request).  A line the runner refuses, or that
- * expires or is cancelled before it starts, is answered with a 503 problem
- * in its place.
+ * not the whole study; each line's request answered by the caller's
+ * runner (the server's own path for a request: its cache, admission by
+ * cost, queues and deadlines apply to every line as to a single request).
+ * A line that is not a batch line gets its problem (api/batch_line.h); a
+ * line the runner cannot take, a 503 problem, in its place.
  *
  * The transport pulls bytes with ftmd_batch_stream_read; when nothing is
  * ready it waits for the config's ready() call.  To not lose that call, it
@@ -26,23 +26,25 @@
 
 #define FTMD_BATCH_MAX_LINES 10000u
 
-/* What a runner calls for a line, once: run 1 to compute it, 0 when it
- * will not run (expired, cancelled). */
-typedef void ftmd_batch_job(void *job, int run);
+/* Called by a runner, once per line, with the answer to its request:
+ * the status and body POST /ENDPOINT would answer (copied before it
+ * returns). */
+typedef void ftmd_batch_done(void *token, int status, const char *body,
+                             size_t length);
 
 typedef struct {
-    /* Places job(arg, ...) on some thread; line is the line's text, for
-     * the runner to estimate its cost.  -1 when it cannot (queue full):
+    /* Answers request (length bytes of JSON) for endpoint, now or later
+     * on any thread, by calling done(token, ...) once; request stays valid
+     * until then.  -1 when it cannot take the line (the server is busy):
      * the line is answered 503 at once. */
-    int (*run)(void *runner, const char *line, size_t length,
-               ftmd_batch_job *job, void *arg);
+    int (*answer)(void *runner, const char *endpoint, const char *request,
+                  size_t length, ftmd_batch_done *done, void *token);
     void *runner;
     /* Called, on the thread that finished a line, when a reader found
      * nothing ready since: the transport wakes its connection. */
     void (*ready)(void *waker);
     void *waker;
     unsigned window; /* lines in flight at once, >= 1 */
-    fapi_context ctx; /* lent to every line */
 } ftmd_batch_config;
 
 typedef struct ftmd_batch_stream ftmd_batch_stream;

@@ -62,38 +62,51 @@ static char *expected_stream(size_t *length)
 
 /* ----------------------------------------------------------- runners */
 
-static int run_inline(void *runner, const char *line, size_t length,
-                      ftmd_batch_job *job, void *arg)
+static void answer_now(const char *endpoint, const char *request,
+                       size_t length, ftmd_batch_done *done, void *token)
 {
-    (void)runner, (void)line, (void)length;
-    job(arg, 1);
+    fapi_context ctx = {.threads = 1};
+    fapi_answer a;
+    fapi_handle(endpoint, request, length, &ctx, &a);
+    done(token, a.status, a.body, a.length);
+    fapi_answer_free(&a);
+}
+
+static int run_inline(void *runner, const char *endpoint, const char *request,
+                      size_t length, ftmd_batch_done *done, void *token)
+{
+    (void)runner;
+    answer_now(endpoint, request, length, done, token);
     return 0;
 }
 
 /* A thread per line; the test joins none of them: the stream's free
  * waits for every line, which is what is under test. */
 typedef struct {
-    ftmd_batch_job *job;
-    void *arg;
+    const char *endpoint, *request;
+    size_t length;
+    ftmd_batch_done *done;
+    void *token;
 } thread_job;
 
 static void *thread_main(void *p)
 {
     thread_job t = *(thread_job *)p;
     free(p);
-    t.job(t.arg, 1);
+    answer_now(t.endpoint, t.request, t.length, t.done, t.token);
     return NULL;
 }
 
-static int run_threaded(void *runner, const char *line, size_t length,
-                        ftmd_batch_job *job, void *arg)
+static int run_threaded(void *runner, const char *endpoint,
+                        const char *request, size_t length,
+                        ftmd_batch_done *done, void *token)
 {
-    (void)runner, (void)line, (void)length;
+    (void)runner;
     thread_job *t = malloc(sizeof *t);
     pthread_t id;
     if (!t)
         return -1;
-    *t = (thread_job){job, arg};
+    *t = (thread_job){endpoint, request, length, done, token};
     if (pthread_create(&id, NULL, thread_main, t) != 0) {
         free(t);
         return -1;
@@ -103,14 +116,14 @@ static int run_threaded(void *runner, const char *line, size_t length,
 }
 
 /* Refuses every other line, as a full queue would. */
-static int run_refusing(void *runner, const char *line, size_t length,
-                        ftmd_batch_job *job, void *arg)
+static int run_refusing(void *runner, const char *endpoint,
+                        const char *request, size_t length,
+                        ftmd_batch_done *done, void *token)
 {
     unsigned *count = runner;
-    (void)line, (void)length;
     if ((*count)++ % 2)
         return -1;
-    job(arg, 1);
+    answer_now(endpoint, request, length, done, token);
     return 0;
 }
 
@@ -164,15 +177,16 @@ static char *read_all(ftmd_batch_stream *s, transport *t, size_t chunk,
     return all;
 }
 
-static void check_stream(int (*run)(void *, const char *, size_t,
-                                    ftmd_batch_job *, void *),
-                         void *runner, unsigned window, size_t chunk)
+typedef int runner_fn(void *, const char *, const char *, size_t,
+                      ftmd_batch_done *, void *);
+
+static void check_stream(runner_fn *run, void *runner, unsigned window,
+                         size_t chunk)
 {
     transport t = {.lock = PTHREAD_MUTEX_INITIALIZER};
     sem_init(&t.wake, 0, 0);
-    ftmd_batch_config c = {.run = run, .runner = runner, .ready = on_ready,
-                           .waker = &t, .window = window,
-                           .ctx = {.threads = 1}};
+    ftmd_batch_config c = {.answer = run, .runner = runner,
+                           .ready = on_ready, .waker = &t, .window = window};
     char *body = batch_body();
     fapi_answer refusal;
     ftmd_batch_stream *s =
@@ -217,7 +231,7 @@ static void refused_lines_get_a_503_in_place(void **state)
     unsigned count = 0;
     transport t = {.lock = PTHREAD_MUTEX_INITIALIZER};
     sem_init(&t.wake, 0, 0);
-    ftmd_batch_config c = {.run = run_refusing, .runner = &count,
+    ftmd_batch_config c = {.answer = run_refusing, .runner = &count,
                            .ready = on_ready, .waker = &t, .window = 3};
     char *body = batch_body();
     fapi_answer refusal;
@@ -245,6 +259,32 @@ static void refused_lines_get_a_503_in_place(void **state)
     free(got);
 }
 
+static void a_line_that_is_not_a_batch_line_gets_its_problem(void **state)
+{
+    (void)state;
+    unsigned count = 0;
+    ftmd_batch_config c = {.answer = run_refusing, .runner = &count,
+                           .window = 2};
+    const char body[] = "not json\n{\"endpoint\":\"desing\",\"request\":{}}\n";
+    fapi_answer refusal;
+    ftmd_batch_stream *s =
+        ftmd_batch_stream_new(body, sizeof body - 1, &c, &refusal);
+    char buf[1024];
+    assert_non_null(s);
+    ssize_t n = ftmd_batch_stream_read(s, buf, sizeof buf - 1);
+    assert_true(n > 0);
+    buf[n] = '\0';
+    /* api/batch_line.h: 400 not JSON; 404 for an unknown endpoint at
+     * /endpoint; neither reaches the runner. */
+    char *second = strchr(buf, '\n') + 1;
+    assert_memory_equal(buf, "{\"status\":400,", 14);
+    assert_memory_equal(second, "{\"status\":404,", 14);
+    assert_non_null(strstr(second, "\"field\":\"/endpoint\""));
+    assert_int_equal(count, 0);
+    assert_int_equal(ftmd_batch_stream_read(s, buf, sizeof buf), -1);
+    ftmd_batch_stream_free(s);
+}
+
 static void too_many_lines_are_refused_before_running(void **state)
 {
     (void)state;
@@ -254,7 +294,7 @@ static void too_many_lines_are_refused_before_running(void **state)
     for (size_t i = 0; i < lines; i++)
         memcpy(body + 3 * i, "{}\n", 3);
     unsigned count = 0;
-    ftmd_batch_config c = {.run = run_refusing, .runner = &count,
+    ftmd_batch_config c = {.answer = run_refusing, .runner = &count,
                            .window = 2};
     fapi_answer refusal;
     assert_null(ftmd_batch_stream_new(body, lines * 3, &c, &refusal));
@@ -268,7 +308,7 @@ static void too_many_lines_are_refused_before_running(void **state)
 static void empty_body_is_an_empty_stream(void **state)
 {
     (void)state;
-    ftmd_batch_config c = {.run = run_inline, .window = 2};
+    ftmd_batch_config c = {.answer = run_inline, .window = 2};
     fapi_answer refusal;
     ftmd_batch_stream *s = ftmd_batch_stream_new("\n \n", 3, &c, &refusal);
     char buf[8];
@@ -286,6 +326,7 @@ int main(void)
         cmocka_unit_test(inline_runner_wide_window_large_reads),
         cmocka_unit_test(threads_finish_out_of_order_answers_in_order),
         cmocka_unit_test(refused_lines_get_a_503_in_place),
+        cmocka_unit_test(a_line_that_is_not_a_batch_line_gets_its_problem),
         cmocka_unit_test(too_many_lines_are_refused_before_running),
         cmocka_unit_test(empty_body_is_an_empty_stream),
     };
