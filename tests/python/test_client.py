@@ -8,6 +8,7 @@ transports are compared with each other byte for byte.
 With FTMD_TEST_NO_NUMPY=1 numpy is made unimportable first, so that the
 plain-list path is tested on a machine that has numpy.
 """
+import json
 import math
 import os
 import sys
@@ -135,6 +136,22 @@ class Problems(unittest.TestCase):
     def test_unknown_endpoint_is_refused_before_sending(self):
         with self.assertRaises(ValueError):
             Client(URL).raw("desing", {})
+
+
+class Csv(unittest.TestCase):
+    def test_cli_csv_is_ftmd_csv(self):
+        # The CSV of the README ("CSV answers") is ftmd --csv's; the client
+        # must hand it over unchanged.
+        import subprocess
+        request = dict(system=SYSTEM, omega=[0.8, 0.9, 1.0])
+        want = subprocess.run([CLI, "response", "--csv"], capture_output=True,
+                              input=json.dumps(request).encode()).stdout.decode()
+        self.assertEqual(Client(binary=CLI).csv("response", request), want)
+        self.assertTrue(want.startswith("# ftmd "))
+
+    def test_no_csv_of_a_design(self):
+        with self.assertRaises(ValueError):
+            Client(binary=CLI).csv("design", {"r": 0.1, "fe": 1})
 
 
 class Batch(unittest.TestCase):

@@ -188,6 +188,17 @@ class Client:
             return self._run_cli(endpoint, body)
         return self._post(endpoint, body)
 
+    def csv(self, endpoint: str, request: Mapping[str, Any]) -> str:
+        """The answer as CSV text (response, limit-friction, simulate):
+        `ftmd ENDPOINT --csv`, or Accept: text/csv over HTTP."""
+        if endpoint not in ("response", "limit-friction", "simulate"):
+            raise ValueError(f"{endpoint!r} has no CSV form")
+        body = json.dumps(request, default=_encode, allow_nan=False).encode()
+        if self.url is None:
+            return self._run_cli(endpoint, body, ["--csv"]).decode()
+        data = self._post(endpoint, body, accept="text/csv")
+        return data.decode()
+
     def batch(self, requests: Iterable[tuple[str, Mapping[str, Any]]]) -> list:
         """Answers many requests at once: one (endpoint, request dict) pair
         each.  Returns, in the same order, each answer (as call() would) or,
@@ -217,8 +228,8 @@ class Client:
         self.close()
 
     # ----------------------------------------------------------- transports
-    def _run_cli(self, endpoint: str, body: bytes) -> bytes:
-        done = subprocess.run([self.binary, endpoint], input=body,
+    def _run_cli(self, endpoint: str, body: bytes, options=()) -> bytes:
+        done = subprocess.run([self.binary, endpoint, *options], input=body,
                               capture_output=True, timeout=self.timeout)
         if done.returncode == 0:
             return done.stdout
@@ -264,32 +275,38 @@ class Client:
                                     timeout=self.timeout)
         return self._connection
 
-    def _exchange(self, path: str, body: bytes,
-                  kind: str) -> http.client.HTTPResponse:
+    def _exchange(self, path: str, body: bytes, kind: str,
+                  accept: str) -> http.client.HTTPResponse:
         connection = self._connect()
         connection.request("POST", path, body=body, headers={
             "Content-Type": kind,
-            "Accept": kind,
+            "Accept": accept,
             "Accept-Encoding": "gzip"})
         return connection.getresponse()
 
     def _post(self, endpoint: str, body: bytes,
-              kind: str = "application/json") -> bytes:
+              kind: str = "application/json", accept: str | None = None) -> bytes:
         path = self._parts.path.rstrip("/") + "/" + endpoint
+        accept = accept or kind
         try:
-            reply = self._exchange(path, body, kind)
+            reply = self._exchange(path, body, kind, accept)
         except (http.client.RemoteDisconnected, ConnectionResetError,
                 BrokenPipeError):
             # The server closed an idle keep-alive connection: the request
             # (a pure computation) is safe to send again on a new one.
             self.close()
-            reply = self._exchange(path, body, kind)
+            reply = self._exchange(path, body, kind, accept)
         data = reply.read()
         if reply.getheader("Content-Encoding", "").lower() == "gzip":
             data = gzip.decompress(data)
         if reply.will_close:
             self.close()
         if reply.status == 200:
+            got = reply.getheader("Content-Type", "").split(";")[0].strip()
+            if got != accept.split(";")[0].strip():
+                # A server that answers another form than asked (one
+                # without CSV answers JSON): not what the caller can use.
+                raise RuntimeError(f"{self.url} answered {got!r}, not {accept!r}")
             return data
         kind = reply.getheader("Content-Type", "")
         if kind.startswith("application/problem+json"):
