@@ -3,7 +3,9 @@
 #   1. one `ftmd batch` process (every core),
 #   2. 1000 separate `ftmd design` processes, one after the other,
 #   3. 1000 sequential POST /design over one keep-alive connection (one curl
-#      with a config of 1000 transfers) to an ftmd-server started here.
+#      with a config of 1000 transfers) to an ftmd-server started here,
+#   4. one POST /batch of the 1000 lines to that server (a fresh one, so
+#      that its cache is empty), when the server has /batch.
 # The designs are all different (r from 0.01 to 0.5, xi1 0 to 0.05, half
 # equal-resonance, half minmax), so the server's cache never answers.  The
 # three sets of answers are checked to be the same bytes before timing is
@@ -61,15 +63,36 @@ kill "$SPID"
 wait "$SPID" || true
 SPID=""
 
+# 4. POST /batch, on a fresh server
+"$SERVER" --port 0 --quiet >"$TMP/server.out" 2>"$TMP/server.log" &
+SPID=$!
+port=""
+for _ in $(seq 100); do
+    port=$(sed -n 's|^ftmd-server: listening on http://127.0.0.1:\([0-9]*\)/$|\1|p' "$TMP/server.out")
+    [ -n "$port" ] && break
+    sleep 0.05
+done
+t6=$(now)
+code=$(curl -s -o "$TMP/post-batch.out" -w '%{http_code}' --data-binary @"$TMP/batch.ndjson" \
+    "http://127.0.0.1:$port/batch")
+t7=$(now)
+kill "$SPID"
+wait "$SPID" || true
+SPID=""
+if [ "$code" = 200 ]; then
+    cmp -s "$TMP/post-batch.out" "$TMP/batch.out" || { echo "POST /batch != ftmd batch" >&2; exit 1; }
+fi
+
 cmp -s "$TMP/batch.bodies" "$TMP/process.bodies" || { echo "batch != processes" >&2; exit 1; }
 cmp -s "$TMP/batch.bodies" "$TMP/http.bodies" || { echo "batch != http" >&2; exit 1; }
 
-echo "$N mixed designs on $(nproc) cores, the same bytes all three ways:"
+echo "$N mixed designs on $(nproc) cores, the same bytes every way:"
 echo "| way | seconds | designs/s |"
 echo "|---|---|---|"
-for row in "ftmd batch (all cores):$t0:$t1" \
-    "$N ftmd processes:$t2:$t3" \
-    "$N sequential HTTP requests, keep-alive:$t4:$t5"; do
+rows=("ftmd batch (all cores):$t0:$t1" "$N ftmd processes:$t2:$t3"
+    "$N sequential HTTP requests, keep-alive:$t4:$t5")
+[ "$code" = 200 ] && rows+=("one POST /batch:$t6:$t7")
+for row in "${rows[@]}"; do
     IFS=: read -r name a b <<<"$row"
     s=$(elapsed "$a" "$b")
     echo "| $name | $s | $(awk -v n="$N" -v s="$s" 'BEGIN { printf "%.0f", n / s }') |"
