@@ -1,7 +1,9 @@
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "body.h"
+#include "ftmd.h"
 #include "hash.h"
 
 static ftmd_body *make(const char *data, char *owned, size_t length,
@@ -18,6 +20,7 @@ static ftmd_body *make(const char *data, char *owned, size_t length,
     b->owned = owned;
     b->budget = budget;
     b->etag[0] = '\0';
+    atomic_init(&b->variants, NULL);
     if (budget)
         ftmd_budget_charge(budget, length);
     return b;
@@ -36,7 +39,9 @@ ftmd_body *ftmd_body_static(const void *data, size_t length)
 void ftmd_body_tag(ftmd_body *b)
 {
     snprintf(b->etag, sizeof b->etag, "\"%016llx\"",
-             (unsigned long long)ftmd_hash(b->data, b->length));
+             (unsigned long long)(ftmd_hash(b->data, b->length) ^
+                                  ftmd_hash(ftmd_version(),
+                                            strlen(ftmd_version()))));
 }
 
 ftmd_body *ftmd_body_ref(ftmd_body *b)
@@ -51,6 +56,7 @@ void ftmd_body_unref(ftmd_body *b)
         return;
     if (b->budget)
         ftmd_budget_give(b->budget, b->length);
+    ftmd_variants_free(atomic_load(&b->variants));
     free(b->owned);
     free(b);
 }

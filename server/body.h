@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "budget.h"
+#include "variant.h"
 
 typedef struct {
     atomic_uint refs;
@@ -17,6 +18,8 @@ typedef struct {
     char *owned;      /* what to free: data, or NULL for static bytes */
     ftmd_budget *budget; /* charged with length, or NULL */
     char etag[20];    /* quoted strong entity tag, set once by the maker */
+    _Atomic(ftmd_variants *) variants; /* its CSV and gzip forms, made on
+                                          demand (variant.h) */
 } ftmd_body;
 
 /* Takes data (malloc'ed, length bytes then a NUL): freed with the body, or
@@ -26,7 +29,8 @@ ftmd_body *ftmd_body_adopt(char *data, size_t length, ftmd_budget *budget);
 /* Bytes that outlive every body (an embedded asset): not copied. */
 ftmd_body *ftmd_body_static(const void *data, size_t length);
 
-/* Sets b->etag from a hash of the bytes (FNV-1a, server/hash.h); done once
+/* Sets b->etag from a hash of the bytes and of the version (FNV-1a,
+ * server/hash.h): answers are deterministic for one build only.  Done once
  * when the body is made, never per answer sent. */
 void ftmd_body_tag(ftmd_body *b);
 

@@ -27,6 +27,7 @@
 #include "http.h"
 #include "hygiene.h"
 #include "log.h"
+#include "negotiate.h"
 
 /* A client that keeps streaming past the limit is cut off once this much
  * has been thrown away, rather than read forever for its 413. */
@@ -305,9 +306,24 @@ static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
 {
     ftmd_body *b = rep->body;
     rep->body = NULL;
+    /* The form asked for (server/variant.h): CSV, gzip, or b itself; a
+     * variant lives as long as b, which the response holds. */
+    const char *endpoint;
+    ftmd_cache_kind kind = ftmd_negotiate_kind(rep->label, &endpoint);
+    const ftmd_variant *v = NULL;
+    if (b && rep->status == 200)
+        v = ftmd_variant_choose(
+            &b->variants,
+            &(ftmd_original){b->data, b->length, rep->content_type,
+                             rep->etag, endpoint},
+            MHD_lookup_connection_value(c, MHD_HEADER_KIND,
+                                        MHD_HTTP_HEADER_ACCEPT),
+            MHD_lookup_connection_value(c, MHD_HEADER_KIND,
+                                        MHD_HTTP_HEADER_ACCEPT_ENCODING));
     struct MHD_Response *r =
         b ? MHD_create_response_from_buffer_with_free_callback_cls(
-                b->length, (void *)b->data, release_body, b)
+                v ? v->length : b->length, (void *)(v ? v->data : b->data),
+                release_body, b)
           : MHD_create_response_from_buffer(0, "", MHD_RESPMEM_PERSISTENT);
     if (!r) {
         ftmd_body_unref(b);
@@ -315,9 +331,17 @@ static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
     }
     if (rep->status != 304)
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
-                                rep->content_type);
+                                v ? v->content_type : rep->content_type);
+    if (v && v->encoding)
+        MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_ENCODING,
+                                v->encoding);
     if (rep->etag[0])
-        MHD_add_response_header(r, MHD_HTTP_HEADER_ETAG, rep->etag);
+        MHD_add_response_header(r, MHD_HTTP_HEADER_ETAG,
+                                v && v->etag[0] ? v->etag : rep->etag);
+    if ((rep->status == 200 || rep->status == 304) && kind != FTMD_CACHE_STATE)
+        MHD_add_response_header(r, MHD_HTTP_HEADER_VARY, FTMD_VARY);
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL,
+                            ftmd_negotiate_cache_control(kind, rep->status));
     if (rep->allow)
         MHD_add_response_header(r, MHD_HTTP_HEADER_ALLOW, rep->allow);
     if (rep->retry_after) {
@@ -330,7 +354,7 @@ static enum MHD_Result send_reply(struct MHD_Connection *c, exchange *x,
     enum MHD_Result ok = MHD_queue_response(c, (unsigned)rep->status, r);
     MHD_destroy_response(r);
     x->status = rep->status;
-    x->bytes = b ? b->length : 0;
+    x->bytes = v ? v->length : b ? b->length : 0;
     x->label = rep->label;
     x->state = X_SENT;
     set_phase(x->http, x->conn, PHASE_WRITE);

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# The negotiation suite: CSV (Accept), gzip (Accept-Encoding), Vary,
+# Cache-Control and the versioned ETag over real HTTP (server/negotiate.c,
+# server/gzip.c, server/variant.c as hooked into server/http.c).  Expected
+# bodies come from the CLI (`ftmd ENDPOINT`, `ftmd ENDPOINT --csv`: the
+# same api), compressed ones are checked by gzip(1) decompressing them, the
+# headers against the policy in the README ("Compression and caching").
+# Usage: tests/negotiation/run.sh BUILD.  Ends with "N passed, N failed".
+set -u
+BUILD=${1:-build}
+# shellcheck source=tests/lib.sh
+. "$(dirname "$0")/../lib.sh"
+PY=/usr/bin/python3
+
+c() { curl -s --max-time 30 "$@"; }
+header() { tr -d '\r' <"$1" | sed -n "s/^$2: //Ip" | head -1; }
+# post NAME ENDPOINT FILE [curl options]: headers in TMP/NAME.h, body in
+# TMP/NAME.
+post() {
+    local name=$1 endpoint=$2 file=$3
+    shift 3
+    c -D "$TMP/$name.h" -o "$TMP/$name" "$@" --data-binary @"$file" "$URL/$endpoint"
+}
+
+start_server --quiet || bail "the server starts"
+"$CLI" response examples/response.json >"$TMP/want.json"
+"$CLI" response --csv examples/response.json >"$TMP/want.csv"
+
+# ------------------------------------------------------------- gzip
+post plain response examples/response.json
+check "no Accept-Encoding: the answer as the CLI prints it, not encoded" \
+    test -z "$(header "$TMP/plain.h" Content-Encoding)" -a \
+    "$(cmp -s "$TMP/plain" "$TMP/want.json" && echo same)" = same
+post packed response examples/response.json -H 'Accept-Encoding: gzip, br'
+check "Accept-Encoding: gzip: Content-Encoding gzip" \
+    test "$(header "$TMP/packed.h" Content-Encoding)" = gzip
+check "gzip -d gives the CLI's answer, byte for byte" \
+    cmp -s <(gzip -dc <"$TMP/packed") "$TMP/want.json"
+check "the compressed body is under half the answer" \
+    test $(($(wc -c <"$TMP/packed") * 2)) -lt "$(wc -c <"$TMP/want.json")"
+check "Vary: Accept-Encoding, Accept" \
+    test "$(header "$TMP/packed.h" Vary)" = "Accept-Encoding, Accept"
+check "its ETag differs from the identity answer's (another representation)" \
+    test "$(header "$TMP/packed.h" ETag)" != "$(header "$TMP/plain.h" ETag)"
+post again response examples/response.json -H 'Accept-Encoding: gzip'
+check "asked again (a cache hit): the same compressed bytes" cmp -s "$TMP/again" "$TMP/packed"
+post refused response examples/response.json -H 'Accept-Encoding: gzip;q=0, br'
+check "gzip;q=0: not encoded" test -z "$(header "$TMP/refused.h" Content-Encoding)"
+post small design examples/design.json -H 'Accept-Encoding: gzip'
+check "a short answer (a design) is not worth compressing" \
+    test -z "$(header "$TMP/small.h" Content-Encoding)" -a \
+    "$("$CLI" design examples/design.json | cmp -s - "$TMP/small" && echo same)" = same
+c -D "$TMP/js.h" -o /dev/null "$URL/app.js"
+check "If-None-Match with an asset's ETag is 304, gzip accepted or not" \
+    test "$(c -o /dev/null -w '%{http_code}' -H "If-None-Match: $(header "$TMP/js.h" ETag)" \
+        -H 'Accept-Encoding: gzip' "$URL/app.js")" = 304
+
+# -------------------------------------------------------------- CSV
+post csv response examples/response.json -H 'Accept: text/csv'
+check "Accept: text/csv: text/csv; charset=utf-8" \
+    test "$(header "$TMP/csv.h" Content-Type)" = "text/csv; charset=utf-8"
+check "the CSV is ftmd --csv's, byte for byte" cmp -s "$TMP/csv" "$TMP/want.csv"
+post csvgz response examples/response.json -H 'Accept: text/csv' -H 'Accept-Encoding: gzip'
+check "CSV and gzip: gzip -d gives the CSV" \
+    cmp -s <(gzip -dc <"$TMP/csvgz") "$TMP/want.csv"
+for f in limit-friction simulate; do
+    post "csv-$f" "$f" "examples/$f.json" -H 'Accept: text/csv'
+    check "$f in CSV is ftmd $f --csv's" \
+        cmp -s "$TMP/csv-$f" <("$CLI" "$f" --csv "examples/$f.json")
+done
+post prefer response examples/response.json -H 'Accept: text/csv;q=0.5, application/json'
+check "JSON preferred to CSV by q: JSON" cmp -s "$TMP/prefer" "$TMP/want.json"
+post designcsv design examples/design.json -H 'Accept: text/csv'
+check "a design has no CSV form: JSON" \
+    test "$(header "$TMP/designcsv.h" Content-Type)" = application/json
+
+# ----------------------------------------------------- Cache-Control
+check "a computation's answer: public, max-age=86400" \
+    test "$(header "$TMP/plain.h" Cache-Control)" = "public, max-age=86400"
+post bad design <(echo '{"r":0.1') 
+check "a body that is not JSON (400): no-cache" \
+    test "$(header "$TMP/bad.h" Cache-Control)" = no-cache
+c -D "$TMP/asset.h" -o "$TMP/asset" -H 'Accept-Encoding: gzip' "$URL/app.js"
+check "an asset: public, max-age=3600, gzip'ed, gzip -d gives web/app.js" \
+    test "$(header "$TMP/asset.h" Cache-Control)" = "public, max-age=3600" -a \
+    "$(gzip -dc <"$TMP/asset" | cmp -s - web/app.js && echo same)" = same
+c -D "$TMP/page.h" -o /dev/null "$URL/"
+check "the page: no-cache (revalidated: a new build shows at once)" \
+    test "$(header "$TMP/page.h" Cache-Control)" = no-cache
+for p in healthz readyz metrics; do
+    c -D "$TMP/state.h" -o /dev/null "$URL/$p"
+    check "/$p: no-store, no Vary" \
+        test "$(header "$TMP/state.h" Cache-Control):$(header "$TMP/state.h" Vary)" = "no-store:"
+done
+
+# ------------------------------------------------- the versioned ETag
+# server/body.h: FNV-1a 64 of the body XOR FNV-1a 64 of the version, so
+# that a new build's answers get new tags even where the bytes are equal.
+version=$("$CLI" --version | sed 's/^ftmd //')
+etag=$(header "$TMP/plain.h" ETag)
+want_tag=$("$PY" -c '
+import sys
+def fnv(b):
+    h = 14695981039346656037
+    for x in b:
+        h = ((h ^ x) * 1099511628211) % 2**64
+    return h
+body = open(sys.argv[1], "rb").read()
+print("\"%016x\"" % (fnv(body) ^ fnv(sys.argv[2].encode())))' "$TMP/want.json" "$version")
+check "the ETag hashes the body and the version ($want_tag)" test "$etag" = "$want_tag"
+
+stop_server
+summary
