@@ -26,6 +26,7 @@
 
 #include "http.h"
 #include "hygiene.h"
+#include "batch_stream.h"
 #include "log.h"
 #include "negotiate.h"
 
@@ -84,6 +85,7 @@ typedef struct exchange {
     state state;
     int suspended;
     ftmd_service_reply reply; /* from the service, while X_READY */
+    ftmd_batch_stream *batch; /* POST /batch's answer, while it streams */
     /* What was answered, for the log and the metrics. */
     int status;
     size_t bytes;
@@ -242,6 +244,7 @@ static void exchange_free(exchange *x)
     if (x->charged)
         ftmd_budget_give(ftmd_service_budget(h->service), x->charged);
     ftmd_service_reply_free(&x->reply);
+    ftmd_batch_stream_free(x->batch); /* waits for its lines in flight */
     pthread_mutex_lock(&h->lock);
     int keep = x->abandoned && !x->finished;
     x->finished = 1;
@@ -469,6 +472,112 @@ static void abandon_waiting(ftmd_http *h)
     pthread_mutex_unlock(&h->lock);
 }
 
+/* ------------------------------------------------------- POST /batch */
+/* Each line of the body goes through the service as a request of its own
+ * (cache, admission, queues and deadlines as for any request); the answer
+ * lines are streamed, chunked, in input order as they complete
+ * (server/batch_stream.h). */
+
+typedef struct {
+    ftmd_batch_done *done;
+    void *token;
+    char path[40];
+} batch_call;
+
+static void batch_answered(void *ctx, ftmd_service_reply *rep)
+{
+    batch_call *b = ctx;
+    b->done(b->token, rep->status, rep->body ? rep->body->data : "",
+            rep->body ? rep->body->length : 0);
+    ftmd_service_reply_free(rep);
+    free(b);
+}
+
+static int batch_line(void *runner, const char *endpoint, const char *request,
+                      size_t length, ftmd_batch_done *done, void *token)
+{
+    exchange *x = runner;
+    batch_call *b = malloc(sizeof *b);
+    if (!b)
+        return -1;
+    *b = (batch_call){.done = done, .token = token};
+    snprintf(b->path, sizeof b->path, "/%s", endpoint);
+    ftmd_service_request req = {.method = "POST", .path = b->path,
+                                .body = request, .length = length,
+                                .late = x->late};
+    ftmd_service_reply rep;
+    if (ftmd_service_begin(x->http->service, &req, batch_answered, b, &rep))
+        batch_answered(b, &rep);
+    return 0;
+}
+
+static void batch_wake(void *cls)
+{
+    exchange *x = cls;
+    pthread_mutex_lock(&x->http->lock);
+    if (x->suspended) {
+        x->suspended = 0;
+        MHD_resume_connection(x->connection);
+    }
+    pthread_mutex_unlock(&x->http->lock);
+}
+
+static ssize_t batch_read(void *cls, uint64_t pos, char *buf, size_t max)
+{
+    (void)pos;
+    exchange *x = cls;
+    ftmd_http *h = x->http;
+    ssize_t n = ftmd_batch_stream_read(x->batch, buf, max);
+    if (n < 0)
+        return MHD_CONTENT_READER_END_OF_STREAM;
+    if (n > 0) {
+        x->bytes += (size_t)n;
+        set_phase(h, x->conn, PHASE_WRITE); /* the write clock restarts */
+        return n;
+    }
+    /* Nothing ready: sleep until a line is (batch_wake), unless one came
+     * since the read. */
+    pthread_mutex_lock(&h->lock);
+    if (!ftmd_batch_stream_pending(x->batch)) {
+        MHD_suspend_connection(x->connection);
+        x->suspended = 1;
+    }
+    pthread_mutex_unlock(&h->lock);
+    set_phase(h, x->conn, PHASE_WAIT);
+    return 0;
+}
+
+static enum MHD_Result batch_begin(struct MHD_Connection *c, exchange *x)
+{
+    ftmd_http *h = x->http;
+    ftmd_batch_config cfg = {.answer = batch_line, .runner = x,
+                             .ready = batch_wake, .waker = x,
+                             .window = 2 * (h->cfg.threads + 1)};
+    fapi_answer refusal;
+    x->batch = ftmd_batch_stream_new(x->body ? x->body : "", x->length, &cfg,
+                                     &refusal);
+    struct MHD_Response *r =
+        x->batch ? MHD_create_response_from_callback(
+                       MHD_SIZE_UNKNOWN, 16 * 1024, batch_read, x, NULL)
+                 : MHD_create_response_from_buffer(
+                       refusal.length, refusal.body, MHD_RESPMEM_MUST_COPY);
+    x->status = x->batch ? 200 : refusal.status;
+    if (!x->batch)
+        fapi_answer_free(&refusal);
+    if (!r)
+        return MHD_NO;
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
+                            x->batch ? "application/x-ndjson"
+                                     : "application/problem+json");
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
+    enum MHD_Result ok = MHD_queue_response(c, (unsigned)x->status, r);
+    MHD_destroy_response(r);
+    x->label = "/batch";
+    x->state = X_SENT;
+    set_phase(h, x->conn, PHASE_WRITE);
+    return ok;
+}
+
 static enum MHD_Result on_body_complete(struct MHD_Connection *c,
                                         exchange *x, const char *url,
                                         const char *method)
@@ -479,6 +588,8 @@ static enum MHD_Result on_body_complete(struct MHD_Connection *c,
         ftmd_service_too_large(x->http->service, path, &rep);
         return send_reply(c, x, &rep, 1);
     }
+    if (!strcmp(method, "POST") && !strcmp(path, "/batch"))
+        return batch_begin(c, x);
     ftmd_service_request req = {
         .method = method,
         .path = path,

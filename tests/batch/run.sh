@@ -111,6 +111,31 @@ fi
 "$CLI" --help >"$TMP/help"
 check "--help names batch" grep -q 'ftmd batch' "$TMP/help"
 
+# ------------------------------------------------------- POST /batch
+# The same lines over HTTP (server/batch_stream.c through the service):
+# the same answer lines as `ftmd batch`, streamed as NDJSON.
+if [ -x "$SERVER" ]; then
+    start_server --quiet || bail "the server starts"
+    curl -s --max-time 60 -D "$TMP/bh" -o "$TMP/http" -H 'Content-Type: application/x-ndjson' \
+        --data-binary @"$TMP/in" "$URL/batch"
+    check "POST /batch: the answer lines of ftmd batch, byte for byte" cmp -s "$TMP/http" "$TMP/want"
+    check "POST /batch: application/x-ndjson, chunked as it streams" \
+        test "$(tr -d '\r' <"$TMP/bh" | sed -n 's/^Content-Type: //Ip;s/^Transfer-Encoding: //Ip' | tr '\n' ' ')" \
+        = "application/x-ndjson chunked "
+    curl -s --max-time 60 -o "$TMP/http2" --data-binary @"$TMP/in" "$URL/batch"
+    check "again (its lines now cached): the same bytes" cmp -s "$TMP/http2" "$TMP/want"
+    printf '%s\nnot json\n%s\n' "$good" "$good" >"$TMP/bad-http"
+    curl -s --max-time 30 -o "$TMP/bad-out" --data-binary @"$TMP/bad-http" "$URL/batch"
+    check "POST /batch: a bad line gets its own problem, the rest go on" \
+        test "$(sed -n 2p "$TMP/bad-out" | jq -r '.body.type'):$(sed -n 1p "$TMP/bad-out"):$(sed -n 3p "$TMP/bad-out")" \
+        = "/problems/not-json:$want_good:$want_good"
+    seq 10001 | sed 's/.*/{}/' >"$TMP/many"
+    code=$(curl -s --max-time 30 -o "$TMP/many-out" -w '%{http_code}' --data-binary @"$TMP/many" "$URL/batch")
+    check "POST /batch over 10000 lines: 422 too-large, nothing run" \
+        test "$code:$(jq -r .type "$TMP/many-out")" = "422:/problems/too-large"
+    stop_server
+fi
+
 # --------------------------------------------------------- progress
 # On a terminal (script(1) gives one) stderr gets a progress bar that ends
 # at 100 % with the count; stdout still carries only the answers.
