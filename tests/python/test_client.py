@@ -149,6 +149,14 @@ class Csv(unittest.TestCase):
         self.assertEqual(Client(binary=CLI).csv("response", request), want)
         self.assertTrue(want.startswith("# ftmd "))
 
+    def test_http_csv_is_the_cli_csv(self):
+        # The server answers Accept: text/csv with the api's CSV: the same
+        # text as the CLI's (the contract's "same body" rule, for CSV).
+        request = dict(system=SYSTEM, omega={"from": 0.5, "to": 1.5, "points": 101})
+        with Client(URL) as client:
+            self.assertEqual(client.csv("response", request),
+                             Client(binary=CLI).csv("response", request))
+
     def test_no_csv_of_a_design(self):
         with self.assertRaises(ValueError):
             Client(binary=CLI).csv("design", {"r": 0.1, "fe": 1})
