@@ -17,10 +17,11 @@ COPY . .
 RUN scripts/docker-build install /out
 
 FROM debian:bookworm-slim
-# The shared libraries ftmd-server and ftmd link (libc aside).
+# The shared libraries ftmd-server and ftmd link (libc aside; zlib1g for
+# the server's gzip).
 RUN apt-get update \
     && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-        libmicrohttpd12 libjansson4 libnlopt0 \
+        libmicrohttpd12 libjansson4 libnlopt0 zlib1g \
     && rm -rf /var/lib/apt/lists/*
 COPY --from=build /out/usr/bin/ /usr/bin/
 COPY --from=build /out/usr/share/man/ /usr/share/man/
