@@ -112,13 +112,16 @@ size_t ftmd_batch_stream_lines(const ftmd_batch_stream *s)
     return s->lines;
 }
 
-/* A line's answer line is in its slot: the reader may take it. */
-static void finish(ftmd_batch_stream *s, slot *sl)
+/* Line `line`'s answer line is in its slot: the reader may take it.  Only
+ * the line the reader waits for wakes it: a later line finishing first
+ * must not use up the wake-up (the reader would then sleep for good). */
+static void finish(ftmd_batch_stream *s, slot *sl, size_t line)
 {
     pthread_mutex_lock(&s->lock);
     sl->done = 1;
-    int wake = s->waiting;
-    s->waiting = 0;
+    int wake = s->waiting && line == s->reading;
+    if (wake)
+        s->waiting = 0;
     pthread_mutex_unlock(&s->lock);
     /* Outside the lock: ready() takes the transport's, which is held
      * around ftmd_batch_stream_pending.  The line counts as finished only
@@ -143,7 +146,7 @@ static void answered(void *token, int status, const char *body,
                          .length = length};
     fapi_batch_wrap(&inner, &sl->answer);
     fapi_batch_item_free(&sl->item);
-    finish(s, sl);
+    finish(s, sl, a->line);
 }
 
 /* Hands line i to the runner, or answers it here: its problem when it is
@@ -165,7 +168,7 @@ static void start_line(ftmd_batch_stream *s, size_t i)
     }
     fapi_batch_wrap(&problem, &sl->answer);
     fapi_answer_free(&problem);
-    finish(s, sl);
+    finish(s, sl, i);
 }
 
 /* Starts the lines the window has room for; called with the lock held,
