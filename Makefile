@@ -159,10 +159,16 @@ $(BUILD)/obj/gen/assets.o: $(BUILD)/gen/assets.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -Iserver -c $< -o $@
 
-# The programs and tests link the static libraries.
-$(BUILD)/ftmd: cli/main.c $(API_LIB) $(LIB)
+# The programs and tests link the static libraries.  cli/main.c is the
+# program; the other cli/ modules (`ftmd batch`) are linked with it.
+CLI_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(filter-out cli/main.c,$(wildcard cli/*.c)))
+$(BUILD)/obj/cli/%.o: cli/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(DEPFLAGS) $(API_CFLAGS) -c $< -o $@
+
+$(BUILD)/ftmd: cli/main.c $(CLI_OBJ) $(API_LIB) $(LIB)
 	@mkdir -p $(BUILD)/deps
-	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(API_CFLAGS) $< $(API_LIB) $(LIB) $(LDFLAGS) $(API_LIBS) -o $@
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(API_CFLAGS) $< $(CLI_OBJ) $(API_LIB) $(LIB) $(LDFLAGS) $(API_LIBS) -o $@
 
 $(BUILD)/ftmd-server: server/main.c $(SRV_LIB) $(API_LIB) $(LIB)
 	@mkdir -p $(BUILD)/deps
@@ -278,3 +284,24 @@ bench-peers: $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-server
 .PHONY: figures
 figures: $(BUILD)/ftmd
 	scripts/figures --build $(BUILD) --out docs/validation
+# --- Python client (issue 14; a self-contained block) ----------------------
+# `make install` also puts clients/python/ftmd_client under PYTHON_SITE:
+# PREFIX=/usr lands in Debian's /usr/lib/python3/dist-packages, on
+# python3's path; for another PREFIX set PYTHONPATH (or PYTHON_SITE).
+PYTHON_SITE ?= $(PREFIX)/lib/python3/dist-packages
+PY_CLIENT   := $(wildcard clients/python/ftmd_client/*.py)
+.PHONY: install-python uninstall-python
+install: install-python
+uninstall: uninstall-python
+install-python:
+	install -d $(DESTDIR)$(PYTHON_SITE)/ftmd_client
+	install -m 644 $(PY_CLIENT) $(DESTDIR)$(PYTHON_SITE)/ftmd_client/
+
+uninstall-python:
+	rm -rf $(DESTDIR)$(PYTHON_SITE)/ftmd_client
+
+# --- Compression (issue 14; a self-contained block) ------------------------
+# server/gzip.c compresses answers with zlib: the server, the server's tests
+# and fuzz_http link it.
+ZLIB_LIBS := $(shell pkg-config --libs zlib)
+MHD_LIBS  += $(ZLIB_LIBS)

@@ -16,6 +16,8 @@
 #include <unistd.h>
 
 #include "api.h"
+#include "batch.h"
+#include "csv.h"
 #include "ftmd.h"
 
 /* Requests above this size are refused like an over-large HTTP body. */
@@ -25,8 +27,10 @@ enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
 static void usage(FILE *to)
 {
-    fprintf(to, "usage: ftmd ENDPOINT [FILE]   answer the JSON request in FILE "
-                "(default: stdin)\n"
+    fprintf(to, "usage: ftmd ENDPOINT [--csv] [FILE]   answer the JSON request "
+                "in FILE (default: stdin)\n"
+                "       ftmd batch [--threads N] [FILE]   one answer line per "
+                "NDJSON request line\n"
                 "       ftmd --help | --version\n"
                 "exit status: 0 answered, 1 refused (problem on stdout), "
                 "2 usage error\n");
@@ -121,7 +125,7 @@ static char *slurp(FILE *in, size_t *length)
     return buf;
 }
 
-static int answer(const char *endpoint, const char *path)
+static int answer(const char *endpoint, const char *path, int csv)
 {
     int stdin_input = !path || !strcmp(path, "-");
     FILE *in = stdin_input ? stdin : fopen(path, "rb");
@@ -154,6 +158,11 @@ static int answer(const char *endpoint, const char *path)
         clear_progress(&bar);
     }
     free(body);
+    if (csv) {
+        fapi_answer json = a;
+        fapi_csv(endpoint, &json, &a);
+        fapi_answer_free(&json);
+    }
     int refused = fapi_is_problem(&a);
     int written = a.body && fwrite(a.body, 1, a.length, stdout) == a.length;
     fapi_answer_free(&a);
@@ -167,7 +176,10 @@ static int answer(const char *endpoint, const char *path)
 int main(int argc, char **argv)
 {
     const char *arg[2] = {NULL, NULL};
-    int n = 0, options = 1;
+    int n = 0, options = 1, csv = 0;
+    /* `ftmd batch` has options of its own (cli/batch.h). */
+    if (argc > 1 && !strcmp(argv[1], "batch"))
+        return cli_batch(argc - 2, argv + 2, online_cores());
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (options && (!strcmp(a, "--help") || !strcmp(a, "-h"))) {
@@ -178,7 +190,9 @@ int main(int argc, char **argv)
             printf("ftmd %s\n", ftmd_version());
             return EXIT_ANSWERED;
         }
-        if (options && !strcmp(a, "--")) {
+        if (options && !strcmp(a, "--csv")) {
+            csv = 1;
+        } else if (options && !strcmp(a, "--")) {
             options = 0;
         } else if (options && a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "ftmd: unknown option %s\n", a);
@@ -199,5 +213,10 @@ int main(int argc, char **argv)
     }
     if (!known_endpoint(arg[0]))
         return unknown_endpoint(arg[0]);
-    return answer(arg[0], arg[1]);
+    if (csv && !fapi_csv_supported(arg[0])) {
+        fprintf(stderr, "ftmd: --csv is for response, limit-friction and "
+                        "simulate\n");
+        return EXIT_USAGE;
+    }
+    return answer(arg[0], arg[1], csv);
 }
