@@ -284,23 +284,33 @@ stop_server
 check "and it exits 0 on SIGTERM" test "$RC" -eq 0
 
 # ------------------------------------------- SIGTERM with a full queue
-# Six sweeps on one worker; once one runs and another waits (read from
-# /metrics), SIGTERM with a 1 s drain: every request is answered 200 or
+# Six long simulations on one worker; once all six are received (in flight:
+# the six and the /metrics request that reads it) and one waits in the queue
+# (read from /metrics), SIGTERM with a 1 s drain: every request is answered 200 or
 # 503 shutting-down (queued ones at the deadline, and the one whose
 # computation outlives the drain too), none is reset, and the exit is 0.
+# (A request still connecting when the listener closes is refused, rightly:
+# the test must not signal before all six are in.)
 start_server --threads 1 --queue-wait 600 --drain-seconds 1 || not_ok "the server restarts"
 jobs_=()
+long_sim() { # MU: a distinct simulation of 90000 periods (seconds of work)
+    printf '{"system":{"r":0.1,"omega_a":1,"xi1":0,"xi2":0,"mu":%s,"fe":1},"omega":0.05,"periods":90000,"record_periods":1,"samples_per_period":4}' "$1"
+}
 for mu in $(seq 41 46); do
-    c --max-time 120 -o "$TMP/t$mu" -w '%{http_code}' -d "$(sweep "$mu")" \
-        "$URL/response" >"$TMP/t$mu.code" &
+    c --max-time 120 -o "$TMP/t$mu" -w '%{http_code}' -d "$(long_sim "$mu")" \
+        "$URL/simulate" >"$TMP/t$mu.code" &
     jobs_+=($!)
 done
-for _ in $(seq 600); do
-    c "$URL/metrics" | grep -q '^ftmd_queue_length{class="expensive"} [1-9]' && break
+all_in() {
+    c "$URL/metrics" >"$TMP/m"
+    grep -q '^ftmd_queue_length{class="expensive"} [1-9]' "$TMP/m" &&
+        [ "$(sed -n 's/^ftmd_requests_in_flight //p' "$TMP/m")" -ge 7 ]
+}
+for _ in $(seq 1200); do
+    all_in && break
     sleep 0.05
 done
-check "a sweep waits in the queue when SIGTERM comes" \
-    grep -q '^ftmd_queue_length{class="expensive"} [1-9]' <(c "$URL/metrics")
+check "all six simulations are in and one waits in the queue when SIGTERM comes" all_in
 kill -TERM "$PID"
 wait "${jobs_[@]}"
 wait_exit
