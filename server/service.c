@@ -1,6 +1,8 @@
-/* Routing and handlers.  A path names either a route of the table below or
- * an embedded asset; anything else is 404, and a known path asked with
- * another method is 405 with the methods it has in Allow. */
+/* Routing and handlers.  A path names a route of the table below, a
+ * computation (POST /ENDPOINT for each endpoint of the api's table, so that
+ * a new endpoint needs no edit here) or an embedded asset; anything else is
+ * 404, and a known path asked with another method is 405 with the methods it
+ * has in Allow. */
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
@@ -14,7 +16,12 @@
 #include "pool.h"
 #include "service.h"
 
+typedef struct route route;
+typedef struct endpoint_route endpoint_route;
+
 struct ftmd_service {
+    endpoint_route *endpoints; /* one POST route per api endpoint */
+    size_t nendpoints;
     ftmd_cache *cache;
     ftmd_metrics metrics;
     ftmd_budget budget;
@@ -28,7 +35,6 @@ struct ftmd_service {
     void *metrics_ctx;
 };
 
-typedef struct route route;
 typedef void handler(ftmd_service *s, const ftmd_service_request *req,
                      const route *r, ftmd_service_reply *out);
 
@@ -39,14 +45,15 @@ struct route {
     const char *arg;    /* the api endpoint, or the asset of "/" */
 };
 
+/* A computation's route and the storage of its path, "/" + the endpoint. */
+struct endpoint_route {
+    route r;
+    char path[40];
+};
+
 static handler asset, healthz, readyz, metrics;
 
 static const route routes[] = {
-    {.method = "POST", .path = "/response", .arg = "response"},
-    {.method = "POST", .path = "/limit-friction", .arg = "limit-friction"},
-    {.method = "POST", .path = "/design", .arg = "design"},
-    {.method = "POST", .path = "/inverse-design", .arg = "inverse-design"},
-    {.method = "POST", .path = "/simulate", .arg = "simulate"},
     {.method = "GET", .path = "/", .fn = asset, .arg = "/index.html"},
     {.method = "GET", .path = "/healthz", .fn = healthz},
     {.method = "GET", .path = "/readyz", .fn = readyz},
@@ -479,20 +486,30 @@ static int method_matches(const route *r, const char *method)
            (strcmp(r->method, "GET") == 0 && strcmp(method, "HEAD") == 0);
 }
 
+static const route *path_route(const ftmd_service *s, const char *path)
+{
+    for (size_t i = 0; i < NROUTES; i++)
+        if (strcmp(routes[i].path, path) == 0)
+            return &routes[i];
+    for (size_t i = 0; i < s->nendpoints; i++)
+        if (strcmp(s->endpoints[i].path, path) == 0)
+            return &s->endpoints[i].r;
+    return NULL;
+}
+
 /* The route of (method, path), or NULL; *known tells whether the path
  * exists with some method, *label is its metrics name. */
-static const route *route_find(const char *method, const char *path,
-                               int *known, const char **label)
+static const route *route_find(const ftmd_service *s, const char *method,
+                               const char *path, int *known,
+                               const char **label)
 {
     *known = 0;
     *label = "other";
-    for (size_t i = 0; i < NROUTES; i++) {
-        if (strcmp(routes[i].path, path) != 0)
-            continue;
+    const route *r = path_route(s, path);
+    if (r) {
         *known = 1;
-        *label = routes[i].path;
-        if (method_matches(&routes[i], method))
-            return &routes[i];
+        *label = r->path;
+        return method_matches(r, method) ? r : NULL;
     }
     if (*known)
         return NULL;
@@ -504,15 +521,14 @@ static const route *route_find(const char *method, const char *path,
     return method_matches(&asset_route, method) ? &asset_route : NULL;
 }
 
-/* The Allow header of path: every method of its routes.  The table has at
- * most one route a path, so each is one literal. */
-static const char *allow_of(const char *path)
+/* The Allow header of path: every method of its route (a path has at most
+ * one route, so each is one literal). */
+static const char *allow_of(const ftmd_service *s, const char *path)
 {
-    for (size_t i = 0; i < NROUTES; i++)
-        if (strcmp(routes[i].path, path) == 0)
-            return strcmp(routes[i].method, "GET") == 0 ? "GET, HEAD"
-                                                        : routes[i].method;
-    return "GET, HEAD"; /* an asset */
+    const route *r = path_route(s, path);
+    if (!r || strcmp(r->method, "GET") == 0)
+        return "GET, HEAD"; /* an asset, or a GET route */
+    return r->method;
 }
 
 /* RFC 9110 §13.1.2: "*" or a list of entity tags, weak ones compared
@@ -563,7 +579,7 @@ int ftmd_service_begin(ftmd_service *s, const ftmd_service_request *req,
 {
     *out = (ftmd_service_reply){0};
     int known;
-    const route *r = route_find(req->method, req->path, &known, &out->label);
+    const route *r = route_find(s, req->method, req->path, &known, &out->label);
     if (r && !r->fn)
         return compute(s, req, r, done, ctx, out);
     if (r) {
@@ -572,9 +588,9 @@ int ftmd_service_begin(ftmd_service *s, const ftmd_service_request *req,
     } else if (known) {
         char detail[160];
         snprintf(detail, sizeof detail, "%s takes %s", out->label,
-                 allow_of(req->path));
+                 allow_of(s, req->path));
         reply_problem(s, out, FAPI_PROBLEM_METHOD, detail);
-        out->allow = allow_of(req->path);
+        out->allow = allow_of(s, req->path);
     } else {
         reply_problem(s, out, FAPI_PROBLEM_NOT_FOUND, "no such path");
     }
@@ -621,7 +637,7 @@ void ftmd_service_too_large(ftmd_service *s, const char *path,
 {
     int known;
     *out = (ftmd_service_reply){0};
-    route_find("POST", path, &known, &out->label);
+    route_find(s, "POST", path, &known, &out->label);
     char detail[96];
     snprintf(detail, sizeof detail, "the body is over %u bytes",
              FTMD_SERVICE_MAX_BODY);
@@ -691,6 +707,24 @@ static int assets_make(ftmd_service *s)
     return 0;
 }
 
+/* The computations' routes, from the api's endpoint table. */
+static int endpoints_make(ftmd_service *s)
+{
+    size_t n = fapi_endpoint_count();
+    if (!(s->endpoints = calloc(n, sizeof *s->endpoints)))
+        return -1;
+    for (size_t i = 0; i < n; i++) {
+        endpoint_route *e = &s->endpoints[i];
+        const char *name = fapi_endpoint_name(i);
+        if (snprintf(e->path, sizeof e->path, "/%s", name) >=
+            (int)sizeof e->path)
+            return -1;
+        e->r = (route){.method = "POST", .path = e->path, .arg = name};
+    }
+    s->nendpoints = n;
+    return 0;
+}
+
 ftmd_service *ftmd_service_new(const ftmd_server_config *c)
 {
     ftmd_service *s = calloc(1, sizeof *s);
@@ -705,7 +739,7 @@ ftmd_service *ftmd_service_new(const ftmd_server_config *c)
                                            [FTMD_EXPENSIVE] = c->threads};
     int metrics_ok = ftmd_metrics_init(&s->metrics) == 0;
     if (!metrics_ok || !(s->cache = ftmd_cache_new((size_t)c->cache_mb << 20)) ||
-        assets_make(s) != 0 ||
+        assets_make(s) != 0 || endpoints_make(s) != 0 ||
         !(s->pool = ftmd_pool_new(workers, c->queue_max))) {
         if (!metrics_ok)
             memset(&s->metrics, 0, sizeof s->metrics);
@@ -723,6 +757,7 @@ void ftmd_service_free(ftmd_service *s)
     for (size_t i = 0; s->assets && i < ftmd_asset_count; i++)
         ftmd_body_unref(s->assets[i]);
     free(s->assets);
+    free(s->endpoints);
     ftmd_cache_free(s->cache);
     ftmd_metrics_destroy(&s->metrics);
     free(s);
