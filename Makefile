@@ -51,6 +51,7 @@ help:
 	@echo 'make deps         the Debian packages that make run needs'
 	@echo 'make test-deps    the Debian packages and npm packages that make test needs'
 	@echo 'make fresh-check  the README commands on a bare Debian 12 (debootstrap; root)'
+	@echo 'make generated    the OpenAPI document, hostile cases and api.md ranges, from the code'
 	@echo 'make bench | fuzz | install | uninstall | clean'
 .DEFAULT_GOAL := all
 # -----------------------------------------------------------------------------
@@ -188,6 +189,15 @@ $(OPENAPI): api/openapi.in.json $(BUILD)/ftmd-openapi
 .PHONY: openapi
 openapi: $(OPENAPI)
 	cp $(OPENAPI) api/openapi.json
+
+# `make generated`: every committed file derived from the code's tables, after
+# a range or member changed there: the OpenAPI document, the hostile cases and
+# the ranges of docs/api.md's tables (their tests fail until this is run).
+.PHONY: generated
+generated: openapi
+	tests/hostile/gen-fields.sh > tests/hostile/fields.txt.tmp
+	mv tests/hostile/fields.txt.tmp tests/hostile/fields.txt
+	node tests/docs/api-md.mjs --fix
 
 run: $(BUILD)/ftmd-server
 	$(BUILD)/ftmd-server

@@ -5,14 +5,18 @@
 // and the same range; the SI member lists written in prose name the same
 // members; every answer member is named in the endpoint's section.  Also the
 // problem types, the limits, the body size and the version.
-// Usage: node tests/docs/api-md.mjs (from anywhere).  Prints one "ok - " /
-// "not ok - " line a check and "N passed, N failed"; exits 1 on a failure.
-import { readFileSync } from "node:fs";
+// Usage: node tests/docs/api-md.mjs [--fix] (from anywhere).  Prints one
+// "ok - " / "not ok - " line a check and "N passed, N failed"; exits 1 on a
+// failure.  --fix first rewrites every member range of api.md's tables that
+// differs from the OpenAPI document's (`make generated`), so that a range
+// changed in the code's one table reaches api.md too.
+import { readFileSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
-const md = readFileSync(join(root, "docs/api.md"), "utf8");
+const FIX = process.argv.includes("--fix");
+let md = readFileSync(join(root, "docs/api.md"), "utf8");
 const doc = JSON.parse(readFileSync(join(root, "api/openapi.json"), "utf8"));
 const header = readFileSync(join(root, "core/ftmd.h"), "utf8");
 
@@ -48,7 +52,7 @@ const table = (text, firstColumn) => {
   const rows = [];
   for (const l of lines.slice(start + 2)) {
     if (!l.startsWith("|")) break;
-    const c = cells(l), row = { names: [...c[0].matchAll(/`([^`]+)`/g)].map((m) => m[1]) };
+    const c = cells(l), row = { line: l, names: [...c[0].matchAll(/`([^`]+)`/g)].map((m) => m[1]) };
     head.forEach((h, i) => { row[h] = c[i] ?? ""; });
     rows.push(row);
   }
@@ -59,14 +63,27 @@ const codeWords = (text) => new Set([...(text ?? "").matchAll(/`([^`]+)`/g)]
   .flatMap((m) => m[1].match(/[A-Za-z_][A-Za-z0-9_]*/g) ?? []));
 
 // A documented range: "[a, b]", "(a, b]", "> 0", ">= 0" anywhere in a cell,
-// as {lo, loOpen, hi, hiOpen} (null: unbounded); undefined if none is given.
+// as {lo, loOpen, hi, hiOpen, text} (null: unbounded; text: as written);
+// undefined if none is given.
 const docRange = (cell) => {
   const iv = /([[(])\s*(-?[0-9.]+(?:e[+-]?[0-9]+)?)\s*,\s*(-?[0-9.]+(?:e[+-]?[0-9]+)?)\s*([\])])/.exec(cell);
-  if (iv) return { lo: +iv[2], loOpen: iv[1] === "(", hi: +iv[3], hiOpen: iv[4] === ")" };
+  if (iv) return { lo: +iv[2], loOpen: iv[1] === "(", hi: +iv[3], hiOpen: iv[4] === ")", text: iv[0] };
   const cmp = /(>=?)\s*(-?[0-9.]+(?:e[+-]?[0-9]+)?)/.exec(cell);
-  if (cmp) return { lo: +cmp[2], loOpen: cmp[1] === ">", hi: null, hiOpen: false };
+  if (cmp) return { lo: +cmp[2], loOpen: cmp[1] === ">", hi: null, hiOpen: false, text: cmp[0] };
   return undefined;
 };
+// A number as api.md writes it: 1e6, 1e-9, 2.5e20, 0.5, 1000.
+const docNumber = (x) => {
+  const a = Math.abs(x);
+  if (x === 0 || (a >= 1e-3 && a < 1e4)) return String(x);
+  return x.toExponential().replace("e+", "e").replace(/\.?0+e/, "e");
+};
+// A range as api.md writes it, in the written form when it still fits.
+const docRangeText = (r) => r.hi === null && r.lo !== null
+  ? `${r.loOpen ? ">" : ">="} ${docNumber(r.lo)}`
+  : `${r.loOpen ? "(" : "["}${docNumber(r.lo)}, ${docNumber(r.hi)}${r.hiOpen ? ")" : "]"}`;
+// --fix: api.md lines to rewrite, old line -> new line.
+const fixes = new Map();
 // The same from a JSON schema.  A maximum of 1e300 or more only spells
 // "finite" (JSON numbers beyond a double are refused as not JSON anyway).
 const schemaRange = (s) => {
@@ -120,7 +137,9 @@ const checkRow = (where, name, s, required, rows, endpoint) => {
   const written = docRange(row.range ?? row["range / notes"] ?? row.notes ?? "");
   if (written !== undefined && row.names[0] === name && s.type !== "string") {
     const schema = schemaRange(s);
-    check(sameRange(written, schema), `${where}: ${name} has the same range`,
+    if (FIX && !sameRange(written, schema) && schema.lo !== null)
+      fixes.set(row.line, (fixes.get(row.line) ?? row.line).replace(written.text, docRangeText(schema)));
+    check(FIX || sameRange(written, schema), `${where}: ${name} has the same range`,
           `api.md ${showRange(written)}, openapi ${showRange(schema)}`);
   }
 };
@@ -261,5 +280,10 @@ for (const [path, item] of Object.entries(doc.paths)) {
         `openapi: ${doc.info.version}`);
 }
 
+if (FIX) {
+  for (const [old, now] of fixes) md = md.split(old).join(now);
+  writeFileSync(join(root, "docs/api.md"), md);
+  console.log(`--fix: ${fixes.size} line(s) of docs/api.md rewritten`);
+}
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
