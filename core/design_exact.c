@@ -129,11 +129,7 @@ static ftmd_status amplifications(const ftmdi_problem *p, const ftmd_design *d,
                                   const double *f, size_t n, double *amp,
                                   int *converged, ftmd_error *err)
 {
-    size_t nw = p->opt.threads > 1 ? p->opt.threads : 1;
-    if (nw > n)
-        nw = n;
-    if (nw > FTMD_SWEEP_MAX_THREADS)
-        nw = FTMD_SWEEP_MAX_THREADS;
+    size_t nw = ftmdi_worker_count(p->opt.threads, n);
     level_job jobs[FTMD_SWEEP_MAX_THREADS];
     pthread_t tid[FTMD_SWEEP_MAX_THREADS];
     size_t started = 0;

@@ -45,4 +45,14 @@ ftmd_status ftmdi_check_param(double x, const char *param, ftmd_error *err);
 ftmd_status ftmdi_sim_check_budget(double steps, const char *field,
                                    ftmd_error *err);
 
+/* Threads a job of n items runs on: the caller's count (at least one), no
+ * more than the items, nor than FTMD_SWEEP_MAX_THREADS. */
+static inline size_t ftmdi_worker_count(unsigned threads, size_t n)
+{
+    size_t nw = threads > 1 ? threads : 1;
+    if (nw > n)
+        nw = n;
+    return nw > FTMD_SWEEP_MAX_THREADS ? FTMD_SWEEP_MAX_THREADS : nw;
+}
+
 #endif

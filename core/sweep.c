@@ -149,11 +149,7 @@ static ftmd_status sweep_run(sweep_job *job, unsigned threads, ftmd_error *err)
     atomic_init(&job->next, 0);
     atomic_init(&job->failed_at, n);
     atomic_init(&job->done, 0);
-    size_t nw = threads < 1 ? 1 : threads;
-    if (nw > FTMD_SWEEP_MAX_THREADS)
-        nw = FTMD_SWEEP_MAX_THREADS;
-    if (nw > n)
-        nw = n;
+    size_t nw = ftmdi_worker_count(threads, n);
     sweep_worker w[FTMD_SWEEP_MAX_THREADS];
     pthread_t tid[FTMD_SWEEP_MAX_THREADS];
     size_t started = 0; /* threads besides the caller's */
