@@ -16,6 +16,7 @@
 #include <netinet/in.h>
 #include <pthread.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,7 @@
 #include "http.h"
 #include "hygiene.h"
 #include "batch_stream.h"
+#include "event_stream.h"
 #include "log.h"
 #include "monotonic.h"
 #include "negotiate.h"
@@ -35,6 +37,10 @@
  * has been thrown away, rather than read forever for its 413. */
 #define DISCARD_LIMIT (16u * FTMD_SERVICE_MAX_BODY)
 #define WATCHDOG_PERIOD_MS 250
+/* Progress events are sent at most this often (seconds). */
+#define PROGRESS_INTERVAL 0.1
+/* After the drain, how long cancelled computations get to stop (seconds). */
+#define CANCEL_GRACE 2.0
 
 typedef enum { PHASE_HEADERS, PHASE_BODY, PHASE_WAIT, PHASE_WRITE } phase;
 
@@ -46,6 +52,7 @@ typedef struct conn {
     struct timespec since; /* the phase's start */
     size_t body_bytes;     /* received in PHASE_BODY */
     int cut;               /* shut down by the watchdog */
+    struct exchange *x;    /* the request on it, for the client-gone test */
 } conn;
 
 struct ftmd_http {
@@ -57,6 +64,7 @@ struct ftmd_http {
     pthread_cond_t idle; /* signalled when inflight drops */
     pthread_cond_t tick; /* the watchdog's sleep */
     unsigned inflight;   /* requests from their headers to completion */
+    unsigned pending;    /* computations whose answer is still to come */
     conn *conns;
     unsigned open;       /* connections in the table */
     struct exchange *waiting; /* suspended for a computation */
@@ -69,9 +77,12 @@ typedef enum { X_HEADERS, X_BODY, X_WAITING, X_READY, X_SENT } state;
 
 /* One request, from its request line to its completion. */
 typedef struct exchange {
-    struct exchange *prev, *next; /* in http->waiting while suspended */
-    int abandoned; /* answered 503 at the drain's deadline, still computing */
-    int finished;  /* (abandoned) one of completion and answer came */
+    struct exchange *prev, *next; /* in http->waiting while computing */
+    /* Under http->lock: a computation's answer is still to come; MHD is
+     * done with the request; it was answered 503 at the drain's deadline.
+     * The later of the answer and the completion frees the exchange. */
+    int pending, completed, abandoned;
+    atomic_int stop; /* its computation is to stop: nobody will hear it */
     ftmd_http *http;
     struct MHD_Connection *connection;
     conn *conn;
@@ -87,6 +98,8 @@ typedef struct exchange {
     int suspended;
     ftmd_service_reply reply; /* from the service, while X_READY */
     ftmd_batch_stream *batch; /* POST /batch's answer, while it streams */
+    ftmd_events *events;      /* the event stream of Accept:
+                                 text/event-stream, while it streams */
     /* What was answered, for the log and the metrics. */
     int status;
     size_t bytes;
@@ -188,6 +201,31 @@ static const char *overdue(const ftmd_http *h, const conn *k,
     return NULL;
 }
 
+/* Under h->lock: tells x's computation to stop (at its next progress
+ * report), once, counting why. */
+static void exchange_stop(ftmd_http *h, struct exchange *x,
+                          const char *reason)
+{
+    if (atomic_exchange(&x->stop, 1))
+        return;
+    ftmd_metrics_event(ftmd_service_metrics(h->service),
+                       "ftmd_stop_requests_total", "reason", reason);
+}
+
+/* Whether the client closed its end (or the connection failed) while its
+ * request waits: the socket reads end-of-stream.  Nothing is consumed, so
+ * a pipelined request that arrived meanwhile is not lost and does not
+ * count.  A client that only shuts down its sending side looks gone too;
+ * nginx's test for an aborted client (ngx_http_test_reading) does the
+ * same. */
+static int client_gone(MHD_socket fd)
+{
+    char byte;
+    ssize_t n = recv(fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+    return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK &&
+                      errno != EINTR);
+}
+
 static void *watchdog(void *arg)
 {
     ftmd_http *h = arg;
@@ -196,6 +234,9 @@ static void *watchdog(void *arg)
         struct timespec t;
         now(&t);
         for (conn *k = h->conns; k; k = k->next) {
+            if (k->phase == PHASE_WAIT && k->x && k->x->pending &&
+                !atomic_load(&k->x->stop) && client_gone(k->fd))
+                exchange_stop(h, k->x, "client-gone");
             const char *kind = k->cut ? NULL : overdue(h, k, &t);
             if (!kind)
                 continue;
@@ -230,6 +271,11 @@ static void *on_request_line(void *cls, const char *uri,
     const union MHD_ConnectionInfo *i =
         MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
     x->conn = i ? i->socket_context : NULL;
+    if (x->conn) {
+        pthread_mutex_lock(&h->lock);
+        x->conn->x = x;
+        pthread_mutex_unlock(&h->lock);
+    }
     ftmd_log_escape(x->target, sizeof x->target, uri, strlen(uri));
     /* The method is judged with the headers. */
     ftmd_hygiene_start(&x->hygiene, uri);
@@ -237,25 +283,42 @@ static void *on_request_line(void *cls, const char *uri,
     return x;
 }
 
-/* At completion.  An abandoned exchange's computation may still read its
- * body: the later of this and its answer frees both. */
-static void exchange_free(exchange *x)
+static void unlink_waiting(ftmd_http *h, exchange *x);
+
+/* The second of the completion and the answer: the computation may read
+ * the body until its answer. */
+static void exchange_destroy(exchange *x)
+{
+    if (x->charged)
+        ftmd_budget_give(ftmd_service_budget(x->http->service), x->charged);
+    ftmd_service_reply_free(&x->reply);
+    ftmd_events_free(x->events);
+    free(x->body);
+    free(x);
+}
+
+/* At completion.  An exchange whose answer is still to come (a client gone
+ * from its event stream, or one answered at the drain's deadline) lives on
+ * until the answer, its computation told to stop. */
+static void exchange_complete(exchange *x)
 {
     ftmd_http *h = x->http;
-    if (x->charged)
-        ftmd_budget_give(ftmd_service_budget(h->service), x->charged);
-    ftmd_service_reply_free(&x->reply);
     ftmd_batch_stream_free(x->batch); /* waits for its lines in flight */
+    x->batch = NULL;
     pthread_mutex_lock(&h->lock);
-    int keep = x->abandoned && !x->finished;
-    x->finished = 1;
+    x->completed = 1;
+    if (x->conn && x->conn->x == x)
+        x->conn->x = NULL;
+    int keep = x->pending;
+    if (keep) {
+        unlink_waiting(h, x);
+        exchange_stop(h, x, "client-gone");
+    }
     h->inflight -= x->state != X_HEADERS;
     pthread_cond_broadcast(&h->idle);
     pthread_mutex_unlock(&h->lock);
-    if (!keep) {
-        free(x->body);
-        free(x);
-    }
+    if (!keep)
+        exchange_destroy(x);
 }
 
 /* Appends a piece of body, or counts it as thrown away once over the
@@ -412,7 +475,7 @@ static enum MHD_Result on_headers(struct MHD_Connection *c, exchange *x,
     return MHD_YES;
 }
 
-/* The answer of a computation, on a pool thread. */
+/* Under h->lock: out of h->waiting (a no-op when not in it). */
 static void unlink_waiting(ftmd_http *h, exchange *x)
 {
     if (x->prev)
@@ -424,37 +487,101 @@ static void unlink_waiting(ftmd_http *h, exchange *x)
     x->prev = x->next = NULL;
 }
 
-/* The answer of a computation, on a pool thread.  An abandoned exchange
- * has had its 503: the answer goes nowhere, and the second of this and the
- * completion frees the exchange. */
+/* Under h->lock: the connection, parked until x has something to send,
+ * goes on. */
+static void exchange_wake_locked(exchange *x)
+{
+    if (x->suspended) {
+        x->suspended = 0;
+        MHD_resume_connection(x->connection);
+    }
+}
+
+static void exchange_wake(void *cls)
+{
+    exchange *x = cls;
+    pthread_mutex_lock(&x->http->lock);
+    exchange_wake_locked(x);
+    pthread_mutex_unlock(&x->http->lock);
+}
+
+/* Under h->lock: rep (its body taken) is what x sends, as the final event
+ * of its stream or as its answer. */
+static void exchange_settle(exchange *x, ftmd_service_reply *rep)
+{
+    if (x->events) {
+        ftmd_events_finish(x->events, rep->status, rep->body);
+    } else {
+        ftmd_service_reply_free(&x->reply);
+        x->reply = *rep;
+        x->state = X_READY;
+    }
+    rep->body = NULL;
+    exchange_wake_locked(x);
+}
+
+/* A computation is to come for x: the drain sees it from now on. */
+static void pending_begin(ftmd_http *h, exchange *x)
+{
+    pthread_mutex_lock(&h->lock);
+    x->pending = 1;
+    h->pending++;
+    x->next = h->waiting;
+    if (h->waiting)
+        h->waiting->prev = x;
+    h->waiting = x;
+    pthread_mutex_unlock(&h->lock);
+}
+
+/* Under h->lock: no answer is to come any more. */
+static void pending_end_locked(ftmd_http *h, exchange *x)
+{
+    x->pending = 0;
+    h->pending--;
+    unlink_waiting(h, x);
+    pthread_cond_broadcast(&h->idle);
+}
+
+/* The answer of a computation, on a pool thread.  A client that is gone or
+ * was answered 503 at the drain's deadline does not hear it; the second of
+ * this and the completion frees the exchange. */
 static void on_answer(void *ctx, ftmd_service_reply *reply)
 {
     exchange *x = ctx;
     ftmd_http *h = x->http;
     pthread_mutex_lock(&h->lock);
-    if (x->abandoned) {
-        int last = x->finished;
-        x->finished = 1;
-        pthread_mutex_unlock(&h->lock);
-        ftmd_service_reply_free(reply);
-        if (last) {
-            free(x->body);
-            free(x);
-        }
-        return;
-    }
-    unlink_waiting(h, x);
-    x->reply = *reply;
-    x->state = X_READY;
-    if (x->suspended) {
-        x->suspended = 0;
-        MHD_resume_connection(x->connection);
-    }
+    pending_end_locked(h, x);
+    int last = x->completed, heard = !last && !x->abandoned;
+    if (heard)
+        exchange_settle(x, reply);
     pthread_mutex_unlock(&h->lock);
+    if (!heard && !h->cfg.quiet)
+        /* The access line was written when the client was answered (or
+         * left); this says what became of the computation. */
+        ftmd_log("ftmd-server: %s %s: computation %s after %.0f us",
+                 x->method, x->target,
+                 reply->status == 503 && atomic_load(&x->stop)
+                     ? "cancelled"
+                     : "finished unheard",
+                 seconds_since(&x->start) * 1e6);
+    ftmd_service_reply_free(reply);
+    if (last)
+        exchange_destroy(x);
+}
+
+/* Told by a computation how far it is, on its threads: an event for a
+ * stream, and whether to go on. */
+static int on_progress(void *user, double fraction, double best_peak)
+{
+    exchange *x = user;
+    if (x->events && ftmd_events_progress(x->events, fraction, best_peak,
+                                          seconds_since(&x->start)))
+        exchange_wake(x);
+    return atomic_load(&x->stop);
 }
 
 /* At the drain's deadline: every request still waiting for a computation
- * is answered 503 shutting-down now; the computation runs on, unheard. */
+ * is answered 503 shutting-down now, and its computation told to stop. */
 static void abandon_waiting(ftmd_http *h)
 {
     pthread_mutex_lock(&h->lock);
@@ -462,21 +589,90 @@ static void abandon_waiting(ftmd_http *h)
         exchange *x = h->waiting;
         unlink_waiting(h, x);
         x->abandoned = 1;
-        x->reply.label = x->label;
-        ftmd_service_shutting_down(h->service, &x->reply);
-        x->state = X_READY;
-        if (x->suspended) {
-            x->suspended = 0;
-            MHD_resume_connection(x->connection);
-        }
+        exchange_stop(h, x, "shutting-down");
+        ftmd_service_reply rep = {.label = x->label};
+        ftmd_service_shutting_down(h->service, &rep);
+        exchange_settle(x, &rep);
     }
     pthread_mutex_unlock(&h->lock);
+}
+
+/* --------------------------------------------------------- streams */
+/* An answer sent as it is made, chunked: POST /batch's lines, or a
+ * computation's Server-Sent Events.  When nothing is ready the connection
+ * is parked until the producer wakes it (exchange_wake). */
+
+static ssize_t source_read(exchange *x, char *buf, size_t max)
+{
+    return x->events ? ftmd_events_read(x->events, buf, max)
+                     : ftmd_batch_stream_read(x->batch, buf, max);
+}
+
+static int source_ready(exchange *x)
+{
+    return x->events ? ftmd_events_ready(x->events)
+                     : ftmd_batch_stream_pending(x->batch);
+}
+
+static ssize_t stream_read(void *cls, uint64_t pos, char *buf, size_t max)
+{
+    (void)pos;
+    exchange *x = cls;
+    ftmd_http *h = x->http;
+    ssize_t n = source_read(x, buf, max);
+    if (n < 0)
+        return MHD_CONTENT_READER_END_OF_STREAM;
+    if (n > 0) {
+        x->bytes += (size_t)n;
+        set_phase(h, x->conn, PHASE_WRITE); /* the write clock restarts */
+        return n;
+    }
+    /* Nothing ready: sleep until something is, unless it came since the
+     * read. */
+    pthread_mutex_lock(&h->lock);
+    if (!source_ready(x)) {
+        MHD_suspend_connection(x->connection);
+        x->suspended = 1;
+    }
+    pthread_mutex_unlock(&h->lock);
+    set_phase(h, x->conn, PHASE_WAIT);
+    return 0;
+}
+
+/* Queues the 200 of x's stream (type: its media type), or, when
+ * refusal is not NULL, that problem instead. */
+static enum MHD_Result stream_begin(struct MHD_Connection *c, exchange *x,
+                                    const char *type, fapi_answer *refusal)
+{
+    struct MHD_Response *r =
+        refusal ? MHD_create_response_from_buffer(
+                      refusal->length, refusal->body, MHD_RESPMEM_MUST_COPY)
+                : MHD_create_response_from_callback(
+                      MHD_SIZE_UNKNOWN, 16 * 1024, stream_read, x, NULL);
+    x->status = refusal ? refusal->status : 200;
+    if (!r)
+        return MHD_NO;
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
+                            refusal ? "application/problem+json" : type);
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
+    if (x->events) {
+        MHD_add_response_header(r, MHD_HTTP_HEADER_VARY, FTMD_VARY);
+        /* A buffering proxy (nginx) would hold the events back. */
+        MHD_add_response_header(r, "X-Accel-Buffering", "no");
+    }
+    if (ftmd_service_draining(x->http->service))
+        MHD_add_response_header(r, MHD_HTTP_HEADER_CONNECTION, "close");
+    enum MHD_Result ok = MHD_queue_response(c, (unsigned)x->status, r);
+    MHD_destroy_response(r);
+    x->state = X_SENT;
+    set_phase(x->http, x->conn, PHASE_WRITE);
+    return ok;
 }
 
 /* ------------------------------------------------------- POST /batch */
 /* Each line of the body goes through the service as a request of its own
  * (cache, admission, queues and deadlines as for any request); the answer
- * lines are streamed, chunked, in input order as they complete
+ * lines are streamed in input order as they complete
  * (server/batch_stream.h). */
 
 typedef struct {
@@ -512,71 +708,61 @@ static int batch_line(void *runner, const char *endpoint, const char *request,
     return 0;
 }
 
-static void batch_wake(void *cls)
-{
-    exchange *x = cls;
-    pthread_mutex_lock(&x->http->lock);
-    if (x->suspended) {
-        x->suspended = 0;
-        MHD_resume_connection(x->connection);
-    }
-    pthread_mutex_unlock(&x->http->lock);
-}
-
-static ssize_t batch_read(void *cls, uint64_t pos, char *buf, size_t max)
-{
-    (void)pos;
-    exchange *x = cls;
-    ftmd_http *h = x->http;
-    ssize_t n = ftmd_batch_stream_read(x->batch, buf, max);
-    if (n < 0)
-        return MHD_CONTENT_READER_END_OF_STREAM;
-    if (n > 0) {
-        x->bytes += (size_t)n;
-        set_phase(h, x->conn, PHASE_WRITE); /* the write clock restarts */
-        return n;
-    }
-    /* Nothing ready: sleep until a line is (batch_wake), unless one came
-     * since the read. */
-    pthread_mutex_lock(&h->lock);
-    if (!ftmd_batch_stream_pending(x->batch)) {
-        MHD_suspend_connection(x->connection);
-        x->suspended = 1;
-    }
-    pthread_mutex_unlock(&h->lock);
-    set_phase(h, x->conn, PHASE_WAIT);
-    return 0;
-}
-
 static enum MHD_Result batch_begin(struct MHD_Connection *c, exchange *x)
 {
     ftmd_http *h = x->http;
     ftmd_batch_config cfg = {.answer = batch_line, .runner = x,
-                             .ready = batch_wake, .waker = x,
+                             .ready = exchange_wake, .waker = x,
                              .window = 2 * (h->cfg.threads + 1)};
     fapi_answer refusal;
     x->batch = ftmd_batch_stream_new(x->body ? x->body : "", x->length, &cfg,
                                      &refusal);
-    struct MHD_Response *r =
-        x->batch ? MHD_create_response_from_callback(
-                       MHD_SIZE_UNKNOWN, 16 * 1024, batch_read, x, NULL)
-                 : MHD_create_response_from_buffer(
-                       refusal.length, refusal.body, MHD_RESPMEM_MUST_COPY);
-    x->status = x->batch ? 200 : refusal.status;
+    x->label = "/batch";
+    enum MHD_Result ok = stream_begin(c, x, "application/x-ndjson",
+                                      x->batch ? NULL : &refusal);
     if (!x->batch)
         fapi_answer_free(&refusal);
-    if (!r)
-        return MHD_NO;
-    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
-                            x->batch ? "application/x-ndjson"
-                                     : "application/problem+json");
-    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
-    enum MHD_Result ok = MHD_queue_response(c, (unsigned)x->status, r);
-    MHD_destroy_response(r);
-    x->label = "/batch";
-    x->state = X_SENT;
-    set_phase(h, x->conn, PHASE_WRITE);
     return ok;
+}
+
+/* -------------------------------------------------- computations */
+
+/* An answer that came at once: plain, or as a stream of its one final
+ * event (a 200 asked for as events; a refusal keeps its status). */
+static enum MHD_Result answer_now(struct MHD_Connection *c, exchange *x,
+                                  ftmd_service_reply *rep)
+{
+    if (!x->events || rep->status != 200) {
+        ftmd_events_free(x->events);
+        x->events = NULL;
+        return send_reply(c, x, rep, 0);
+    }
+    x->label = rep->label;
+    ftmd_events_finish(x->events, rep->status, rep->body);
+    rep->body = NULL;
+    return stream_begin(c, x, "text/event-stream", NULL);
+}
+
+/* The request to the service: every computation can be stopped (a client
+ * gone, the drain); one that asked for events gets them. */
+static void request_of(struct MHD_Connection *c, exchange *x, const char *method,
+                       const char *path, ftmd_service_request *req)
+{
+    *req = (ftmd_service_request){
+        .method = method,
+        .path = path,
+        .body = x->body ? x->body : "",
+        .length = x->length,
+        .if_none_match = MHD_lookup_connection_value(
+            c, MHD_HEADER_KIND, MHD_HTTP_HEADER_IF_NONE_MATCH),
+        .late = x->late,
+        .progress = {.fn = on_progress, .user = x},
+    };
+    if (strcmp(method, "POST") == 0 &&
+        ftmd_negotiate_kind(path, NULL) == FTMD_CACHE_ANSWER &&
+        ftmd_negotiate_event_stream(MHD_lookup_connection_value(
+            c, MHD_HEADER_KIND, MHD_HTTP_HEADER_ACCEPT)))
+        x->events = ftmd_events_new(PROGRESS_INTERVAL);
 }
 
 static enum MHD_Result on_body_complete(struct MHD_Connection *c,
@@ -591,31 +777,27 @@ static enum MHD_Result on_body_complete(struct MHD_Connection *c,
     }
     if (!strcmp(method, "POST") && !strcmp(path, "/batch"))
         return batch_begin(c, x);
-    ftmd_service_request req = {
-        .method = method,
-        .path = path,
-        .body = x->body ? x->body : "",
-        .length = x->length,
-        .if_none_match = MHD_lookup_connection_value(
-            c, MHD_HEADER_KIND, MHD_HTTP_HEADER_IF_NONE_MATCH),
-        .late = x->late,
-    };
+    ftmd_http *h = x->http;
+    ftmd_service_request req;
+    request_of(c, x, method, path, &req);
     ftmd_service_reply rep;
     x->state = X_WAITING;
-    if (ftmd_service_begin(x->http->service, &req, on_answer, x, &rep))
-        return send_reply(c, x, &rep, 0);
-    ftmd_http *h = x->http;
+    pending_begin(h, x);
+    if (ftmd_service_begin(h->service, &req, on_answer, x, &rep)) {
+        pthread_mutex_lock(&h->lock);
+        pending_end_locked(h, x);
+        pthread_mutex_unlock(&h->lock);
+        return answer_now(c, x, &rep);
+    }
     x->label = rep.label;
+    if (x->events)
+        return stream_begin(c, x, "text/event-stream", NULL);
     set_phase(h, x->conn, PHASE_WAIT);
     pthread_mutex_lock(&h->lock);
     int ready = x->state == X_READY;
     if (!ready) {
         MHD_suspend_connection(c);
         x->suspended = 1;
-        x->next = h->waiting;
-        if (h->waiting)
-            h->waiting->prev = x;
-        h->waiting = x;
     }
     pthread_mutex_unlock(&h->lock);
     if (ready) {
@@ -678,7 +860,7 @@ static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls,
         ftmd_log("%s %s %d %zu %.0f", x->method[0] ? x->method : "-",
                  x->target, x->status, x->bytes, seconds * 1e6);
     set_phase(h, x->conn, PHASE_HEADERS);
-    exchange_free(x);
+    exchange_complete(x);
 }
 
 /* MHD's own messages go through the log too: never a blocking write. */
@@ -842,16 +1024,16 @@ unsigned ftmd_http_port(const ftmd_http *h)
     return i ? i->port : 0;
 }
 
-/* Waits until no more than target requests are in flight or the deadline
- * passes; returns how many are. */
-static unsigned wait_inflight(ftmd_http *h, unsigned target,
-                              const struct timespec *deadline)
+/* Waits until *count (in flight, or pending) is 0 or the deadline passes;
+ * returns it. */
+static unsigned wait_zero(ftmd_http *h, const unsigned *count,
+                          const struct timespec *deadline)
 {
     pthread_mutex_lock(&h->lock);
     int rc = 0;
-    while (h->inflight > target && rc != ETIMEDOUT)
+    while (*count && rc != ETIMEDOUT)
         rc = pthread_cond_timedwait(&h->idle, &h->lock, deadline);
-    unsigned left = h->inflight;
+    unsigned left = *count;
     pthread_mutex_unlock(&h->lock);
     return left;
 }
@@ -881,15 +1063,22 @@ unsigned ftmd_http_drain(ftmd_http *h, double seconds)
         shutdown(h->listen_fd, SHUT_RDWR);
     ftmd_log("ftmd-server: draining");
     struct timespec deadline = after(seconds);
-    if (wait_inflight(h, 0, &deadline) == 0)
-        return 0;
-    /* What is still queued gets its 503 now, and so does what waits for a
-     * computation that runs on: no accepted request goes unanswered, only
-     * a client still sending its request after the deadline. */
-    ftmd_service_cancel_queued(h->service);
-    abandon_waiting(h);
-    deadline = after(1.0);
-    return wait_inflight(h, 0, &deadline);
+    unsigned left = wait_zero(h, &h->inflight, &deadline);
+    if (left) {
+        /* What is still queued gets its 503 now, and so does what waits
+         * for a computation, which is told to stop: no accepted request
+         * goes unanswered, only a client still sending its request after
+         * the deadline. */
+        ftmd_service_cancel_queued(h->service);
+        abandon_waiting(h);
+        deadline = after(1.0);
+        left = wait_zero(h, &h->inflight, &deadline);
+    }
+    /* Computations nobody hears any more (abandoned, or their client
+     * gone) stop at their next progress report. */
+    deadline = after(CANCEL_GRACE);
+    wait_zero(h, &h->pending, &deadline);
+    return left;
 }
 
 void ftmd_http_stop(ftmd_http *h)

@@ -148,6 +148,15 @@ int ftmd_negotiate_csv(const char *accept)
     return csv > 0 && csv > ftmd_negotiate_media(accept, "application/json");
 }
 
+int ftmd_negotiate_event_stream(const char *accept)
+{
+    unsigned stream = ftmd_negotiate_media(accept, "text/event-stream");
+    /* A text type nobody names: what a range alone gives. */
+    unsigned range = ftmd_negotiate_media(accept, "text/x-unnamed");
+    return stream > range &&
+           stream >= ftmd_negotiate_media(accept, "application/json");
+}
+
 int ftmd_negotiate_gzip(const char *accept_encoding)
 {
     return ftmd_negotiate_coding(accept_encoding, "gzip") > 0;

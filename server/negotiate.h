@@ -24,6 +24,11 @@ unsigned ftmd_negotiate_coding(const char *accept_encoding,
  * as with the range of all types or no header, is JSON, the default). */
 int ftmd_negotiate_csv(const char *accept);
 
+/* 1 when Accept names text/event-stream at a quality no lower than
+ * application/json's (a range, of every text type or of every type, does
+ * not count): "text/event-stream, application/json" streams. */
+int ftmd_negotiate_event_stream(const char *accept);
+
 /* 1 when the client takes gzip. */
 int ftmd_negotiate_gzip(const char *accept_encoding);
 

@@ -139,6 +139,8 @@ typedef struct {
     fapi_request *parsed;
     ftmd_service_done *done;
     void *ctx;
+    ftmd_progress progress; /* the request's */
+    atomic_int stopped;     /* progress.fn asked the computation to stop */
     ftmd_service_reply reply;
     /* Decoding on the caller's (I/O) thread: the answer, if it comes at
      * once (a refusal, a cache hit), goes here instead of to done. */
@@ -189,20 +191,28 @@ static void task_unstarted(task *t, ftmd_job_event e)
     task_refuse(t, FAPI_PROBLEM_OVER_BUDGET, "queue-wait", detail);
 }
 
-/* The threads a time-domain sweep may use: the cores the other running
+/* What the computation of t is lent.  Threads: the cores the other running
  * computations leave, at least one.  Alone a sweep takes every core; with
  * the pool full each takes one, so that the workers never oversubscribe the
  * machine.  Answers do not depend on it (the sweep is bit for bit the same
  * on any number of threads). */
-static fapi_context context_begin(ftmd_service *s)
+static int task_progress(void *user, double fraction, double best_peak)
 {
+    task *t = user;
+    if (!t->progress.fn || !t->progress.fn(t->progress.user, fraction,
+                                           best_peak))
+        return 0;
+    atomic_store(&t->stopped, 1);
+    return 1;
+}
+
+static fapi_context context_begin(task *t)
+{
+    ftmd_service *s = t->s;
     unsigned others = atomic_fetch_add(&s->computing, 1);
-    /* The hook of Server-Sent Events progress (issue 12 item 6): once the
-     * api's context carries ftmd_progress, a streaming request sets
-     * .progress here to report to its connection and to cancel when the
-     * client is gone. */
     fapi_context ctx = {.threads = s->cores > others + 1 ? s->cores - others
-                                                         : 1};
+                                                         : 1,
+                        .progress = {.fn = task_progress, .user = t}};
     return ctx;
 }
 
@@ -214,9 +224,12 @@ static void task_run(ftmd_job *j, ftmd_job_event e)
         return;
     }
     fapi_answer a = {0};
-    fapi_context ctx = context_begin(t->s);
+    fapi_context ctx = context_begin(t);
     fapi_request_run(t->parsed, &ctx, &a);
     atomic_fetch_sub(&t->s->computing, 1);
+    if (atomic_load(&t->stopped) && a.status != 200)
+        ftmd_metrics_event(&t->s->metrics, "ftmd_computations_cancelled_total",
+                           "endpoint", t->r->arg);
     reply_answer(t->s, &t->reply, &a);
     if (t->reply.status == 200) {
         ftmd_body_tag(t->reply.body);
@@ -316,7 +329,7 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
         return 1;
     }
     *t = (task){.s = s, .r = r, .body = req->body, .length = req->length,
-                .done = done, .ctx = ctx};
+                .done = done, .ctx = ctx, .progress = req->progress};
     t->reply.label = out->label;
     t->job.fn = task_decode;
     clock_gettime(CLOCK_MONOTONIC, &t->job.deadline);

@@ -15,6 +15,7 @@
 #include "budget.h"
 #include "cache.h"
 #include "config.h"
+#include "ftmd.h"
 #include "metrics.h"
 
 /* Request bodies above this are refused with 413. */
@@ -33,6 +34,10 @@ typedef struct {
     size_t length;
     const char *if_none_match; /* the header, NULL if absent */
     int late;                  /* arrived after draining began */
+    /* Told how far a computation is once it runs (on its threads, so
+     * thread-safe), and asked whether to go on: a nonzero return stops it,
+     * answered 503 cancelled.  fn may be NULL. */
+    ftmd_progress progress;
 } ftmd_service_request;
 
 typedef struct {

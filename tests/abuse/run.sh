@@ -326,6 +326,70 @@ check "SIGTERM with a full queue: every request answered 200/503 ($answered of 6
     test "$answered" -eq 6
 check "and the drained server exits 0 ($RC)" test "$RC" -eq 0
 
+# ------------------------------------------- cancellation
+# A computation nobody will hear is stopped at its next progress report
+# (core/ftmd.h, ftmd_progress_fn): a client gone from its event stream, a
+# client that vanished while waiting, and the drain's deadline.  The robust
+# exact inverse design below runs for about 50 s here when left alone, so a
+# cancellation seen within the 30 s bound is the cancellation, not its end.
+robust() { # FROM: a distinct robust exact inverse design
+    printf '{"fe":1,"ya":5,"criterion":"exact-minmax","fe_range":{"from":%s,"to":1.1}}' "$1"
+}
+post_raw() { # ENDPOINT BODY [HEADER]
+    printf 'POST /%s HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n%sContent-Length: %d\r\n\r\n%s' \
+        "$1" "${3:+$3$'\r\n'}" "${#2}" "$2"
+}
+log_has() { # PATTERN: waits at most 30 s for a log line (written after the
+    # metrics of the same event)
+    for _ in $(seq 600); do
+        grep -q "$1" "$TMP/log" && return 0
+        sleep 0.05
+    done
+    return 1
+}
+metric_is() { # SERIES VALUE: waits at most 30 s for the series to reach it
+    for _ in $(seq 600); do
+        [ "$(c "$URL/metrics" | sed -n "s/^$1 //p")" = "$2" ] && return 0
+        sleep 0.05
+    done
+    return 1
+}
+start_server --queue-wait 600 || not_ok "the server restarts"
+post_raw inverse-design "$(robust 0.9)" 'Accept: text/event-stream' |
+    "$TCPC" send "$PORT" -t 60 -u 'event: progress' >"$TMP/left" 2>&1
+check "an event stream of a long design shows progress, then the client leaves" \
+    grep -q '^event: progress' "$TMP/left"
+check "  its computation is cancelled" \
+    metric_is 'ftmd_computations_cancelled_total{endpoint="inverse-design"}' 1
+check "  told to stop because the client was gone" \
+    metric_is 'ftmd_stop_requests_total{reason="client-gone"}' 1
+post_raw inverse-design "$(robust 0.91)" | "$TCPC" send "$PORT" -x
+check "a plain client that vanishes while its design computes cancels it too" \
+    metric_is 'ftmd_computations_cancelled_total{endpoint="inverse-design"}' 2
+check "  and the log says so" log_has 'inverse-design: computation cancelled after'
+healthy "after two cancellations"
+stop_server
+check "  and it exits 0" test "$RC" -eq 0
+
+# SIGTERM with a 1 s drain while the design computes: its client gets 503
+# at the deadline, the computation is stopped, the exit is clean (not the
+# "computation(s) abandoned" exit of one that would not stop).
+start_server --queue-wait 600 --drain-seconds 1 || not_ok "the server restarts"
+c --max-time 120 -o "$TMP/dr" -w '%{http_code}' -d "$(robust 0.92)" \
+    "$URL/inverse-design" >"$TMP/dr.code" &
+client=$!
+check "the design is running when SIGTERM comes" \
+    metric_is 'ftmd_computations_running{class="expensive"}' 1
+kill -TERM "$PID"
+wait "$client"
+wait_exit
+check "  its client gets 503 shutting-down ($(cat "$TMP/dr.code"))" \
+    grep -q '"/problems/shutting-down"' "$TMP/dr"
+check "  the computation is cancelled, not abandoned" \
+    grep -q 'computation cancelled after' "$TMP/log"
+check "  the exit is 0 ($RC) after 'stopped'" \
+    sh -c "test $RC -eq 0 && grep -q 'ftmd-server: stopped' '$TMP/log' && ! grep -q abandoned '$TMP/log'"
+
 # ---------------------------------------------------------- deadlines
 # --header-timeout 1: connections that trickle a header line a second are
 # closed by the server (the watchdog), counted in /metrics; a body slower

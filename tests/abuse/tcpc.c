@@ -6,8 +6,10 @@
  *   tcpc send PORT [-s SRC] [-t SECONDS] [-x]
  *       sends stdin, then prints what the server answers until it closes
  *       the connection or is silent for SECONDS (default 5).  -x: close at
- *       once after sending (a client that vanishes).  Exit 0 when the
- *       connection was made and the bytes were sent.
+ *       once after sending (a client that vanishes).  -u TEXT: close as
+ *       soon as the answer so far contains TEXT (a client that leaves in
+ *       the middle of a stream).  Exit 0 when the connection was made and
+ *       the bytes were sent (with -u: and TEXT came).
  *   tcpc hold PORT N SECONDS [-s SRC]
  *       opens N connections, each sending the start of a request and one
  *       more header line every second (slowloris), for SECONDS.  Prints
@@ -16,7 +18,7 @@
  *
  * -s SRC binds the client end to another loopback address (127.0.0.2), so
  * that a test can tell one client's connections from another's. */
-#define _DEFAULT_SOURCE
+#define _GNU_SOURCE /* memmem */
 #include <arpa/inet.h>
 #include <errno.h>
 #include <netinet/in.h>
@@ -69,21 +71,35 @@ static int write_all(int fd, const char *p, size_t n)
     return 0;
 }
 
-/* Copies fd to stdout until EOF, an error, or idle seconds of silence. */
-static void drain_to_stdout(int fd, int idle)
+/* Copies fd to stdout until EOF, an error, idle seconds of silence, or
+ * (until not NULL) until's first appearance.  1 when until came. */
+static int drain_to_stdout(int fd, int idle, const char *until)
 {
     char buf[65536];
+    char seen[4096]; /* the answer's last bytes, for until */
+    size_t kept = 0, want = until ? strlen(until) : 0;
     struct pollfd p = {.fd = fd, .events = POLLIN};
-    while (poll(&p, 1, idle * 1000) > 0) {
+    int found = 0;
+    while (!found && poll(&p, 1, idle * 1000) > 0) {
         ssize_t k = read(fd, buf, sizeof buf);
         if (k <= 0)
             break;
         fwrite(buf, 1, (size_t)k, stdout);
+        for (ssize_t i = 0; until && i < k && !found; i++) {
+            if (kept == sizeof seen) {
+                memmove(seen, seen + sizeof seen / 2, sizeof seen / 2);
+                kept = sizeof seen / 2;
+            }
+            seen[kept++] = buf[i];
+            found = kept >= want && memmem(seen + kept - want, want, until,
+                                           want) != NULL;
+        }
     }
     fflush(stdout);
+    return found;
 }
 
-static int cmd_send(unsigned port, int idle, int vanish)
+static int cmd_send(unsigned port, int idle, int vanish, const char *until)
 {
     size_t cap = 1 << 16, n = 0;
     char *in = malloc(cap);
@@ -101,10 +117,11 @@ static int cmd_send(unsigned port, int idle, int vanish)
     /* A server that answers early (413, 431) may close before all is
      * sent: that is an answer, not a failure of the client. */
     int sent = write_all(fd, in, n) == 0;
-    if (!vanish)
-        drain_to_stdout(fd, idle);
+    int came = !vanish && drain_to_stdout(fd, idle, until);
     close(fd);
     free(in);
+    if (until)
+        return sent && came ? 0 : 1;
     return sent || !vanish ? 0 : 1;
 }
 
@@ -153,7 +170,7 @@ static int cmd_hold(unsigned port, int n, int seconds)
 
 static int usage(void)
 {
-    fputs("usage: tcpc send PORT [-s SRC] [-t SECONDS] [-x]\n"
+    fputs("usage: tcpc send PORT [-s SRC] [-t SECONDS] [-x | -u TEXT]\n"
           "       tcpc hold PORT N SECONDS [-s SRC]\n",
           stderr);
     return 2;
@@ -162,6 +179,7 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     int idle = 5, vanish = 0, pos = 0;
+    const char *until = NULL;
     const char *arg[4] = {0};
     signal(SIGPIPE, SIG_IGN);
     for (int i = 1; i < argc; i++) {
@@ -169,6 +187,8 @@ int main(int argc, char **argv)
             source = argv[++i];
         else if (!strcmp(argv[i], "-t") && i + 1 < argc)
             idle = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "-u") && i + 1 < argc)
+            until = argv[++i];
         else if (!strcmp(argv[i], "-x"))
             vanish = 1;
         else if (pos < 4)
@@ -183,7 +203,7 @@ int main(int argc, char **argv)
         setrlimit(RLIMIT_NOFILE, &r);
     }
     if (pos == 2 && !strcmp(arg[0], "send"))
-        return cmd_send((unsigned)atoi(arg[1]), idle, vanish);
+        return cmd_send((unsigned)atoi(arg[1]), idle, vanish, until);
     if (pos == 4 && !strcmp(arg[0], "hold"))
         return cmd_hold((unsigned)atoi(arg[1]), atoi(arg[2]), atoi(arg[3]));
     return usage();

@@ -144,6 +144,55 @@ check "/metrics has the cache misses" grep -q '^ftmd_cache_misses_total [1-9]' "
 check "the access log has method, path, status, bytes, microseconds" \
     grep -Eq '^POST /design 200 [0-9]+ [0-9]+$' "$TMP/log"
 
+# ------------------------------------------------------------ event stream
+# Accept: text/event-stream (issue 12 item 6; the format of the WHATWG HTML
+# standard's "Server-sent events"): progress events, then one result or
+# problem event whose data is the plain answer's body (the CLI's, less its
+# last newline, which the format cannot carry).
+# events FILE: one line per event, "NAME DATA" (data lines joined by \n).
+events() {
+    tr -d '\r' <"$1" | awk '
+        /^event: / { name = substr($0, 8) }
+        /^data: / { data = data (data == "" ? "" : "\n") substr($0, 7) }
+        /^$/ { if (data != "") print (name == "" ? "message" : name) " " data; name = ""; data = "" }'
+}
+# last_data FILE: the final event's data, with the newline the CLI ends with.
+last_data() { events "$1" | tail -n 1 | cut -d' ' -f2-; }
+sse() { c -N -H 'Accept: text/event-stream, application/json' "$@"; }
+x='{"r":0.045,"fe":1,"criterion":"exact-minmax"}' # uncached: it computes
+printf '%s' "$x" | "$CLI" design >"$TMP/cli"
+sse -D "$TMP/h" -o "$TMP/ev" -d "$x" "$URL/design"
+check "an exact design asked as events is 200 text/event-stream" \
+    test "$(header "$TMP/h" Content-Type)" = text/event-stream
+check "  its last event is the result, the CLI's answer" \
+    cmp -s "$TMP/cli" <(last_data "$TMP/ev")
+check "  it is the only result or problem event" \
+    test "$(events "$TMP/ev" | grep -c -E '^(result|problem) ')" = 1
+events "$TMP/ev" | sed -n 's/^progress //p' >"$TMP/progress"
+# fraction in [0, 1] and never decreasing (core/ftmd.h, ftmd_progress_fn);
+# best_peak a number or null.
+check "  progress events came first, fractions in [0, 1], never decreasing ($(wc -l <"$TMP/progress"))" \
+    awk -F'[:,}]' 'BEGIN { last = 0 } { f = $2 + 0; if (f < last || f > 1 || $4 !~ /^(null|[0-9.e+-]+)$/) bad = 1; last = f; n++ }
+                   END { exit !(n > 0 && !bad) }' "$TMP/progress"
+check "  and the stream is not stored by caches" test "$(header "$TMP/h" Cache-Control)" = no-store
+sse -o "$TMP/ev" -d "$x" "$URL/design"
+check "the same request again (a cache hit) is a stream of its result alone" \
+    test "$(events "$TMP/ev" | cut -d' ' -f1)" = result
+check "  the same answer" cmp -s "$TMP/cli" <(last_data "$TMP/ev")
+code=$(sse -D "$TMP/h" -o "$TMP/ev" -w '%{http_code}' -d '{"fe":1}' "$URL/design")
+check "a request refused at once keeps its status: 422 application/problem+json" \
+    test "$code $(header "$TMP/h" Content-Type)" = "422 application/problem+json"
+# Over the step budget, known only once it runs (the queue took it first).
+big='{"system":{"r":0.05,"omega_a":0.95,"xi1":0.01,"xi2":0.0,"mu":0.2,"fe":1},"omega":{"from":0.3,"to":2.0,"points":1999},"method":"time-domain"}'
+printf '%s' "$big" | "$CLI" response >"$TMP/cli"
+sse -o "$TMP/ev" -d "$big" "$URL/response"
+check "a refusal that comes after the stream began is a problem event, the CLI's" \
+    test "$(events "$TMP/ev" | tail -n 1 | cut -d' ' -f1)" = problem
+check "  with the CLI's body" cmp -s "$TMP/cli" <(last_data "$TMP/ev")
+c -D "$TMP/h" -o /dev/null -H 'Accept: */*' -d "$x" "$URL/design"
+check "Accept: */* is plain JSON, not a stream" \
+    test "$(header "$TMP/h" Content-Type)" = application/json
+
 # ------------------------------------------------------------ the OpenAPI
 if command -v node >/dev/null; then
     if [ ! -d node_modules/@seriousme/openapi-schema-validator ]; then

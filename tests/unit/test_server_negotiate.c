@@ -65,6 +65,26 @@ static void csv_only_when_preferred_to_json(void **state)
     assert_true(ftmd_negotiate_csv("text/*, application/json;q=0.9"));
 }
 
+/* RFC 9110 §12.5.1: a named type beats a range; the stream is asked for
+ * only by name, and not below JSON. */
+static void event_stream_only_when_named(void **state)
+{
+    (void)state;
+    assert_int_equal(ftmd_negotiate_event_stream("text/event-stream"), 1);
+    assert_int_equal(
+        ftmd_negotiate_event_stream("text/event-stream, application/json"), 1);
+    assert_int_equal(
+        ftmd_negotiate_event_stream("text/event-stream, */*;q=0.1"), 1);
+    assert_int_equal(ftmd_negotiate_event_stream(NULL), 0);
+    assert_int_equal(ftmd_negotiate_event_stream("*/*"), 0);
+    assert_int_equal(ftmd_negotiate_event_stream("text/*"), 0);
+    assert_int_equal(ftmd_negotiate_event_stream("application/json"), 0);
+    assert_int_equal(ftmd_negotiate_event_stream(
+                         "text/event-stream;q=0.5, application/json"),
+                     0);
+    assert_int_equal(ftmd_negotiate_event_stream("text/event-stream;q=0"), 0);
+}
+
 static void gzip_codings(void **state)
 {
     (void)state;
@@ -132,6 +152,7 @@ int main(void)
         cmocka_unit_test(most_specific_range_decides),
         cmocka_unit_test(parameters_and_quoted_commas),
         cmocka_unit_test(csv_only_when_preferred_to_json),
+        cmocka_unit_test(event_stream_only_when_named),
         cmocka_unit_test(gzip_codings),
         cmocka_unit_test(cache_control_by_kind_and_status),
         cmocka_unit_test(kind_of_each_path),
