@@ -303,8 +303,13 @@ static void exchange_destroy(exchange *x)
 static void exchange_complete(exchange *x)
 {
     ftmd_http *h = x->http;
-    ftmd_batch_stream_free(x->batch); /* waits for its lines in flight */
-    x->batch = NULL;
+    if (x->batch) {
+        /* The lines in flight stop at their next report (a client gone in
+         * the middle of a batch), then the stream waits for them. */
+        atomic_store(&x->stop, 1);
+        ftmd_batch_stream_free(x->batch);
+        x->batch = NULL;
+    }
     pthread_mutex_lock(&h->lock);
     x->completed = 1;
     if (x->conn && x->conn->x == x)
@@ -701,7 +706,8 @@ static int batch_line(void *runner, const char *endpoint, const char *request,
     snprintf(b->path, sizeof b->path, "/%s", endpoint);
     ftmd_service_request req = {.method = "POST", .path = b->path,
                                 .body = request, .length = length,
-                                .late = x->late};
+                                .late = x->late,
+                                .progress = {.fn = on_progress, .user = x}};
     ftmd_service_reply rep;
     if (ftmd_service_begin(x->http->service, &req, batch_answered, b, &rep))
         batch_answered(b, &rep);
