@@ -82,6 +82,7 @@ typedef struct exchange {
      * done with the request; it was answered 503 at the drain's deadline.
      * The later of the answer and the completion frees the exchange. */
     int pending, completed, abandoned;
+    int batching; /* under http->lock: a POST /batch streaming its lines */
     atomic_int stop; /* its computation is to stop: nobody will hear it */
     ftmd_http *http;
     struct MHD_Connection *connection;
@@ -234,7 +235,8 @@ static void *watchdog(void *arg)
         struct timespec t;
         now(&t);
         for (conn *k = h->conns; k; k = k->next) {
-            if (k->phase == PHASE_WAIT && k->x && k->x->pending &&
+            if (k->phase == PHASE_WAIT && k->x &&
+                (k->x->pending || k->x->batching) &&
                 !atomic_load(&k->x->stop) && client_gone(k->fd))
                 exchange_stop(h, k->x, "client-gone");
             const char *kind = k->cut ? NULL : overdue(h, k, &t);
@@ -312,6 +314,7 @@ static void exchange_complete(exchange *x)
     }
     pthread_mutex_lock(&h->lock);
     x->completed = 1;
+    x->batching = 0;
     if (x->conn && x->conn->x == x)
         x->conn->x = NULL;
     int keep = x->pending;
@@ -554,21 +557,23 @@ static void on_answer(void *ctx, ftmd_service_reply *reply)
 {
     exchange *x = ctx;
     ftmd_http *h = x->http;
+    int cancelled = reply->status == 503 && atomic_load(&x->stop);
+    /* The access line says what the client got, if anything; this says
+     * what became of the computation.  Made before x can go. */
+    char line[sizeof x->method + sizeof x->target + 64] = "";
     pthread_mutex_lock(&h->lock);
     pending_end_locked(h, x);
     int last = x->completed, heard = !last && !x->abandoned;
-    if (heard)
-        exchange_settle(x, reply);
-    pthread_mutex_unlock(&h->lock);
-    if (!heard && !h->cfg.quiet)
-        /* The access line was written when the client was answered (or
-         * left); this says what became of the computation. */
-        ftmd_log("ftmd-server: %s %s: computation %s after %.0f us",
+    if ((cancelled || !heard) && !h->cfg.quiet)
+        snprintf(line, sizeof line, "%s %s: computation %s after %.0f us",
                  x->method, x->target,
-                 reply->status == 503 && atomic_load(&x->stop)
-                     ? "cancelled"
-                     : "finished unheard",
+                 cancelled ? "cancelled" : "finished unheard",
                  seconds_since(&x->start) * 1e6);
+    if (heard)
+        exchange_settle(x, reply); /* from here x may go at any time */
+    pthread_mutex_unlock(&h->lock);
+    if (line[0])
+        ftmd_log("ftmd-server: %s", line);
     ftmd_service_reply_free(reply);
     if (last)
         exchange_destroy(x);
@@ -724,6 +729,9 @@ static enum MHD_Result batch_begin(struct MHD_Connection *c, exchange *x)
     x->batch = ftmd_batch_stream_new(x->body ? x->body : "", x->length, &cfg,
                                      &refusal);
     x->label = "/batch";
+    pthread_mutex_lock(&h->lock);
+    x->batching = x->batch != NULL;
+    pthread_mutex_unlock(&h->lock);
     enum MHD_Result ok = stream_begin(c, x, "application/x-ndjson",
                                       x->batch ? NULL : &refusal);
     if (!x->batch)

@@ -367,7 +367,14 @@ post_raw inverse-design "$(robust 0.91)" | "$TCPC" send "$PORT" -x
 check "a plain client that vanishes while its design computes cancels it too" \
     metric_is 'ftmd_computations_cancelled_total{endpoint="inverse-design"}' 2
 check "  and the log says so" log_has 'inverse-design: computation cancelled after'
-healthy "after two cancellations"
+# A batch of two such designs whose client vanishes: both lines stop
+# (tests/batch covers what a batch answers; this is only its leaving).
+printf '{"endpoint":"inverse-design","request":%s}\n{"endpoint":"inverse-design","request":%s}\n' \
+    "$(robust 0.93)" "$(robust 0.94)" >"$TMP/two"
+post_raw batch "$(cat "$TMP/two")" | "$TCPC" send "$PORT" -x
+check "a batch whose client vanishes stops its lines" \
+    metric_is 'ftmd_computations_cancelled_total{endpoint="inverse-design"}' 4
+healthy "after the cancellations"
 stop_server
 check "  and it exits 0" test "$RC" -eq 0
 
