@@ -117,7 +117,9 @@ one_case() { # name endpoint
         rc=0
         nice /usr/bin/time -f '%e %U %S %M' -o "$TMP/time" "$BUILD/ftmd" "$endpoint" "$req" \
             > "$TMP/answer" || rc=$?
-        read -r wall user sys rss < "$TMP/time"
+        # the last line: a refusal's comes after "Command exited with ..."
+        tail -n 1 "$TMP/time" > "$TMP/times"
+        read -r wall user sys rss < "$TMP/times"
         echo "$wall" >> "$TMP/wall"
         awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f\n", u + s }' >> "$TMP/cpu"
         echo "$rss" >> "$TMP/rss"
