@@ -241,7 +241,7 @@ typedef enum {
 #define FTMD_MAX_ROOTS 8
 
 /* Compute budget of one exact design or inverse design, in integration
- * steps (about half a minute of one core; an exact min-max design at
+ * steps (40 s of CPU when spent, bench/budget.sh; an exact min-max design at
  * r = 0.1 takes 8e6, a robust one 5e7): past it, FTMD_ELIMIT. */
 #define FTMD_DESIGN_STEP_BUDGET 5e8
 
@@ -324,7 +324,8 @@ typedef struct {
 #define FTMD_SIM_MAX_PERIODS 100000u
 #define FTMD_SIM_MAX_SAMPLES 100000u /* record_periods*samples_per_period */
 /* Compute budget of one call of ftmd_simulate or ftmd_response_time_domain,
- * in exact integration steps (about 20-50 ns each): past it, FTMD_ELIMIT. */
+ * in exact integration steps (20-400 ns each, so up to about 12 s): past
+ * it, FTMD_ELIMIT. */
 #define FTMD_SIM_STEP_BUDGET 50000000.0
 
 /* Defaults: 400 periods, 5 recorded, 64 samples each, tolerance 1e-6. */
