@@ -247,14 +247,6 @@ void ftmd_pool_cancel_queued(ftmd_pool *p)
     pthread_mutex_unlock(&p->lock);
 }
 
-unsigned ftmd_pool_running(ftmd_pool *p)
-{
-    pthread_mutex_lock(&p->lock);
-    unsigned n = p->stats.running[FTMD_CHEAP] + p->stats.running[FTMD_EXPENSIVE];
-    pthread_mutex_unlock(&p->lock);
-    return n;
-}
-
 void ftmd_pool_stats_get(ftmd_pool *p, ftmd_pool_stats *out)
 {
     pthread_mutex_lock(&p->lock);

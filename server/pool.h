@@ -50,9 +50,6 @@ int ftmd_pool_submit(ftmd_pool *p, ftmd_job *j, ftmd_cost_class c);
 /* Hands every queued job back as cancelled; later submissions fail. */
 void ftmd_pool_cancel_queued(ftmd_pool *p);
 
-/* Jobs running now, in both classes. */
-unsigned ftmd_pool_running(ftmd_pool *p);
-
 void ftmd_pool_stats_get(ftmd_pool *p, ftmd_pool_stats *out);
 
 /* Cancels the queues and joins every thread (so waits for running jobs). */

@@ -784,7 +784,9 @@ void ftmd_service_cancel_queued(ftmd_service *s)
 }
 unsigned ftmd_service_running(ftmd_service *s)
 {
-    return ftmd_pool_running(s->pool);
+    /* Counted around the computation itself, so that it is 0 once the
+     * last answer was handed over (the pool's own count lags behind). */
+    return atomic_load(&s->computing);
 }
 ftmd_cache *ftmd_service_cache(ftmd_service *s) { return s->cache; }
 ftmd_budget *ftmd_service_budget(ftmd_service *s) { return &s->budget; }

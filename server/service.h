@@ -92,7 +92,7 @@ void ftmd_service_drain(ftmd_service *s);
 int ftmd_service_draining(ftmd_service *s);
 /* Answers every computation still queued 503 shutting-down. */
 void ftmd_service_cancel_queued(ftmd_service *s);
-/* Computations running now. */
+/* Computations running now (decoding and queueing not counted). */
 unsigned ftmd_service_running(ftmd_service *s);
 
 ftmd_cache *ftmd_service_cache(ftmd_service *s);
