@@ -20,6 +20,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/epoll.h>
+#include <sys/eventfd.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <time.h>
@@ -52,6 +54,8 @@ typedef struct conn {
     struct timespec since; /* the phase's start */
     size_t body_bytes;     /* received in PHASE_BODY */
     int cut;               /* shut down by the watchdog */
+    int peer_closed;       /* the client shut its end (or reset it) */
+    int nudged;            /* MHD was made to see it */
     struct exchange *x;    /* the request on it, for the client-gone test */
 } conn;
 
@@ -62,7 +66,12 @@ struct ftmd_http {
     MHD_socket listen_fd; /* once taken back by MHD_quiesce_daemon */
     pthread_mutex_t lock;
     pthread_cond_t idle; /* signalled when inflight drops */
-    pthread_cond_t tick; /* the watchdog's sleep */
+    /* The watchdog sleeps in epoll_wait on every connection's EPOLLRDHUP
+     * (and wake_fd, to stop it): libmicrohttpd's edge-triggered epoll misses
+     * a client's close that came with its request, so the connection would
+     * wait for a deadline. */
+    int epoll_fd, wake_fd;
+    conn *closed; /* removed from the table, freed by the watchdog */
     unsigned inflight;   /* requests from their headers to completion */
     unsigned pending;    /* computations whose answer is still to come */
     conn *conns;
@@ -117,6 +126,20 @@ static double seconds_since(const struct timespec *t0)
            1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
 }
 
+static struct timespec after(double seconds)
+{
+    struct timespec t;
+    now(&t);
+    double whole = (double)(long)seconds;
+    t.tv_sec += (time_t)whole;
+    t.tv_nsec += (long)((seconds - whole) * 1e9);
+    if (t.tv_nsec >= 1000000000L) {
+        t.tv_sec++;
+        t.tv_nsec -= 1000000000L;
+    }
+    return t;
+}
+
 static void deadline_hit(ftmd_http *h, const char *kind)
 {
     ftmd_metrics_event(ftmd_service_metrics(h->service),
@@ -157,6 +180,9 @@ static void on_connection(void *cls, struct MHD_Connection *c,
         h->conns = k;
         h->open++;
         h->accepted++;
+        struct epoll_event ev = {.events = EPOLLRDHUP | EPOLLET,
+                                 .data.ptr = k};
+        epoll_ctl(h->epoll_fd, EPOLL_CTL_ADD, k->fd, &ev);
         pthread_mutex_unlock(&h->lock);
         *socket_context = k;
         return;
@@ -173,8 +199,11 @@ static void on_connection(void *cls, struct MHD_Connection *c,
     if (k->next)
         k->next->prev = k->prev;
     h->open--;
+    /* An event the watchdog has already taken may still name k. */
+    epoll_ctl(h->epoll_fd, EPOLL_CTL_DEL, k->fd, NULL);
+    k->next = h->closed;
+    h->closed = k;
     pthread_mutex_unlock(&h->lock);
-    free(k);
     *socket_context = NULL;
 }
 
@@ -227,32 +256,72 @@ static int client_gone(MHD_socket fd)
                       errno != EINTR);
 }
 
+/* Under h->lock: what a client's close means for k.  Waiting for a
+ * computation: stop it.  Otherwise MHD is made to see the close: shutting
+ * our reading side down wakes its epoll, it reads the end of the stream
+ * and ends the connection as it would have (an answer still being sent
+ * goes on), rather than at a deadline. */
+static void peer_closed(ftmd_http *h, conn *k)
+{
+    if (k->cut || !client_gone(k->fd))
+        return;
+    if (k->phase == PHASE_WAIT) {
+        if (k->x && (k->x->pending || k->x->batching))
+            exchange_stop(h, k->x, "client-gone");
+    } else if (!k->nudged) {
+        shutdown(k->fd, SHUT_RD);
+        k->nudged = 1;
+    }
+}
+
+/* Under h->lock: every WATCHDOG_PERIOD_MS. */
+static void watchdog_sweep(ftmd_http *h)
+{
+    struct timespec t;
+    now(&t);
+    for (conn *k = h->conns; k; k = k->next) {
+        if (k->peer_closed)
+            peer_closed(h, k);
+        const char *kind = k->cut ? NULL : overdue(h, k, &t);
+        if (!kind)
+            continue;
+        /* MHD sees the end of the stream and closes the connection. */
+        shutdown(k->fd, SHUT_RDWR);
+        k->cut = 1;
+        deadline_hit(h, kind);
+    }
+}
+
 static void *watchdog(void *arg)
 {
     ftmd_http *h = arg;
-    pthread_mutex_lock(&h->lock);
-    while (!h->stopping) {
-        struct timespec t;
-        now(&t);
-        for (conn *k = h->conns; k; k = k->next) {
-            if (k->phase == PHASE_WAIT && k->x &&
-                (k->x->pending || k->x->batching) &&
-                !atomic_load(&k->x->stop) && client_gone(k->fd))
-                exchange_stop(h, k->x, "client-gone");
-            const char *kind = k->cut ? NULL : overdue(h, k, &t);
-            if (!kind)
-                continue;
-            /* MHD sees the end of the stream and closes the connection. */
-            shutdown(k->fd, SHUT_RDWR);
-            k->cut = 1;
-            deadline_hit(h, kind);
+    struct timespec next;
+    now(&next);
+    for (;;) {
+        double wait_ms = -1e3 * seconds_since(&next);
+        struct epoll_event ev[64];
+        int n = epoll_wait(h->epoll_fd, ev, 64,
+                           wait_ms > 0 ? (int)wait_ms + 1 : 0);
+        pthread_mutex_lock(&h->lock);
+        if (h->stopping)
+            break;
+        for (int i = 0; i < n; i++) {
+            conn *k = ev[i].data.ptr;
+            if (k) {
+                k->peer_closed = 1;
+                peer_closed(h, k);
+            }
         }
-        t.tv_nsec += WATCHDOG_PERIOD_MS * 1000000L;
-        if (t.tv_nsec >= 1000000000L) {
-            t.tv_sec++;
-            t.tv_nsec -= 1000000000L;
+        while (h->closed) {
+            conn *k = h->closed;
+            h->closed = k->next;
+            free(k);
         }
-        pthread_cond_timedwait(&h->tick, &h->lock, &t);
+        if (seconds_since(&next) >= 0) {
+            watchdog_sweep(h);
+            next = after(WATCHDOG_PERIOD_MS / 1e3);
+        }
+        pthread_mutex_unlock(&h->lock);
     }
     pthread_mutex_unlock(&h->lock);
     return NULL;
@@ -873,8 +942,16 @@ static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls,
     if (!h->cfg.quiet)
         ftmd_log("%s %s %d %zu %.0f", x->method[0] ? x->method : "-",
                  x->target, x->status, x->bytes, seconds * 1e6);
-    set_phase(h, x->conn, PHASE_HEADERS);
+    conn *k = x->conn;
+    set_phase(h, k, PHASE_HEADERS);
     exchange_complete(x);
+    if (k) {
+        /* A client that closed while it was being answered. */
+        pthread_mutex_lock(&h->lock);
+        if (k->peer_closed)
+            peer_closed(h, k);
+        pthread_mutex_unlock(&h->lock);
+    }
 }
 
 /* MHD's own messages go through the log too: never a blocking write. */
@@ -938,28 +1015,34 @@ static int address_of(const ftmd_server_config *c,
     return -1;
 }
 
+static void sync_destroy(ftmd_http *h)
+{
+    if (h->epoll_fd >= 0)
+        close(h->epoll_fd);
+    if (h->wake_fd >= 0)
+        close(h->wake_fd);
+    pthread_cond_destroy(&h->idle);
+    pthread_mutex_destroy(&h->lock);
+}
+
 static int sync_init(ftmd_http *h)
 {
     /* Deadlines are measured on the monotonic clock. */
     if (ftmd_cond_init_monotonic(&h->idle) != 0)
         return -1;
-    if (ftmd_cond_init_monotonic(&h->tick) != 0) {
+    if (pthread_mutex_init(&h->lock, NULL) != 0) {
         pthread_cond_destroy(&h->idle);
         return -1;
     }
-    if (pthread_mutex_init(&h->lock, NULL) != 0) {
-        pthread_cond_destroy(&h->idle);
-        pthread_cond_destroy(&h->tick);
+    h->epoll_fd = epoll_create1(EPOLL_CLOEXEC);
+    h->wake_fd = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+    struct epoll_event wake = {.events = EPOLLIN, .data.ptr = NULL};
+    if (h->epoll_fd < 0 || h->wake_fd < 0 ||
+        epoll_ctl(h->epoll_fd, EPOLL_CTL_ADD, h->wake_fd, &wake) != 0) {
+        sync_destroy(h);
         return -1;
     }
     return 0;
-}
-
-static void sync_destroy(ftmd_http *h)
-{
-    pthread_cond_destroy(&h->idle);
-    pthread_cond_destroy(&h->tick);
-    pthread_mutex_destroy(&h->lock);
 }
 
 /* A descriptor per connection, and a few more: raised as far as the hard
@@ -1052,19 +1135,6 @@ static unsigned wait_zero(ftmd_http *h, const unsigned *count,
     return left;
 }
 
-static struct timespec after(double seconds)
-{
-    struct timespec t;
-    now(&t);
-    double whole = (double)(long)seconds;
-    t.tv_sec += (time_t)whole;
-    t.tv_nsec += (long)((seconds - whole) * 1e9);
-    if (t.tv_nsec >= 1000000000L) {
-        t.tv_sec++;
-        t.tv_nsec -= 1000000000L;
-    }
-    return t;
-}
 
 unsigned ftmd_http_drain(ftmd_http *h, double seconds)
 {
@@ -1103,9 +1173,16 @@ void ftmd_http_stop(ftmd_http *h)
         close(h->listen_fd);
     pthread_mutex_lock(&h->lock);
     h->stopping = 1;
-    pthread_cond_signal(&h->tick);
     pthread_mutex_unlock(&h->lock);
+    uint64_t one = 1;
+    if (write(h->wake_fd, &one, sizeof one) != sizeof one)
+        ftmd_log("ftmd-server: cannot wake the watchdog: %s", strerror(errno));
     pthread_join(h->watchdog, NULL);
+    while (h->closed) {
+        conn *k = h->closed;
+        h->closed = k->next;
+        free(k);
+    }
     sync_destroy(h);
     free(h);
 }
