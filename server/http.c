@@ -610,13 +610,18 @@ static void pending_begin(ftmd_http *h, exchange *x)
     pthread_mutex_unlock(&h->lock);
 }
 
-/* Under h->lock: no answer is to come any more. */
-static void pending_end_locked(ftmd_http *h, exchange *x)
+/* No answer is to come for x any more; the drain stops counting it.  The
+ * last use of h by a pool thread: the drain may free h after it. */
+static void pending_end(ftmd_http *h, exchange *x)
 {
-    x->pending = 0;
+    pthread_mutex_lock(&h->lock);
+    if (x) {
+        x->pending = 0;
+        unlink_waiting(h, x);
+    }
     h->pending--;
-    unlink_waiting(h, x);
     pthread_cond_broadcast(&h->idle);
+    pthread_mutex_unlock(&h->lock);
 }
 
 /* The answer of a computation, on a pool thread.  A client that is gone or
@@ -631,7 +636,8 @@ static void on_answer(void *ctx, ftmd_service_reply *reply)
      * what became of the computation.  Made before x can go. */
     char line[sizeof x->method + sizeof x->target + 64] = "";
     pthread_mutex_lock(&h->lock);
-    pending_end_locked(h, x);
+    x->pending = 0;
+    unlink_waiting(h, x);
     int last = x->completed, heard = !last && !x->abandoned;
     if ((cancelled || !heard) && !h->cfg.quiet)
         snprintf(line, sizeof line, "%s %s: computation %s after %.0f us",
@@ -646,6 +652,7 @@ static void on_answer(void *ctx, ftmd_service_reply *reply)
     ftmd_service_reply_free(reply);
     if (last)
         exchange_destroy(x);
+    pending_end(h, NULL);
 }
 
 /* Told by a computation how far it is, on its threads: an event for a
@@ -867,9 +874,7 @@ static enum MHD_Result on_body_complete(struct MHD_Connection *c,
     x->state = X_WAITING;
     pending_begin(h, x);
     if (ftmd_service_begin(h->service, &req, on_answer, x, &rep)) {
-        pthread_mutex_lock(&h->lock);
-        pending_end_locked(h, x);
-        pthread_mutex_unlock(&h->lock);
+        pending_end(h, x);
         return answer_now(c, x, &rep);
     }
     x->label = rep.label;
@@ -1163,6 +1168,14 @@ unsigned ftmd_http_drain(ftmd_http *h, double seconds)
     deadline = after(CANCEL_GRACE);
     wait_zero(h, &h->pending, &deadline);
     return left;
+}
+
+unsigned ftmd_http_pending(ftmd_http *h)
+{
+    pthread_mutex_lock(&h->lock);
+    unsigned n = h->pending;
+    pthread_mutex_unlock(&h->lock);
+    return n;
 }
 
 void ftmd_http_stop(ftmd_http *h)

@@ -36,6 +36,11 @@ unsigned ftmd_http_port(const ftmd_http *h);
  * requests are still unanswered (0: none was dropped). */
 unsigned ftmd_http_drain(ftmd_http *h, double seconds);
 
+/* Computations whose answer has not come back yet: after a drain, those
+ * told to stop that have not stopped (the process must not free h under
+ * them). */
+unsigned ftmd_http_pending(ftmd_http *h);
+
 /* Closes every connection and frees h.  Waits for running handlers, so call
  * it only after a drain that returned 0. */
 void ftmd_http_stop(ftmd_http *h);

@@ -96,7 +96,12 @@ int main(int argc, char **argv)
         ftmd_log_stop(1);
         _exit(1);
     }
+    /* Running computations, and answers still on their way back (each is
+     * counted by one of the two, or both). */
     unsigned running = ftmd_service_running(service);
+    unsigned unheard = ftmd_http_pending(http);
+    if (unheard > running)
+        running = unheard;
     if (running) {
         /* Every request was answered; what still computes is for clients
          * told 503 already, and waiting for it would only delay the exit. */

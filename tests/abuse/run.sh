@@ -354,7 +354,19 @@ metric_is() { # SERIES VALUE: waits at most 30 s for the series to reach it
     done
     return 1
 }
-start_server --queue-wait 600 || not_ok "the server restarts"
+# --header-timeout 600: a connection left to the deadline would outlive
+# every wait below.
+start_server --queue-wait 600 --header-timeout 600 || not_ok "the server restarts"
+# A client that half-closes after its requests (printf ... | nc -N) gets
+# every answer, and the server closes at once: libmicrohttpd's epoll alone
+# missed a close that came with the request.
+printf 'GET /healthz HTTP/1.1\r\nHost: t\r\n\r\nGET /readyz HTTP/1.1\r\nHost: t\r\n\r\n' |
+    "$TCPC" send "$PORT" -w -t 60 >"$TMP/half" &
+half=$!
+check "a half-closing client's connection is closed by the server" \
+    metric_is ftmd_connections_open 1
+wait "$half"
+check "  after both its answers" test "$(grep -c '^HTTP/1.1 200' "$TMP/half")" = 2
 post_raw inverse-design "$(robust 0.9)" 'Accept: text/event-stream' |
     "$TCPC" send "$PORT" -t 60 -u 'event: progress' >"$TMP/left" 2>&1
 check "an event stream of a long design shows progress, then the client leaves" \

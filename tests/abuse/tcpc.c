@@ -8,8 +8,10 @@
  *       the connection or is silent for SECONDS (default 5).  -x: close at
  *       once after sending (a client that vanishes).  -u TEXT: close as
  *       soon as the answer so far contains TEXT (a client that leaves in
- *       the middle of a stream).  Exit 0 when the connection was made and
- *       the bytes were sent (with -u: and TEXT came).
+ *       the middle of a stream).  -w: shut the sending side down after
+ *       sending (a client that half-closes), then read on.  Exit 0 when the
+ *       connection was made and the bytes were sent (with -u: and TEXT
+ *       came).
  *   tcpc hold PORT N SECONDS [-s SRC]
  *       opens N connections, each sending the start of a request and one
  *       more header line every second (slowloris), for SECONDS.  Prints
@@ -99,7 +101,8 @@ static int drain_to_stdout(int fd, int idle, const char *until)
     return found;
 }
 
-static int cmd_send(unsigned port, int idle, int vanish, const char *until)
+static int cmd_send(unsigned port, int idle, int vanish, int half,
+                    const char *until)
 {
     size_t cap = 1 << 16, n = 0;
     char *in = malloc(cap);
@@ -117,6 +120,8 @@ static int cmd_send(unsigned port, int idle, int vanish, const char *until)
     /* A server that answers early (413, 431) may close before all is
      * sent: that is an answer, not a failure of the client. */
     int sent = write_all(fd, in, n) == 0;
+    if (half)
+        shutdown(fd, SHUT_WR);
     int came = !vanish && drain_to_stdout(fd, idle, until);
     close(fd);
     free(in);
@@ -170,7 +175,7 @@ static int cmd_hold(unsigned port, int n, int seconds)
 
 static int usage(void)
 {
-    fputs("usage: tcpc send PORT [-s SRC] [-t SECONDS] [-x | -u TEXT]\n"
+    fputs("usage: tcpc send PORT [-s SRC] [-t SECONDS] [-w] [-x | -u TEXT]\n"
           "       tcpc hold PORT N SECONDS [-s SRC]\n",
           stderr);
     return 2;
@@ -178,7 +183,7 @@ static int usage(void)
 
 int main(int argc, char **argv)
 {
-    int idle = 5, vanish = 0, pos = 0;
+    int idle = 5, vanish = 0, half = 0, pos = 0;
     const char *until = NULL;
     const char *arg[4] = {0};
     signal(SIGPIPE, SIG_IGN);
@@ -189,6 +194,8 @@ int main(int argc, char **argv)
             idle = atoi(argv[++i]);
         else if (!strcmp(argv[i], "-u") && i + 1 < argc)
             until = argv[++i];
+        else if (!strcmp(argv[i], "-w"))
+            half = 1;
         else if (!strcmp(argv[i], "-x"))
             vanish = 1;
         else if (pos < 4)
@@ -203,7 +210,7 @@ int main(int argc, char **argv)
         setrlimit(RLIMIT_NOFILE, &r);
     }
     if (pos == 2 && !strcmp(arg[0], "send"))
-        return cmd_send((unsigned)atoi(arg[1]), idle, vanish, until);
+        return cmd_send((unsigned)atoi(arg[1]), idle, vanish, half, until);
     if (pos == 4 && !strcmp(arg[0], "hold"))
         return cmd_hold((unsigned)atoi(arg[1]), atoi(arg[2]), atoi(arg[3]));
     return usage();
