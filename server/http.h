@@ -6,7 +6,9 @@
  * works, and resumed with the answer, so an idle or waiting connection
  * costs memory, not a thread.  A watchdog thread enforces the deadlines
  * libmicrohttpd lacks (headers, body rate, writing) by shutting the
- * socket down. */
+ * socket down, and hears every client's close (EPOLLRDHUP): it stops the
+ * computation nobody waits for any more, and makes MHD see a close its
+ * own epoll missed. */
 #ifndef FTMD_SERVER_HTTP_H
 #define FTMD_SERVER_HTTP_H
 
