@@ -6,7 +6,9 @@
  * works, and resumed with the answer, so an idle or waiting connection
  * costs memory, not a thread.  A watchdog thread enforces the deadlines
  * libmicrohttpd lacks (headers, body rate, writing) by shutting the
- * socket down. */
+ * socket down, and hears every client's close (EPOLLRDHUP): it stops the
+ * computation nobody waits for any more, and makes MHD see a close its
+ * own epoll missed. */
 #ifndef FTMD_SERVER_HTTP_H
 #define FTMD_SERVER_HTTP_H
 
@@ -35,6 +37,11 @@ unsigned ftmd_http_port(const ftmd_http *h);
  * shutting-down and waits for those answers to be sent.  Returns how many
  * requests are still unanswered (0: none was dropped). */
 unsigned ftmd_http_drain(ftmd_http *h, double seconds);
+
+/* Computations whose answer has not come back yet: after a drain, those
+ * told to stop that have not stopped (the process must not free h under
+ * them). */
+unsigned ftmd_http_pending(ftmd_http *h);
 
 /* Closes every connection and frees h.  Waits for running handlers, so call
  * it only after a drain that returned 0. */
