@@ -6,11 +6,16 @@
 # against nginx serving, from a static file, the identical bytes of the
 # response (for both response lines) and of /healthz.  Prints one JSON line
 # per bench with both rates and the ratio, then the server's memory.
+# Each ftmd rate is measured right after nginx's rate for the same bytes, so
+# that both see the same load of a shared machine.
 # usage: bench/http.sh BUILD_DIR    (every server on 127.0.0.1 only)
+#   HTTP_BENCH_CONNECTIONS  wrk's connections (64, as in issue 12's targets)
+#   HTTP_BENCH_SECONDS      each measurement's length (5)
+#   HTTP_BENCH_SERVER_ARGS  more ftmd-server options (e.g. --io-threads 1)
 set -eu
 BUILD=${1:-build}
 DURATION=${HTTP_BENCH_SECONDS:-5}
-CONNS=${HTTP_BENCH_CONNECTIONS:-16}
+CONNS=${HTTP_BENCH_CONNECTIONS:-64}
 HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
 SRV_PID= NGX_PID=
@@ -23,7 +28,8 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 # Waits until the server prints its address; sets PORT.
-"$BUILD/ftmd-server" --port 0 --quiet > "$TMP/srv.out" 2> "$TMP/srv.err" &
+# shellcheck disable=SC2086 # the options are words
+"$BUILD/ftmd-server" --port 0 --quiet ${HTTP_BENCH_SERVER_ARGS:-} > "$TMP/srv.out" 2> "$TMP/srv.err" &
 SRV_PID=$!
 for _ in $(seq 100); do grep -q listening "$TMP/srv.out" 2>/dev/null && break; sleep 0.05; done
 PORT=$(sed -n 's|.*:\([0-9]*\)/$|\1|p' "$TMP/srv.out")
@@ -72,9 +78,13 @@ line() { # name ftmd-rate nginx-rate
     printf '{"bench": "%s", "ftmd_rps": %s, "nginx_rps": %s, "ratio": %s}\n' "$1" "$2" "$3" \
         "$(awk "BEGIN { printf \"%.3f\", $2 / $3 }")"
 }
-NGX_RESP=$(rate "http://127.0.0.1:$NGX_PORT/response.json")
-line response_cached "$(rate -s "$HERE/wrk-post.lua" "$URL/response")" "$NGX_RESP"
-line response_uncached "$(rate -s "$HERE/wrk-post-uncached.lua" "$URL/response")" "$NGX_RESP"
-line healthz "$(rate "$URL/healthz")" "$(rate "http://127.0.0.1:$NGX_PORT/healthz")"
+pair() { # name nginx-path wrk-options-and-ftmd-url...
+    name=$1 ngx=$(rate "http://127.0.0.1:$NGX_PORT/$2")
+    shift 2
+    line "$name" "$(rate "$@")" "$ngx"
+}
+pair response_cached response.json -s "$HERE/wrk-post.lua" "$URL/response"
+pair response_uncached response.json -s "$HERE/wrk-post-uncached.lua" "$URL/response"
+pair healthz healthz "$URL/healthz"
 printf '{"bench": "server_memory", "idle_rss_kib": %s, "rss_after_load_kib": %s, "peak_rss_kib": %s, "response_bytes": %s}\n' \
     "$IDLE" "$(kib VmRSS)" "$(kib VmHWM)" "$(wc -c < "$TMP/www/response.json")"

@@ -20,6 +20,7 @@ static ftmd_body *make(const char *data, char *owned, size_t length,
     b->owned = owned;
     b->budget = budget;
     b->etag[0] = '\0';
+    b->cache_entries = 0;
     atomic_init(&b->variants, NULL);
     if (budget)
         ftmd_budget_charge(budget, length);

@@ -18,6 +18,8 @@ typedef struct {
     char *owned;      /* what to free: data, or NULL for static bytes */
     ftmd_budget *budget; /* charged with length, or NULL */
     char etag[20];    /* quoted strong entity tag, set once by the maker */
+    unsigned cache_entries; /* entries of the (one) cache holding it,
+                               under the cache's lock (server/cache.c) */
     _Atomic(ftmd_variants *) variants; /* its CSV and gzip forms, made on
                                           demand (variant.h) */
 } ftmd_body;

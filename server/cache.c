@@ -1,5 +1,7 @@
 /* LRU answer cache: a chained hash table for lookup plus a doubly linked
- * list in recency order (head = most recent, tail = next to evict). */
+ * list in recency order (head = most recent, tail = next to evict).  Keys
+ * are bytes (a raw request may hold any byte); a body held by several
+ * entries counts once, while the first of them lives (body->cache_entries). */
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,7 +15,7 @@ typedef struct entry {
     uint64_t hash;
     size_t key_length;
     ftmd_body *body;          /* one reference */
-    char data[];              /* the key, NUL */
+    char data[];              /* the key, then a NUL */
 } entry;
 
 struct ftmd_cache {
@@ -49,6 +51,7 @@ void ftmd_cache_free(ftmd_cache *c)
         return;
     for (entry *e = c->newest, *next; e; e = next) {
         next = e->older;
+        e->body->cache_entries--;
         ftmd_body_unref(e->body);
         free(e);
     }
@@ -57,20 +60,36 @@ void ftmd_cache_free(ftmd_cache *c)
     free(c);
 }
 
+static size_t key_cost(size_t key_length)
+{
+    return sizeof(entry) + key_length + 1;
+}
+
+static size_t body_cost(const ftmd_body *b) { return b->length + 1; }
+
 size_t ftmd_cache_entry_cost(const char *key, size_t length)
 {
-    return sizeof(entry) + strlen(key) + 1 + length + 1;
+    return key_cost(strlen(key)) + length + 1;
 }
 
-static size_t cost_of(const entry *e)
+size_t ftmd_cache_alias_cost(size_t key_length)
 {
-    return sizeof(entry) + e->key_length + 1 + e->body->length + 1;
+    return key_cost(key_length);
 }
 
-static entry **slot_of(ftmd_cache *c, uint64_t hash, const char *key)
+/* What storing one more entry of body b adds: its key, and the body unless
+ * another entry already holds it. */
+static size_t added_cost(size_t key_length, const ftmd_body *b)
+{
+    return key_cost(key_length) + (b->cache_entries ? 0 : body_cost(b));
+}
+
+static entry **slot_of(ftmd_cache *c, uint64_t hash, const char *key,
+                       size_t key_length)
 {
     entry **p = &c->buckets[hash & (c->nbuckets - 1)];
-    while (*p && ((*p)->hash != hash || strcmp((*p)->data, key) != 0))
+    while (*p && ((*p)->hash != hash || (*p)->key_length != key_length ||
+                  memcmp((*p)->data, key, key_length) != 0))
         p = &(*p)->chain;
     return p;
 }
@@ -102,10 +121,12 @@ static void list_push_newest(ftmd_cache *c, entry *e)
 /* Unlinks e from its bucket and the list and frees it. */
 static void drop(ftmd_cache *c, entry *e)
 {
-    entry **p = slot_of(c, e->hash, e->data);
+    entry **p = slot_of(c, e->hash, e->data, e->key_length);
     *p = e->chain;
     list_unlink(c, e);
-    c->bytes -= cost_of(e);
+    c->bytes -= key_cost(e->key_length);
+    if (--e->body->cache_entries == 0)
+        c->bytes -= body_cost(e->body);
     c->entries--;
     ftmd_body_unref(e->body);
     free(e);
@@ -133,29 +154,40 @@ static void maybe_grow(ftmd_cache *c)
     c->nbuckets = n;
 }
 
-ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key)
+static ftmd_body *lookup(ftmd_cache *c, const void *key, size_t key_length,
+                         int count_miss)
 {
-    uint64_t h = ftmd_hash(key, strlen(key));
+    uint64_t h = ftmd_hash(key, key_length);
     pthread_mutex_lock(&c->lock);
-    entry *e = *slot_of(c, h, key);
+    entry *e = *slot_of(c, h, key, key_length);
     ftmd_body *b = NULL;
     if (e) {
         b = ftmd_body_ref(e->body);
         list_unlink(c, e);
         list_push_newest(c, e);
         c->hits++;
-    } else {
+    } else if (count_miss) {
         c->misses++;
     }
     pthread_mutex_unlock(&c->lock);
     return b;
 }
 
-int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body)
+ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key)
 {
-    size_t key_length = strlen(key);
-    size_t cost = ftmd_cache_entry_cost(key, body->length);
-    if (cost > c->capacity)
+    return lookup(c, key, strlen(key), 1);
+}
+
+ftmd_body *ftmd_cache_get_first(ftmd_cache *c, const void *key,
+                                size_t key_length)
+{
+    return lookup(c, key, key_length, 0);
+}
+
+int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
+                         ftmd_body *body)
+{
+    if (key_cost(key_length) + body_cost(body) > c->capacity)
         return 0;
     entry *e = malloc(sizeof(entry) + key_length + 1);
     if (!e)
@@ -163,23 +195,32 @@ int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body)
     e->hash = ftmd_hash(key, key_length);
     e->key_length = key_length;
     e->body = ftmd_body_ref(body);
-    memcpy(e->data, key, key_length + 1);
+    memcpy(e->data, key, key_length);
+    e->data[key_length] = '\0';
 
     pthread_mutex_lock(&c->lock);
-    entry *old = *slot_of(c, e->hash, key);
+    entry *old = *slot_of(c, e->hash, key, key_length);
     if (old)
         drop(c, old);
-    while (c->bytes + cost > c->capacity)
+    /* An eviction may drop the body's other entries: the cost is
+     * recomputed after each. */
+    while (c->oldest && c->bytes + added_cost(key_length, body) > c->capacity)
         drop(c, c->oldest);
     entry **p = &c->buckets[e->hash & (c->nbuckets - 1)];
     e->chain = *p;
     *p = e;
     list_push_newest(c, e);
-    c->bytes += cost;
+    c->bytes += added_cost(key_length, body);
+    body->cache_entries++;
     c->entries++;
     maybe_grow(c);
     pthread_mutex_unlock(&c->lock);
     return 1;
+}
+
+int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body)
+{
+    return ftmd_cache_put_bytes(c, key, strlen(key), body);
 }
 
 void ftmd_cache_stats_get(ftmd_cache *c, ftmd_cache_stats *out)

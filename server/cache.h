@@ -1,5 +1,7 @@
 /* The answer cache: an LRU of serialized 200 answers keyed by the canonical
- * form of a request (fapi_request_key), bounded in bytes, safe to use
+ * form of a request (fapi_request_key) and, for the same answers, by the
+ * raw bytes of a request (endpoint and body, so that a byte-identical
+ * repeat skips decoding: server/service.c), bounded in bytes, safe to use
  * from any number of threads at once (one mutex: every operation is a hash
  * lookup and a few pointer moves, far cheaper than the computations it
  * saves). */
@@ -15,7 +17,8 @@ typedef struct ftmd_cache ftmd_cache;
 
 typedef struct {
     uint64_t hits, misses;
-    size_t bytes;    /* the sum of ftmd_cache_entry_cost over the entries */
+    size_t bytes;    /* the sum of ftmd_cache_entry_cost over the entries,
+                        a body held by several entries counted once */
     size_t entries;
     size_t capacity; /* the bound on bytes */
 } ftmd_cache_stats;
@@ -29,6 +32,10 @@ void ftmd_cache_free(ftmd_cache *c);
  * bookkeeping, so that the bound is on real memory, not only on bodies. */
 size_t ftmd_cache_entry_cost(const char *key, size_t length);
 
+/* What an entry of key_length bytes adds when another entry already holds
+ * its body: the key and the bookkeeping only. */
+size_t ftmd_cache_alias_cost(size_t key_length);
+
 /* On a hit returns a new reference to the body stored under key (the
  * caller releases it with ftmd_body_unref) and makes the entry the most
  * recent; NULL on a miss.  Nothing is copied. */
@@ -39,6 +46,14 @@ ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key);
  * body lives on while connections still send it).  Returns 0 when nothing
  * was stored: the entry alone is over the capacity, or out of memory. */
 int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body);
+
+/* The same with a key of key_length bytes, any byte allowed, for a first
+ * try before ftmd_cache_get: a hit counts, a miss does not (the lookup
+ * that follows counts it), so that misses stay the answers computed. */
+ftmd_body *ftmd_cache_get_first(ftmd_cache *c, const void *key,
+                                size_t key_length);
+int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
+                         ftmd_body *body);
 
 void ftmd_cache_stats_get(ftmd_cache *c, ftmd_cache_stats *out);
 

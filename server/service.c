@@ -148,6 +148,35 @@ typedef struct {
 static void apply_etag(const char *method, const char *if_none_match,
                        ftmd_service_reply *out);
 
+/* The raw key of a request: a byte no endpoint name starts with (so that it
+ * never equals a canonical key), the endpoint, a newline, the body as sent.
+ * Only for bodies decoded inline; 0 when the body is longer. */
+enum { RAW_KEY_MAX = FTMD_SERVICE_INLINE_DECODE + 48 };
+
+static size_t raw_key(char out[RAW_KEY_MAX], const route *r, const char *body,
+                      size_t length)
+{
+    size_t n = strlen(r->arg);
+    if (2 + n + length > RAW_KEY_MAX)
+        return 0;
+    out[0] = '\001';
+    memcpy(out + 1, r->arg, n);
+    out[1 + n] = '\n';
+    memcpy(out + 2 + n, body, length);
+    return 2 + n + length;
+}
+
+/* The answer is a function of the canonical key, which is a function of the
+ * raw bytes: the raw key names the body stored under the canonical one
+ * (counted once in the cache's bound). */
+static void raw_put(task *t, ftmd_body *answer)
+{
+    char key[RAW_KEY_MAX];
+    size_t n = raw_key(key, t->r, t->body, t->length);
+    if (n)
+        ftmd_cache_put_bytes(t->s->cache, key, n, answer);
+}
+
 /* Computations are POSTs: their 200 gets an ETag, never a 304. */
 static void task_finish(task *t)
 {
@@ -222,6 +251,7 @@ static void task_run(ftmd_job *j, ftmd_job_event e)
         ftmd_body_tag(t->reply.body);
         ftmd_cache_put(t->s->cache, fapi_request_key(t->parsed),
                        t->reply.body);
+        raw_put(t, t->reply.body);
     }
     task_finish(t);
 }
@@ -289,6 +319,7 @@ static void task_decode(ftmd_job *j, ftmd_job_event e)
     ftmd_body *hit = ftmd_cache_get(t->s->cache,
                                     fapi_request_key(t->parsed));
     if (hit) {
+        raw_put(t, hit);
         t->reply.status = 200;
         t->reply.content_type = "application/json";
         t->reply.body = hit;
@@ -308,6 +339,17 @@ static int compute(ftmd_service *s, const ftmd_service_request *req,
         refused(s, "shutting-down");
         reply_problem(s, out, FAPI_PROBLEM_SHUTTING_DOWN,
                       "the server is shutting down; retry elsewhere");
+        return 1;
+    }
+    /* A byte-identical repeat skips decoding and normalisation. */
+    char key[RAW_KEY_MAX];
+    size_t n = raw_key(key, r, req->body, req->length);
+    ftmd_body *hit = n ? ftmd_cache_get_first(s->cache, key, n) : NULL;
+    if (hit) {
+        out->status = 200;
+        out->content_type = "application/json";
+        out->body = hit;
+        apply_etag("POST", NULL, out);
         return 1;
     }
     task *t = calloc(1, sizeof *t);

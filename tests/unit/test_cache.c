@@ -150,6 +150,59 @@ static void replacing_a_key_keeps_one_entry(void **state)
     ftmd_cache_free(c);
 }
 
+/* A body stored under two keys (the canonical and the raw one of
+ * server/service.c) counts once; its bytes leave the count with the last
+ * entry holding it.  A key is bytes: one with a NUL differs from its
+ * prefix. */
+static void a_body_under_two_keys_counts_once(void **state)
+{
+    (void)state;
+    static const char raw[] = "\001k\0raw"; /* 6 bytes, one NUL */
+    size_t n = sizeof raw - 1;
+    ftmd_cache *c = ftmd_cache_new(1 << 16);
+    char *data = malloc(8);
+    assert_non_null(data);
+    memcpy(data, "answer!", 8);
+    ftmd_body *b = ftmd_body_adopt(data, 7, NULL);
+    assert_int_equal(ftmd_cache_put(c, "k", b), 1);
+    assert_int_equal(ftmd_cache_put_bytes(c, raw, n, b), 1);
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.entries, 2);
+    assert_int_equal(s.bytes,
+                     ftmd_cache_entry_cost("k", 7) + ftmd_cache_alias_cost(n));
+    ftmd_body *got = ftmd_cache_get_first(c, raw, n);
+    assert_ptr_equal(got, b);
+    ftmd_body_unref(got);
+    assert_null(ftmd_cache_get_first(c, raw, 2)); /* "\001k" */
+    /* Replacing the canonical entry by another body leaves the raw entry
+     * the only holder of b: b now counts in full under its key. */
+    put(c, "k", "other", 5);
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.bytes, ftmd_cache_entry_cost("k", 5) +
+                                  ftmd_cache_alias_cost(n) + 7 + 1);
+    ftmd_body_unref(b);
+    ftmd_cache_free(c);
+}
+
+/* A first try counts its hit, not its miss (the lookup that follows it
+ * counts that). */
+static void a_first_try_counts_hits_only(void **state)
+{
+    (void)state;
+    ftmd_cache *c = ftmd_cache_new(1 << 16);
+    assert_null(ftmd_cache_get_first(c, "x", 1));
+    put(c, "x", "1", 1);
+    ftmd_body *got = ftmd_cache_get_first(c, "x", 1);
+    assert_non_null(got);
+    ftmd_body_unref(got);
+    ftmd_cache_stats s;
+    ftmd_cache_stats_get(c, &s);
+    assert_int_equal(s.hits, 1);
+    assert_int_equal(s.misses, 0);
+    ftmd_cache_free(c);
+}
+
 static void zero_capacity_stores_nothing(void **state)
 {
     (void)state;
@@ -248,6 +301,8 @@ int main(void)
         cmocka_unit_test(least_recently_used_is_evicted_first),
         cmocka_unit_test(bytes_never_exceed_the_capacity),
         cmocka_unit_test(replacing_a_key_keeps_one_entry),
+        cmocka_unit_test(a_body_under_two_keys_counts_once),
+        cmocka_unit_test(a_first_try_counts_hits_only),
         cmocka_unit_test(zero_capacity_stores_nothing),
         cmocka_unit_test(many_entries_stay_reachable),
         cmocka_unit_test(concurrent_use_stays_consistent),

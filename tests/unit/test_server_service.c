@@ -103,6 +103,33 @@ static void compute_answers_as_the_api_and_caches(void **state)
     ftmd_service_reply_free(&r2);
 }
 
+/* A byte-identical repeat is answered from its raw key, before decoding:
+ * the stored body itself, so the same bytes and ETag; one miss (the first
+ * ask), one hit, and two entries (the canonical and the raw key). */
+static void a_byte_identical_repeat_is_the_stored_answer(void **state)
+{
+    ftmd_service *s = *state;
+    const char *a = "{\"r\":0.05,\"fe\":0.5}";
+    ftmd_service_reply r1 = ask(s, "POST", "/design", a, NULL);
+    ftmd_service_reply r2 = ask(s, "POST", "/design", a, NULL);
+    assert_int_equal(r2.status, 200);
+    assert_string_equal(r2.content_type, "application/json");
+    assert_string_equal(r2.label, "/design");
+    assert_ptr_equal(r2.body, r1.body);
+    assert_string_equal(r2.etag, r1.etag);
+    ftmd_cache_stats st;
+    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
+    assert_int_equal(st.hits, 1);
+    assert_int_equal(st.misses, 1);
+    assert_int_equal(st.entries, 2);
+    /* The same bytes sent to another endpoint are not its answer. */
+    ftmd_service_reply r3 = ask(s, "POST", "/response", a, NULL);
+    assert_ptr_not_equal(r3.body, r1.body);
+    ftmd_service_reply_free(&r1);
+    ftmd_service_reply_free(&r2);
+    ftmd_service_reply_free(&r3);
+}
+
 static void refusals_are_not_cached(void **state)
 {
     ftmd_service *s = *state;
@@ -176,6 +203,7 @@ int main(void)
         T(wrong_method_is_405_with_allow),
         T(head_is_answered_like_get),
         T(compute_answers_as_the_api_and_caches),
+        T(a_byte_identical_repeat_is_the_stored_answer),
         T(refusals_are_not_cached),
         T(if_none_match_gives_304_on_get_only),
         T(draining_turns_readyz_and_late_work_into_503),
