@@ -7,7 +7,14 @@
  * integer is therefore decided exactly unless the fraction lies within 1e-6
  * of one half; those values (ties included, e.g. 1000000000005), values
  * beyond the table and platforms without a 64-bit long double take
- * snprintf("%.12g"), the reference itself. */
+ * snprintf("%.12g"), the reference itself.
+ *
+ * Before that, the same in double arithmetic where 10^p is exact in a
+ * double (|p| <= 22): x·10^p below 2^40 has an error of half an ulp, at
+ * most 2^-14, so the rounding is decided exactly unless the fraction lies
+ * within 1e-4 of one half (then the extended path decides).  The x87
+ * operations of the extended path were most of the time of an uncached
+ * answer's numbers. */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -63,6 +70,40 @@ static long double scale10(double x, int p)
                   : (long double)x / pow10_exact[-p];
 }
 
+static const double pow10_double[] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+#define POW10_DOUBLE_MAX 22
+
+static double scale10_double(double x, int p)
+{
+    return p >= 0 ? x * pow10_double[p] : x / pow10_double[-p];
+}
+
+/* real_digits for floor(log10 x) = k or k + 1 in double arithmetic; 0
+ * when |p| is beyond the table or the rounding is too close to call. */
+static int real_digits_double(double x, int k, uint64_t *digits, int *exp10)
+{
+    if (DIGITS - 1 - k > POW10_DOUBLE_MAX ||
+        DIGITS - 1 - k < -POW10_DOUBLE_MAX + 1)
+        return 0;
+    double y = scale10_double(x, DIGITS - 1 - k);
+    if (y >= 1e12) /* exact: 1e12 is a double, rounding is monotonic */
+        y = scale10_double(x, DIGITS - 1 - ++k);
+    uint64_t n = (uint64_t)y;
+    double frac = y - (double)n; /* exact */
+    if (fabs(frac - 0.5) < 1e-4)
+        return 0;
+    n += frac > 0.5;
+    if (n == 1000000000000u)
+        n = 100000000000u, k++;
+    if (n < 100000000000u)
+        return 0;
+    *digits = n;
+    *exp10 = k;
+    return 1;
+}
+
 /* The 12 correctly rounded significant digits of x > 0 as an integer in
  * [1e11, 1e12) and the decimal exponent of its first digit; 0 when the
  * rounding is too close to call here. */
@@ -76,6 +117,8 @@ static int real_digits(double x, uint64_t *digits, int *exp10)
     /* floor(e2·log10 2) = floor(log10 x) or one less */
     double l = e2 * 0.30102999566398120;
     int k = (int)l - (l < (int)l);
+    if (real_digits_double(x, k, digits, exp10))
+        return 1;
     if (DIGITS - 1 - k > POW10_MAX || DIGITS - 1 - k < -POW10_MAX + 1)
         return 0;
     long double y = scale10(x, DIGITS - 1 - k);
@@ -299,6 +342,12 @@ char *fapi_json_text(const json_t *root, const json_t *const *verbatim,
                      size_t n_verbatim, size_t *length)
 {
     text_buf b = {.verbatim = verbatim, .n_verbatim = n_verbatim};
+    /* The arrays are most of an answer: room for them at once, rather than
+     * a copy of the text at every doubling. */
+    size_t arrays = 0;
+    for (size_t i = 0; i < n_verbatim; i++)
+        arrays += json_string_length(verbatim[i]);
+    text_reserve(&b, arrays + 4096);
     if (root)
         text_value(&b, root);
     text_put(&b, "\n", 2);

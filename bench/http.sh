@@ -18,7 +18,7 @@ DURATION=${HTTP_BENCH_SECONDS:-5}
 CONNS=${HTTP_BENCH_CONNECTIONS:-64}
 HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
-SRV_PID= NGX_PID=
+SRV_PID='' NGX_PID=''
 cleanup() {
     [ -n "$SRV_PID" ] && kill "$SRV_PID" 2>/dev/null && wait "$SRV_PID" 2>/dev/null
     [ -n "$NGX_PID" ] && kill "$NGX_PID" 2>/dev/null

@@ -40,7 +40,7 @@ ftmd_body *ftmd_body_static(const void *data, size_t length)
 void ftmd_body_tag(ftmd_body *b)
 {
     snprintf(b->etag, sizeof b->etag, "\"%016llx\"",
-             (unsigned long long)(ftmd_hash(b->data, b->length) ^
+             (unsigned long long)(ftmd_hash_words(b->data, b->length) ^
                                   ftmd_hash(ftmd_version(),
                                             strlen(ftmd_version()))));
 }

@@ -31,8 +31,8 @@ ftmd_body *ftmd_body_adopt(char *data, size_t length, ftmd_budget *budget);
 /* Bytes that outlive every body (an embedded asset): not copied. */
 ftmd_body *ftmd_body_static(const void *data, size_t length);
 
-/* Sets b->etag from a hash of the bytes and of the version (FNV-1a,
- * server/hash.h): answers are deterministic for one build only.  Done once
+/* Sets b->etag from a hash of the bytes (word-wise FNV-1a) and of the
+ * version (FNV-1a, server/hash.h): answers are deterministic for one build only.  Done once
  * when the body is made, never per answer sent. */
 void ftmd_body_tag(ftmd_body *b);
 

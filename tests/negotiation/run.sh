@@ -94,19 +94,23 @@ for p in healthz readyz metrics; do
 done
 
 # ------------------------------------------------- the versioned ETag
-# server/body.h: FNV-1a 64 of the body XOR FNV-1a 64 of the version, so
+# server/body.h: FNV-1a 64 of the body's 8-byte little-endian words and
+# then its last bytes, XOR FNV-1a 64 of the version, so
 # that a new build's answers get new tags even where the bytes are equal.
 version=$("$CLI" --version | sed 's/^ftmd //')
 etag=$(header "$TMP/plain.h" ETag)
 want_tag=$("$PY" -c '
 import sys
-def fnv(b):
-    h = 14695981039346656037
-    for x in b:
+def fnv(units, h=14695981039346656037):
+    for x in units:
         h = ((h ^ x) * 1099511628211) % 2**64
     return h
+def fnv_words(b):
+    n = len(b) - len(b) % 8
+    words = [int.from_bytes(b[i:i + 8], "little") for i in range(0, n, 8)]
+    return fnv(b[n:], fnv(words))
 body = open(sys.argv[1], "rb").read()
-print("\"%016x\"" % (fnv(body) ^ fnv(sys.argv[2].encode())))' "$TMP/want.json" "$version")
+print("\"%016x\"" % (fnv_words(body) ^ fnv(sys.argv[2].encode())))' "$TMP/want.json" "$version")
 check "the ETag hashes the body and the version ($want_tag)" test "$etag" = "$want_tag"
 
 stop_server
