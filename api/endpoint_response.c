@@ -55,9 +55,14 @@ static ftmd_status equivalent_peak(const fapi_input *in, const ftmd_point *pt,
     if (s && w) {
         double *y = w + in->n;
         size_t m = 0;
-        for (size_t i = 0; i < in->n; i++)
+        int ascending = 1;
+        for (size_t i = 0; i < in->n; i++) {
             s[i] = (sample){in->omega[i], pt[i].y1};
-        qsort(s, in->n, sizeof *s, by_omega);
+            ascending &= i == 0 || s[i].omega >= s[i - 1].omega;
+        }
+        /* A range (the usual request) is in order already. */
+        if (!ascending)
+            qsort(s, in->n, sizeof *s, by_omega);
         for (size_t i = 0; i < in->n; i++)
             if (m == 0 || s[i].omega > w[m - 1]) {
                 w[m] = s[i].omega;

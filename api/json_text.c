@@ -138,7 +138,10 @@ static int real_digits(double x, uint64_t *digits, int *exp10)
     return 1;
 }
 
-/* "%.12g" of the digits d[0..11] (exponent x10), with the touch-ups. */
+/* "%.12g" of the digits d[0..11] (exponent x10), with the touch-ups.  d has
+ * DIGITS more bytes after them and buf room for FAPI_JSON_REAL_MAX - 1: the
+ * digits are copied DIGITS at a time (a constant size, no call), the text
+ * ending where it should. */
 static size_t real_layout(char *buf, const char *d, int x10)
 {
     int last = DIGITS - 1; /* last significant digit after stripping zeros */
@@ -154,21 +157,19 @@ static size_t real_layout(char *buf, const char *d, int x10)
         }
         p += sprintf(p, "e%d", x10);
     } else if (x10 >= 0) { /* ddd.ddd; at least one decimal (".0") */
-        memcpy(p, d, (size_t)x10 + 1);
+        memcpy(p, d, DIGITS);
         p += x10 + 1;
         *p++ = '.';
         if (last > x10) {
-            memcpy(p, d + x10 + 1, (size_t)(last - x10));
+            memcpy(p, d + x10 + 1, DIGITS);
             p += last - x10;
         } else {
             *p++ = '0';
         }
-    } else { /* 0.000ddd */
-        *p++ = '0';
-        *p++ = '.';
-        for (int i = -1; i > x10; i--)
-            *p++ = '0';
-        memcpy(p, d, (size_t)last + 1);
+    } else { /* 0.000ddd: "0." and -x10 - 1 zeros */
+        memcpy(p, "0.000", 5);
+        p += 1 - x10;
+        memcpy(p, d, DIGITS);
         p += last + 1;
     }
     *p = '\0';
@@ -189,12 +190,16 @@ size_t fapi_json_real(char *buf, double v)
     int x10;
     if (v == 0 || !real_digits(fabs(v), &n, &x10))
         return real_reference(buf, v);
-    char d[DIGITS];
-    /* two halves of 6 digits each, in 32-bit arithmetic */
+    char d[2 * DIGITS] = {0}; /* the digits, and room for real_layout */
+    /* two halves of 6 digits each, in 32-bit arithmetic, each split in a
+     * tree (no chain of divisions) */
     uint32_t half[2] = {(uint32_t)(n / 1000000), (uint32_t)(n % 1000000)};
-    for (int h = 0; h < 2; h++)
-        for (int i = 4; i >= 0; i -= 2, half[h] /= 100)
-            memcpy(d + 6 * h + i, two_digits + 2 * (half[h] % 100), 2);
+    for (int h = 0; h < 2; h++) {
+        uint32_t top = half[h] / 10000, rest = half[h] % 10000;
+        memcpy(d + 6 * h, two_digits + 2 * top, 2);
+        memcpy(d + 6 * h + 2, two_digits + 2 * (rest / 100), 2);
+        memcpy(d + 6 * h + 4, two_digits + 2 * (rest % 100), 2);
+    }
     size_t sign = v < 0;
     if (sign)
         buf[0] = '-';
