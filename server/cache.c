@@ -60,6 +60,15 @@ void ftmd_cache_free(ftmd_cache *c)
     free(c);
 }
 
+/* The word-wise hash (a raw key is a whole request body), its high half
+ * folded into the low bits that pick the bucket: a word's high bytes only
+ * reach the high bits of the state. */
+static uint64_t key_hash(const void *key, size_t key_length)
+{
+    uint64_t h = ftmd_hash_words(key, key_length);
+    return h ^ h >> 32;
+}
+
 static size_t key_cost(size_t key_length)
 {
     return sizeof(entry) + key_length + 1;
@@ -157,7 +166,7 @@ static void maybe_grow(ftmd_cache *c)
 static ftmd_body *lookup(ftmd_cache *c, const void *key, size_t key_length,
                          int count_miss)
 {
-    uint64_t h = ftmd_hash(key, key_length);
+    uint64_t h = key_hash(key, key_length);
     pthread_mutex_lock(&c->lock);
     entry *e = *slot_of(c, h, key, key_length);
     ftmd_body *b = NULL;
@@ -192,7 +201,7 @@ int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
     entry *e = malloc(sizeof(entry) + key_length + 1);
     if (!e)
         return 0;
-    e->hash = ftmd_hash(key, key_length);
+    e->hash = key_hash(key, key_length);
     e->key_length = key_length;
     e->body = ftmd_body_ref(body);
     memcpy(e->data, key, key_length);

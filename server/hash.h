@@ -1,5 +1,5 @@
-/* FNV-1a, 64 bits: the cache's bucket hash; and its word-wise form, the
- * ETag of an answer.  Not cryptographic; an ETag only has to change when
+/* FNV-1a, 64 bits, and its word-wise form: the ETag of an answer and the
+ * cache's bucket hash.  Not cryptographic; an ETag only has to change when
  * the body does. */
 #ifndef FTMD_SERVER_HASH_H
 #define FTMD_SERVER_HASH_H
