@@ -5,7 +5,8 @@
 #   healthz            GET /healthz
 # against nginx serving, from a static file, the identical bytes of the
 # response (for both response lines) and of /healthz.  Prints one JSON line
-# per bench with both rates and the ratio, then the server's memory.
+# per bench with both rates, the ratio and each server's CPU time per request,
+# then the server's memory.
 # Each ftmd rate is measured right after nginx's rate for the same bytes, so
 # that both see the same load of a shared machine.
 # usage: bench/http.sh BUILD_DIR    (every server on 127.0.0.1 only)
@@ -71,17 +72,34 @@ for _ in $(seq 100); do curl -sf "http://127.0.0.1:$NGX_PORT/healthz" >/dev/null
 curl -sf "http://127.0.0.1:$NGX_PORT/response.json" | cmp -s - "$TMP/www/response.json" \
     || { echo "http.sh: nginx does not serve the response" >&2; exit 1; }
 
-# wrk's rate; its lua scripts get the body in the environment.
-rate() { wrk -t1 -c"$CONNS" -d"${DURATION}s" "$@" | sed -n 's/^Requests\/sec:[[:space:]]*//p'; }
+# wrk's rate and the CPU time the server's processes took per request
+# (microseconds: a figure the load of a shared machine moves much less than
+# the rate); its lua scripts get the body in the environment.
+NGX_PIDS="$NGX_PID $(ps -o pid= --ppid "$NGX_PID" | tr '\n' ' ')"
+ticks() { for p in "$@"; do cut -d' ' -f14,15 "/proc/$p/stat"; done | awk '{ t += $1 + $2 } END { print t }'; }
+rate() { # "pids" wrk-options-and-url...: prints rate and cpu-us/request
+    pids=$1
+    shift
+    # shellcheck disable=SC2086 # a list of pids
+    t0=$(ticks $pids)
+    out=$(wrk -t1 -c"$CONNS" -d"${DURATION}s" "$@")
+    # shellcheck disable=SC2086
+    t1=$(ticks $pids)
+    echo "$out" | awk -v dt=$((t1 - t0)) -v hz="$(getconf CLK_TCK)" '
+        / requests in / { n = $1 } /^Requests\/sec:/ { r = $2 }
+        END { printf "%s %.1f\n", r, n ? dt * 1e6 / hz / n : 0 }'
+}
 export FTMD_BENCH_BODY="$REQ"
-line() { # name ftmd-rate nginx-rate
-    printf '{"bench": "%s", "ftmd_rps": %s, "nginx_rps": %s, "ratio": %s}\n' "$1" "$2" "$3" \
-        "$(awk "BEGIN { printf \"%.3f\", $2 / $3 }")"
+line() { # name "ftmd-rate ftmd-cpu" "nginx-rate nginx-cpu"
+    # shellcheck disable=SC2086 # two words each
+    set -- "$1" $2 $3
+    printf '{"bench": "%s", "ftmd_rps": %s, "nginx_rps": %s, "ratio": %s, "ftmd_cpu_us_per_request": %s, "nginx_cpu_us_per_request": %s}\n' \
+        "$1" "$2" "$4" "$(awk "BEGIN { printf \"%.3f\", $2 / $4 }")" "$3" "$5"
 }
 pair() { # name nginx-path wrk-options-and-ftmd-url...
-    name=$1 ngx=$(rate "http://127.0.0.1:$NGX_PORT/$2")
+    name=$1 ngx=$(rate "$NGX_PIDS" "http://127.0.0.1:$NGX_PORT/$2")
     shift 2
-    line "$name" "$(rate "$@")" "$ngx"
+    line "$name" "$(rate "$SRV_PID" "$@")" "$ngx"
 }
 pair response_cached response.json -s "$HERE/wrk-post.lua" "$URL/response"
 pair response_uncached response.json -s "$HERE/wrk-post-uncached.lua" "$URL/response"
