@@ -39,7 +39,8 @@ jq -s -r '
          ns("time_domain_sweep_1thread") / ns("time_domain_sweep_2threads"); 1.8)]
   + ($all | map(select(.ratio))
      | map(row("HTTP \(.bench), rate / nginx"; .ratio;
-               (if .bench == "response_uncached" then 0.15 else 0.5 end))))
+               {"response_cached": 1.0, "response_uncached": 0.3,
+                "healthz": 1.2}[.bench]))))
   + ($all | map(select(.bench == "server_memory"))
      | map("server idle RSS \(.idle_rss_kib / 1024 * 10 | round / 10) MiB (target <= 10), peak under load \(.peak_rss_kib / 1024 | round) MiB (cache 64 MiB)"))
   | .[]' "$OUT"
