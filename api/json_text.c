@@ -7,7 +7,14 @@
  * integer is therefore decided exactly unless the fraction lies within 1e-6
  * of one half; those values (ties included, e.g. 1000000000005), values
  * beyond the table and platforms without a 64-bit long double take
- * snprintf("%.12g"), the reference itself. */
+ * snprintf("%.12g"), the reference itself.
+ *
+ * Before that, the same in double arithmetic where 10^p is exact in a
+ * double (|p| <= 22): x·10^p below 2^40 has an error of half an ulp, at
+ * most 2^-14, so the rounding is decided exactly unless the fraction lies
+ * within 1e-4 of one half (then the extended path decides).  The x87
+ * operations of the extended path were most of the time of an uncached
+ * answer's numbers. */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -63,6 +70,40 @@ static long double scale10(double x, int p)
                   : (long double)x / pow10_exact[-p];
 }
 
+static const double pow10_double[] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+#define POW10_DOUBLE_MAX 22
+
+static double scale10_double(double x, int p)
+{
+    return p >= 0 ? x * pow10_double[p] : x / pow10_double[-p];
+}
+
+/* real_digits for floor(log10 x) = k or k + 1 in double arithmetic; 0
+ * when |p| is beyond the table or the rounding is too close to call. */
+static int real_digits_double(double x, int k, uint64_t *digits, int *exp10)
+{
+    if (DIGITS - 1 - k > POW10_DOUBLE_MAX ||
+        DIGITS - 1 - k < -POW10_DOUBLE_MAX + 1)
+        return 0;
+    double y = scale10_double(x, DIGITS - 1 - k);
+    if (y >= 1e12) /* exact: 1e12 is a double, rounding is monotonic */
+        y = scale10_double(x, DIGITS - 1 - ++k);
+    uint64_t n = (uint64_t)y;
+    double frac = y - (double)n; /* exact */
+    if (fabs(frac - 0.5) < 1e-4)
+        return 0;
+    n += frac > 0.5;
+    if (n == 1000000000000u)
+        n = 100000000000u, k++;
+    if (n < 100000000000u)
+        return 0;
+    *digits = n;
+    *exp10 = k;
+    return 1;
+}
+
 /* The 12 correctly rounded significant digits of x > 0 as an integer in
  * [1e11, 1e12) and the decimal exponent of its first digit; 0 when the
  * rounding is too close to call here. */
@@ -76,6 +117,8 @@ static int real_digits(double x, uint64_t *digits, int *exp10)
     /* floor(e2·log10 2) = floor(log10 x) or one less */
     double l = e2 * 0.30102999566398120;
     int k = (int)l - (l < (int)l);
+    if (real_digits_double(x, k, digits, exp10))
+        return 1;
     if (DIGITS - 1 - k > POW10_MAX || DIGITS - 1 - k < -POW10_MAX + 1)
         return 0;
     long double y = scale10(x, DIGITS - 1 - k);
@@ -95,7 +138,10 @@ static int real_digits(double x, uint64_t *digits, int *exp10)
     return 1;
 }
 
-/* "%.12g" of the digits d[0..11] (exponent x10), with the touch-ups. */
+/* "%.12g" of the digits d[0..11] (exponent x10), with the touch-ups.  d has
+ * DIGITS more bytes after them and buf room for FAPI_JSON_REAL_MAX - 1: the
+ * digits are copied DIGITS at a time (a constant size, no call), the text
+ * ending where it should. */
 static size_t real_layout(char *buf, const char *d, int x10)
 {
     int last = DIGITS - 1; /* last significant digit after stripping zeros */
@@ -111,21 +157,19 @@ static size_t real_layout(char *buf, const char *d, int x10)
         }
         p += sprintf(p, "e%d", x10);
     } else if (x10 >= 0) { /* ddd.ddd; at least one decimal (".0") */
-        memcpy(p, d, (size_t)x10 + 1);
+        memcpy(p, d, DIGITS);
         p += x10 + 1;
         *p++ = '.';
         if (last > x10) {
-            memcpy(p, d + x10 + 1, (size_t)(last - x10));
+            memcpy(p, d + x10 + 1, DIGITS);
             p += last - x10;
         } else {
             *p++ = '0';
         }
-    } else { /* 0.000ddd */
-        *p++ = '0';
-        *p++ = '.';
-        for (int i = -1; i > x10; i--)
-            *p++ = '0';
-        memcpy(p, d, (size_t)last + 1);
+    } else { /* 0.000ddd: "0." and -x10 - 1 zeros */
+        memcpy(p, "0.000", 5);
+        p += 1 - x10;
+        memcpy(p, d, DIGITS);
         p += last + 1;
     }
     *p = '\0';
@@ -146,12 +190,16 @@ size_t fapi_json_real(char *buf, double v)
     int x10;
     if (v == 0 || !real_digits(fabs(v), &n, &x10))
         return real_reference(buf, v);
-    char d[DIGITS];
-    /* two halves of 6 digits each, in 32-bit arithmetic */
+    char d[2 * DIGITS] = {0}; /* the digits, and room for real_layout */
+    /* two halves of 6 digits each, in 32-bit arithmetic, each split in a
+     * tree (no chain of divisions) */
     uint32_t half[2] = {(uint32_t)(n / 1000000), (uint32_t)(n % 1000000)};
-    for (int h = 0; h < 2; h++)
-        for (int i = 4; i >= 0; i -= 2, half[h] /= 100)
-            memcpy(d + 6 * h + i, two_digits + 2 * (half[h] % 100), 2);
+    for (int h = 0; h < 2; h++) {
+        uint32_t top = half[h] / 10000, rest = half[h] % 10000;
+        memcpy(d + 6 * h, two_digits + 2 * top, 2);
+        memcpy(d + 6 * h + 2, two_digits + 2 * (rest / 100), 2);
+        memcpy(d + 6 * h + 4, two_digits + 2 * (rest % 100), 2);
+    }
     size_t sign = v < 0;
     if (sign)
         buf[0] = '-';
@@ -299,6 +347,12 @@ char *fapi_json_text(const json_t *root, const json_t *const *verbatim,
                      size_t n_verbatim, size_t *length)
 {
     text_buf b = {.verbatim = verbatim, .n_verbatim = n_verbatim};
+    /* The arrays are most of an answer: room for them at once, rather than
+     * a copy of the text at every doubling. */
+    size_t arrays = 0;
+    for (size_t i = 0; i < n_verbatim; i++)
+        arrays += json_string_length(verbatim[i]);
+    text_reserve(&b, arrays + 4096);
     if (root)
         text_value(&b, root);
     text_put(&b, "\n", 2);

@@ -5,15 +5,21 @@
 #   healthz            GET /healthz
 # against nginx serving, from a static file, the identical bytes of the
 # response (for both response lines) and of /healthz.  Prints one JSON line
-# per bench with both rates and the ratio, then the server's memory.
+# per bench with both rates, the ratio and each server's CPU time per request,
+# then the server's memory.
+# Each ftmd rate is measured right after nginx's rate for the same bytes, so
+# that both see the same load of a shared machine.
 # usage: bench/http.sh BUILD_DIR    (every server on 127.0.0.1 only)
+#   HTTP_BENCH_CONNECTIONS  wrk's connections (64, as in issue 12's targets)
+#   HTTP_BENCH_SECONDS      each measurement's length (5)
+#   HTTP_BENCH_SERVER_ARGS  more ftmd-server options (e.g. --io-threads 1)
 set -eu
 BUILD=${1:-build}
 DURATION=${HTTP_BENCH_SECONDS:-5}
-CONNS=${HTTP_BENCH_CONNECTIONS:-16}
+CONNS=${HTTP_BENCH_CONNECTIONS:-64}
 HERE=$(cd "$(dirname "$0")" && pwd)
 TMP=$(mktemp -d)
-SRV_PID= NGX_PID=
+SRV_PID='' NGX_PID=''
 cleanup() {
     [ -n "$SRV_PID" ] && kill "$SRV_PID" 2>/dev/null && wait "$SRV_PID" 2>/dev/null
     [ -n "$NGX_PID" ] && kill "$NGX_PID" 2>/dev/null
@@ -23,7 +29,8 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 # Waits until the server prints its address; sets PORT.
-"$BUILD/ftmd-server" --port 0 --quiet > "$TMP/srv.out" 2> "$TMP/srv.err" &
+# shellcheck disable=SC2086 # the options are words
+"$BUILD/ftmd-server" --port 0 --quiet ${HTTP_BENCH_SERVER_ARGS:-} > "$TMP/srv.out" 2> "$TMP/srv.err" &
 SRV_PID=$!
 for _ in $(seq 100); do grep -q listening "$TMP/srv.out" 2>/dev/null && break; sleep 0.05; done
 PORT=$(sed -n 's|.*:\([0-9]*\)/$|\1|p' "$TMP/srv.out")
@@ -65,16 +72,37 @@ for _ in $(seq 100); do curl -sf "http://127.0.0.1:$NGX_PORT/healthz" >/dev/null
 curl -sf "http://127.0.0.1:$NGX_PORT/response.json" | cmp -s - "$TMP/www/response.json" \
     || { echo "http.sh: nginx does not serve the response" >&2; exit 1; }
 
-# wrk's rate; its lua scripts get the body in the environment.
-rate() { wrk -t1 -c"$CONNS" -d"${DURATION}s" "$@" | sed -n 's/^Requests\/sec:[[:space:]]*//p'; }
-export FTMD_BENCH_BODY="$REQ"
-line() { # name ftmd-rate nginx-rate
-    printf '{"bench": "%s", "ftmd_rps": %s, "nginx_rps": %s, "ratio": %s}\n' "$1" "$2" "$3" \
-        "$(awk "BEGIN { printf \"%.3f\", $2 / $3 }")"
+# wrk's rate and the CPU time the server's processes took per request
+# (microseconds: a figure the load of a shared machine moves much less than
+# the rate); its lua scripts get the body in the environment.
+NGX_PIDS="$NGX_PID $(ps -o pid= --ppid "$NGX_PID" | tr '\n' ' ')"
+ticks() { for p in "$@"; do cut -d' ' -f14,15 "/proc/$p/stat"; done | awk '{ t += $1 + $2 } END { print t }'; }
+rate() { # "pids" wrk-options-and-url...: prints rate and cpu-us/request
+    pids=$1
+    shift
+    # shellcheck disable=SC2086 # a list of pids
+    t0=$(ticks $pids)
+    out=$(wrk -t1 -c"$CONNS" -d"${DURATION}s" "$@")
+    # shellcheck disable=SC2086
+    t1=$(ticks $pids)
+    echo "$out" | awk -v dt=$((t1 - t0)) -v hz="$(getconf CLK_TCK)" '
+        / requests in / { n = $1 } /^Requests\/sec:/ { r = $2 }
+        END { printf "%s %.1f\n", r, n ? dt * 1e6 / hz / n : 0 }'
 }
-NGX_RESP=$(rate "http://127.0.0.1:$NGX_PORT/response.json")
-line response_cached "$(rate -s "$HERE/wrk-post.lua" "$URL/response")" "$NGX_RESP"
-line response_uncached "$(rate -s "$HERE/wrk-post-uncached.lua" "$URL/response")" "$NGX_RESP"
-line healthz "$(rate "$URL/healthz")" "$(rate "http://127.0.0.1:$NGX_PORT/healthz")"
+export FTMD_BENCH_BODY="$REQ"
+line() { # name "ftmd-rate ftmd-cpu" "nginx-rate nginx-cpu"
+    # shellcheck disable=SC2086 # two words each
+    set -- "$1" $2 $3
+    printf '{"bench": "%s", "ftmd_rps": %s, "nginx_rps": %s, "ratio": %s, "ftmd_cpu_us_per_request": %s, "nginx_cpu_us_per_request": %s}\n' \
+        "$1" "$2" "$4" "$(awk "BEGIN { printf \"%.3f\", $2 / $4 }")" "$3" "$5"
+}
+pair() { # name nginx-path wrk-options-and-ftmd-url...
+    name=$1 ngx=$(rate "$NGX_PIDS" "http://127.0.0.1:$NGX_PORT/$2")
+    shift 2
+    line "$name" "$(rate "$SRV_PID" "$@")" "$ngx"
+}
+pair response_cached response.json -s "$HERE/wrk-post.lua" "$URL/response"
+pair response_uncached response.json -s "$HERE/wrk-post-uncached.lua" "$URL/response"
+pair healthz healthz "$URL/healthz"
 printf '{"bench": "server_memory", "idle_rss_kib": %s, "rss_after_load_kib": %s, "peak_rss_kib": %s, "response_bytes": %s}\n' \
     "$IDLE" "$(kib VmRSS)" "$(kib VmHWM)" "$(wc -c < "$TMP/www/response.json")"

@@ -20,6 +20,7 @@ static ftmd_body *make(const char *data, char *owned, size_t length,
     b->owned = owned;
     b->budget = budget;
     b->etag[0] = '\0';
+    b->cache_entries = 0;
     atomic_init(&b->variants, NULL);
     if (budget)
         ftmd_budget_charge(budget, length);
@@ -39,7 +40,7 @@ ftmd_body *ftmd_body_static(const void *data, size_t length)
 void ftmd_body_tag(ftmd_body *b)
 {
     snprintf(b->etag, sizeof b->etag, "\"%016llx\"",
-             (unsigned long long)(ftmd_hash(b->data, b->length) ^
+             (unsigned long long)(ftmd_hash_words(b->data, b->length) ^
                                   ftmd_hash(ftmd_version(),
                                             strlen(ftmd_version()))));
 }
