@@ -263,12 +263,16 @@ static int client_gone(MHD_socket fd)
  * goes on), rather than at a deadline. */
 static void peer_closed(ftmd_http *h, conn *k)
 {
-    if (k->cut || !client_gone(k->fd))
+    int waiting = k->phase == PHASE_WAIT;
+    /* Acted on already (a close seen mid-request may be waited on later):
+     * no peek every sweep. */
+    if (k->cut || (waiting ? k->x && atomic_load(&k->x->stop) : k->nudged) ||
+        !client_gone(k->fd))
         return;
-    if (k->phase == PHASE_WAIT) {
+    if (waiting) {
         if (k->x && (k->x->pending || k->x->batching))
             exchange_stop(h, k->x, "client-gone");
-    } else if (!k->nudged) {
+    } else {
         shutdown(k->fd, SHUT_RD);
         k->nudged = 1;
     }
