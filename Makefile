@@ -3,28 +3,40 @@
 
 CC      ?= cc
 BUILD   ?= build
-VERSION := $(shell sed -n 's/^\#define FTMD_VERSION_STRING "\(.*\)"/\1/p' core/ftmd.h)
+VERSION := $(shell sed -n 's/^\#define FTMD_VERSION_STRING "\(.*\)"/\1/p' core/include/ftmd.h)
 
 # ---- Debian packages (the lists are in scripts/install-deps) ----------------
 # `make deps` installs what building and running the server needs; `make
 # test-deps` adds the test toolchain and the npm packages of package-lock.json.
-# Every goal but those in DEPS_FREE does it by itself, once per build
-# directory: the stamp is an included makefile, and after make has remade one
-# it reads this file again from the top, so the pkg-config calls below see the
-# packages just installed.  Goals that build the unit tests need the test
-# toolchain, any other only the runtime list.  make remakes included makefiles
-# even under -n, -q and -t: there the stamp is left out.
-DEPS_FREE  := clean help deps test-deps fresh-check uninstall
-DEPS_TEST  := all test fuzz fuzz-build $(BUILD)/tests/%
-DEPS_GOALS := $(filter-out $(DEPS_FREE),$(or $(MAKECMDGOALS),all))
-DEPS_DRY   := $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS))))
-DEPS_STAMP := $(BUILD)/.deps-$(if $(filter $(DEPS_TEST),$(DEPS_GOALS)),test,run).mk
-ifneq ($(DEPS_GOALS),)
+# The README's two commands, `make run` and `make test`, do it by themselves,
+# once per build directory: the stamp is an included makefile, and after make
+# has remade one it reads this file again from the top, so the pkg-config
+# calls below see the packages just installed.  `make test` needs the test
+# toolchain, `make run` only the runtime list.  make remakes included
+# makefiles even under -n, -q and -t: there the stamp is left out.
+# Every other goal installs nothing: a library it needs that is missing stops
+# it before compiling, in one line that names the target installing it.
+DEPS_FREE    := clean help deps test-deps fresh-check uninstall
+DEPS_INSTALL := run test
+DEPS_TEST    := all test fuzz fuzz-build $(BUILD)/tests/%
+DEPS_GOALS   := $(filter-out $(DEPS_FREE),$(or $(MAKECMDGOALS),all))
+DEPS_DRY     := $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS))))
+DEPS_KIND    := $(if $(filter $(DEPS_TEST),$(DEPS_GOALS)),test,run)
+DEPS_STAMP   := $(BUILD)/.deps-$(DEPS_KIND).mk
+ifneq ($(filter $(DEPS_INSTALL),$(DEPS_GOALS)),)
 ifeq ($(strip $(DEPS_DRY)),)
 ifeq ($(wildcard $(DEPS_STAMP)),)
 $(info ftmd: checking the Debian packages first; until then pkg-config may be missing)
 endif
 include $(DEPS_STAMP)
+endif
+else ifneq ($(DEPS_GOALS),)
+# The pkg-config names of the libraries (scripts/install-deps lists the
+# Debian packages that bring them).
+DEPS_PC      := libmicrohttpd jansson nlopt zlib $(if $(filter test,$(DEPS_KIND)),cmocka)
+DEPS_MISSING := $(strip $(if $(shell command -v pkg-config),$(foreach p,$(DEPS_PC),$(if $(shell pkg-config --exists $p && echo y),,$p)),pkg-config))
+ifneq ($(DEPS_MISSING),)
+$(error ftmd: missing $(DEPS_MISSING): run `make $(if $(filter cmocka,$(DEPS_MISSING)),test-deps,deps)` first (root or sudo))
 endif
 endif
 $(BUILD)/.deps-%.mk: scripts/install-deps
@@ -52,7 +64,14 @@ help:
 	@echo 'make test-deps    the Debian packages and npm packages that make test needs'
 	@echo 'make fresh-check  the README commands on a bare Debian 12 (debootstrap; root)'
 	@echo 'make generated    the OpenAPI document, hostile cases and api.md ranges, from the code'
-	@echo 'make bench | fuzz | install | uninstall | clean'
+	@echo 'make battery      the designs of every optimiser against dense exact sweeps (minutes)'
+	@echo 'make bench        the core benchmarks (build/ftmd-bench); make bench-peers: beside numpy, scipy, nginx'
+	@echo 'make figures      docs/validation/: the validation report'"'"'s data and pictures'
+	@echo 'make openapi      refresh the committed api/openapi.json'
+	@echo 'make fuzz         the libFuzzer targets, FUZZ_SECONDS each (fuzz-build: build them only)'
+	@echo 'make install      programs, library, header, pkg-config file, man pages, Python client (PREFIX, DESTDIR)'
+	@echo 'make python-wheel the Python client as a wheel in $(BUILD)/python (python3-build)'
+	@echo 'make uninstall | install-python | uninstall-python | clean'
 .DEFAULT_GOAL := all
 # -----------------------------------------------------------------------------
 
@@ -73,17 +92,19 @@ DEPFLAGS := -MMD -MP
 LINK_DEPFLAGS = -MMD -MP -MF $(BUILD)/deps/$(notdir $@).d
 
 # The layers, each seeing only what it may use (docs/architecture.md):
-# core/ its own headers and NLopt; api/ adds its headers and jansson; only
-# server/ sees libmicrohttpd.  tests/layers/run.sh proves it.
-NLOPT_CFLAGS   := $(shell pkg-config --cflags nlopt)
-NLOPT_LIBS     := $(shell pkg-config --libs nlopt)
-JANSSON_CFLAGS := $(shell pkg-config --cflags jansson)
-JANSSON_LIBS   := $(shell pkg-config --libs jansson)
-MHD_CFLAGS     := $(shell pkg-config --cflags libmicrohttpd)
-MHD_LIBS       := $(shell pkg-config --libs libmicrohttpd)
-TEST_LIBS      := $(shell pkg-config --libs cmocka)
-CORE_CFLAGS    := -Icore $(NLOPT_CFLAGS)
-API_CFLAGS     := $(CORE_CFLAGS) -Iapi $(JANSSON_CFLAGS)
+# core/ its own headers and NLopt; the layers above only the core's public
+# header (core/include/); api/ adds its headers and jansson; only server/
+# sees libmicrohttpd.  tests/layers/run.sh proves it.
+NLOPT_CFLAGS   := $(shell pkg-config --cflags nlopt 2>/dev/null)
+NLOPT_LIBS     := $(shell pkg-config --libs nlopt 2>/dev/null)
+JANSSON_CFLAGS := $(shell pkg-config --cflags jansson 2>/dev/null)
+JANSSON_LIBS   := $(shell pkg-config --libs jansson 2>/dev/null)
+MHD_CFLAGS     := $(shell pkg-config --cflags libmicrohttpd 2>/dev/null)
+MHD_LIBS       := $(shell pkg-config --libs libmicrohttpd 2>/dev/null)
+TEST_LIBS      := $(shell pkg-config --libs cmocka 2>/dev/null)
+PUBLIC_CFLAGS  := -Icore/include
+CORE_CFLAGS    := $(PUBLIC_CFLAGS) -Icore $(NLOPT_CFLAGS)
+API_CFLAGS     := $(PUBLIC_CFLAGS) -Iapi $(JANSSON_CFLAGS)
 SRV_CFLAGS     := $(API_CFLAGS) -Iserver $(MHD_CFLAGS)
 CORE_LIBS      := $(NLOPT_LIBS) -lm -pthread
 API_LIBS       := $(JANSSON_LIBS) $(CORE_LIBS)
@@ -93,7 +114,9 @@ API_LIBS       := $(JANSSON_LIBS) $(CORE_LIBS)
 # position-independent so that both come from one build.  The ABI rule is in
 # docs/architecture.md ("Versions").
 MAJOR     := $(firstword $(subst ., ,$(VERSION)))
-CORE_SRC  := $(wildcard core/*.c)
+# core/ and its modules (core/numeric/, core/sim/, ...: docs/architecture.md).
+CORE_SRC  := $(wildcard core/*.c core/*/*.c)
+CORE_HDR  := $(wildcard core/*.h core/*/*.h)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/obj/%.o)
 LIB       := $(BUILD)/libftmd.a
 SONAME    := libftmd.so.$(MAJOR)
@@ -106,9 +129,9 @@ API_LIB   := $(BUILD)/libftmd-api.a
 LIB_SRC   := $(CORE_SRC) $(API_SRC)
 TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
-# server/main.c is the program; the other server modules form a library the
-# unit tests link too.
-SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c))
+# server/main.c is the program; the other server modules, in server/ and its
+# folders (http/, handlers/, repr/), form a library the unit tests link too.
+SRV_SRC   := $(filter-out server/main.c,$(wildcard server/*.c server/*/*.c))
 SRV_OBJ   := $(SRV_SRC:%.c=$(BUILD)/obj/%.o)
 SRV_LIB   := $(BUILD)/libftmd-server.a
 # Files the server serves, embedded in it as C arrays (server/assets.h); the
@@ -116,7 +139,7 @@ SRV_LIB   := $(BUILD)/libftmd-server.a
 OPENAPI    := $(BUILD)/gen/openapi.json
 SRV_ASSETS := $(OPENAPI) $(wildcard web/*)
 SRV_OBJ   += $(BUILD)/obj/gen/assets.o
-PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-openapi $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
+PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-battery $(BUILD)/ftmd-openapi $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
 .PHONY: all test bench run clean
 all: $(LIB) $(SHLIB) $(PROGRAMS) $(TEST_BIN) $(OPENAPI)
@@ -195,22 +218,32 @@ openapi: $(OPENAPI)
 # the ranges of docs/api.md's tables (their tests fail until this is run).
 .PHONY: generated
 generated: openapi
-	tests/hostile/gen-fields.sh > tests/hostile/fields.txt.tmp
+	node scripts/gen/hostile-fields.mjs > tests/hostile/fields.txt.tmp
 	mv tests/hostile/fields.txt.tmp tests/hostile/fields.txt
-	node tests/docs/api-md.mjs --fix
+	node scripts/gen/api-md.mjs --fix
 
-run: $(BUILD)/ftmd-server
+run: $(BUILD)/ftmd-server $(BUILD)/ftmd
 	$(BUILD)/ftmd-server
 
 $(BUILD)/ftmd-bench: bench/bench.c $(LIB)
 	@mkdir -p $(BUILD)/deps
-	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(CORE_CFLAGS) $< $(LIB) $(LDFLAGS) $(CORE_LIBS) -o $@
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(PUBLIC_CFLAGS) $< $(LIB) $(LDFLAGS) $(CORE_LIBS) -o $@
+
+# The adversarial battery of the certified exact peak (tests/battery/):
+# ftmd.h only.  `make test` runs its reduced set, `make battery` (CI) all.
+$(BUILD)/ftmd-battery: tests/battery/battery.c $(LIB)
+	@mkdir -p $(BUILD)/deps
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(PUBLIC_CFLAGS) $< $(LIB) $(LDFLAGS) $(CORE_LIBS) -o $@
+
+.PHONY: battery
+battery: $(BUILD)/ftmd-battery
+	$(BUILD)/ftmd-battery
 
 # Unit tests see every layer (some test the server's modules) and the
 # core's internal headers.
 $(BUILD)/tests/%: tests/unit/%.c $(SRV_LIB) $(API_LIB) $(LIB)
 	@mkdir -p $(dir $@) $(BUILD)/deps
-	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(SRV_CFLAGS) -Itests/unit $< $(SRV_LIB) $(API_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(API_LIBS) $(TEST_LIBS) -o $@
+	$(CC) $(CFLAGS) $(LINK_DEPFLAGS) $(SRV_CFLAGS) -Icore -Itests/unit $< $(SRV_LIB) $(API_LIB) $(LIB) $(LDFLAGS) $(MHD_LIBS) $(API_LIBS) $(TEST_LIBS) -o $@
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
@@ -237,7 +270,7 @@ install: $(LIB) $(SHLIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
 	    $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/share/man/man1 \
 	    $(DESTDIR)$(PREFIX)/share/man/man8
 	install -m 755 $(BUILD)/ftmd $(BUILD)/ftmd-server $(DESTDIR)$(PREFIX)/bin/
-	install -m 644 core/ftmd.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 core/include/ftmd.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
 	ln -sf libftmd.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
@@ -246,6 +279,9 @@ install: $(LIB) $(SHLIB) $(BUILD)/ftmd $(BUILD)/ftmd-server scripts/ftmd.pc.in
 	    scripts/ftmd.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/ftmd.pc
 	install -m 644 docs/man/ftmd.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 docs/man/ftmd-server.8 $(DESTDIR)$(PREFIX)/share/man/man8/
+	@# The dynamic linker's cache, for a real (not staged) install as root.
+	@if [ -z "$(DESTDIR)" ] && [ "$$(id -u)" -eq 0 ] && command -v ldconfig >/dev/null; then \
+	    echo ldconfig; ldconfig; fi
 
 uninstall:
 	rm -f $(addprefix $(DESTDIR)$(PREFIX)/,$(INSTALL_FILES))
@@ -265,15 +301,16 @@ FUZZ_BIN     := $(patsubst fuzz/%.c,$(FUZZ_BUILD)/%,$(wildcard fuzz/fuzz_*.c))
 .PHONY: fuzz fuzz-build
 fuzz-build: $(FUZZ_BIN)
 
-# fuzz_http links the server too; fuzz_api only the library.
-$(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c tests/unit/json_finite.h $(LIB_SRC) $(wildcard core/*.h api/*.h)
+# fuzz_http links the server too; fuzz_api only the library.  The core's
+# sources are compiled in the same command, so it sees the core's headers.
+$(FUZZ_BUILD)/fuzz_api: fuzz/fuzz_api.c tests/unit/json_finite.h $(LIB_SRC) $(CORE_HDR) $(wildcard api/*.h)
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) $(API_CFLAGS) $< $(LIB_SRC) $(API_LIBS) -o $@
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(CORE_CFLAGS) $(API_CFLAGS) $< $(LIB_SRC) $(API_LIBS) -o $@
 
 $(FUZZ_BUILD)/fuzz_http: fuzz/fuzz_http.c $(LIB_SRC) $(SRV_SRC) \
-        $(BUILD)/gen/assets.c $(wildcard core/*.h api/*.h server/*.h)
+        $(BUILD)/gen/assets.c $(CORE_HDR) $(wildcard api/*.h server/*.h server/*/*.h)
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) $(SRV_CFLAGS) $< $(LIB_SRC) \
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(CORE_CFLAGS) $(SRV_CFLAGS) $< $(LIB_SRC) \
 	    $(SRV_SRC) $(BUILD)/gen/assets.c $(MHD_LIBS) $(API_LIBS) -o $@
 
 fuzz: $(FUZZ_BIN)
@@ -310,8 +347,24 @@ install-python:
 uninstall-python:
 	rm -rf $(DESTDIR)$(PYTHON_SITE)/ftmd_client
 
+# `make python-wheel`: the package (clients/python/pyproject.toml) as a wheel
+# in BUILD/python, built offline by Debian's python3-build from a copy, so
+# that setuptools' leftovers stay out of the tree.  The wheel's name carries
+# ftmd.h's version: a client __version__ that differs fails the build.
+PY_WHEEL := $(BUILD)/python/ftmd_client-$(VERSION)-py3-none-any.whl
+.PHONY: python-wheel
+python-wheel: $(PY_WHEEL)
+$(PY_WHEEL): $(PY_CLIENT) clients/python/pyproject.toml clients/python/README.md
+	rm -rf $(BUILD)/python && mkdir -p $(BUILD)/python/src
+	cp -r clients/python/pyproject.toml clients/python/README.md \
+	    clients/python/ftmd_client $(BUILD)/python/src/
+	/usr/bin/python3 -m build --no-isolation --wheel --outdir $(BUILD)/python \
+	    $(BUILD)/python/src >$(BUILD)/python/build.log 2>&1 || \
+	    { cat $(BUILD)/python/build.log; exit 1; }
+	test -f $@ || { echo "no $@: is ftmd_client.__version__ $(VERSION)?"; exit 1; }
+
 # --- Compression (issue 14; a self-contained block) ------------------------
-# server/gzip.c compresses answers with zlib: the server, the server's tests
+# server/repr/gzip.c compresses answers with zlib: the server, the server's tests
 # and fuzz_http link it.
-ZLIB_LIBS := $(shell pkg-config --libs zlib)
+ZLIB_LIBS := $(shell pkg-config --libs zlib 2>/dev/null)
 MHD_LIBS  += $(ZLIB_LIBS)

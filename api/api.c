@@ -11,29 +11,49 @@ static const fapi_endpoint endpoints[] = {
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"mu\":0.3,\"fe\":1},"
                 "\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":201}}",
+     .forms = {fapi_members_response},
+     .csv = 1,
      .parse = fapi_response_parse,
-     .run = fapi_response_run},
+     .run = fapi_response_run,
+     .cost = fapi_response_cost},
     {.name = "limit-friction",
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":1,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"fe\":1},"
                 "\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":101}}",
+     .forms = {fapi_members_limit},
+     .csv = 1,
      .parse = fapi_limit_parse,
-     .run = fapi_limit_run},
+     .run = fapi_limit_run,
+     .cost = fapi_limit_cost},
     {.name = "design",
      .example = "{\"r\":0.1,\"fe\":1,\"xi1\":0.01,"
                 "\"criterion\":\"equal-resonance\"}",
+     .forms = {fapi_members_design, fapi_members_design_si},
      .parse = fapi_design_parse,
-     .run = fapi_design_run},
+     .run = fapi_design_run,
+     .cost = fapi_design_cost},
     {.name = "inverse-design",
      .example = "{\"fe\":1,\"ya\":5,\"xi1\":0.01}",
+     .forms = {fapi_members_inverse, fapi_members_inverse_si},
      .parse = fapi_inverse_parse,
-     .run = fapi_inverse_run},
+     .run = fapi_inverse_run,
+     .cost = fapi_inverse_cost},
     {.name = "simulate",
      .example = "{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"xi1\":0.01,"
                 "\"xi2\":0.01,\"mu\":0.3,\"fe\":1},\"omega\":0.9,"
                 "\"record_periods\":2,\"samples_per_period\":32}",
+     .forms = {fapi_members_simulate},
+     .csv = 1,
      .parse = fapi_simulate_parse,
-     .run = fapi_simulate_run},
+     .run = fapi_simulate_run,
+     .cost = fapi_simulate_cost},
+    {.name = "robustness",
+     .example = "{\"system\":{\"r\":0.1,\"omega_a\":0.8962,\"xi1\":0.01,"
+                "\"xi2\":0.0090,\"mu\":0.3757,\"fe\":1}}",
+     .forms = {fapi_members_robustness},
+     .parse = fapi_robustness_parse,
+     .run = fapi_robustness_run,
+     .cost = fapi_robustness_cost},
 };
 
 #define ENDPOINTS (sizeof endpoints / sizeof endpoints[0])
@@ -57,6 +77,11 @@ const char *fapi_endpoint_name(size_t i)
 const char *fapi_endpoint_example(size_t i)
 {
     return i < ENDPOINTS ? endpoints[i].example : NULL;
+}
+
+const fapi_endpoint *fapi_endpoint_at(size_t i)
+{
+    return i < ENDPOINTS ? &endpoints[i] : NULL;
 }
 
 static const fapi_endpoint *find_endpoint(const char *name)
@@ -161,6 +186,18 @@ refuse:
 const char *fapi_request_key(const fapi_request *req)
 {
     return req->key;
+}
+
+fapi_cost fapi_request_cost(const fapi_request *req)
+{
+    return req->endpoint->cost(&req->in);
+}
+
+fapi_cost fapi_points_cost(const fapi_input *in, int expensive)
+{
+    return (fapi_cost){
+        .expensive = expensive || in->n > FAPI_COST_CHEAP_POINTS,
+        .answer_bytes = FAPI_COST_ANSWER_BYTES + in->n * FAPI_COST_POINT_BYTES};
 }
 
 void fapi_request_run(const fapi_request *req, const fapi_context *ctx,

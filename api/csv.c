@@ -6,9 +6,7 @@
 #include "csv.h"
 #include "ftmd.h"
 #include "json_text.h"
-
-static const char *const csv_endpoints[] = {"response", "limit-friction",
-                                            "simulate"};
+#include "request.h"
 
 /* Units by member name (docs/api.md): nondimensional ratios "-", amplitudes
  * in units of x_s = N/k1, the SI twins in SI.  A name not listed (regime,
@@ -23,7 +21,9 @@ static const struct {
     {"x1", "m"},          {"x2", "m"},         {"m1", "kg"},
     {"m2", "kg"},         {"k1", "N/m"},       {"k2", "N/m"},
     {"c1", "N s/m"},      {"c2", "N s/m"},     {"normal_force", "N"},
-    {"force", "N"},
+    {"force", "N"},       {"stroke", "N/k1"},  {"stroke_m", "m"},
+    {"friction_force", "-"}, /* a ratio to the normal force, as μ */
+    {"friction_force_n", "N"},
 };
 
 /* Members that are arrays as long as the points but are not per point. */
@@ -31,9 +31,10 @@ static const char *const not_columns[] = {"ambiguous"}; /* indices */
 
 int fapi_csv_supported(const char *endpoint)
 {
-    for (size_t i = 0; i < sizeof csv_endpoints / sizeof *csv_endpoints; i++)
-        if (endpoint && !strcmp(endpoint, csv_endpoints[i]))
-            return 1;
+    const fapi_endpoint *e;
+    for (size_t i = 0; endpoint && (e = fapi_endpoint_at(i)); i++)
+        if (!strcmp(endpoint, e->name))
+            return e->csv;
     return 0;
 }
 

@@ -3,24 +3,23 @@
 
 const char *const fapi_designs_criteria[] = {"equal-resonance", "minmax",
                                              "exact-minmax", NULL};
+const char *const fapi_designs_xi2_choices[] = {"optimize", NULL};
 
 /* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
  * fixes it otherwise), a number or "optimize" (a third design variable). */
 int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
                                 double *xi2, ftmd_design_options *opt)
 {
-    static const double none = 0;
-    static const char *const optimize[] = {"optimize", NULL};
     int i;
     *xi2 = 0;
-    if (fapi_field_choice(top, "criterion", fapi_designs_criteria, 0, &i))
+    if (fapi_field_choice(top, "criterion", &i))
         return -1;
     *c = (ftmd_criterion)i;
     if (*c != FTMD_EQUAL_RESONANCE) {
         if (!json_is_string(json_object_get(top->obj, "xi2")))
-            return fapi_field_number(top, "xi2", &none, xi2);
+            return fapi_field_number(top, "xi2", xi2);
         opt->optimize_xi2 = 1;
-        return fapi_field_choice(top, "xi2", optimize, 0, &i);
+        return fapi_field_choice(top, "xi2", &i);
     }
     if (fapi_field_has(top, "xi2"))
         return fapi_field_fail(top, "xi2",
@@ -30,20 +29,12 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
     return 0;
 }
 
-typedef struct {
-    double from, to;
-} force_range;
-
 /* fe_range {from, to} (nondimensional), or with physical force_range in N:
  * the force levels a min-max design must hold at, from <= fe <= to. */
 int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                             ftmd_criterion c, double fe,
                             ftmd_design_options *opt)
 {
-    /* No range of their own: checked against fe below. */
-    static const fapi_number_spec spec[] = {
-        FAPI_NUMBER(force_range, from, FAPI_REQUIRED),
-        FAPI_NUMBER(force_range, to, FAPI_REQUIRED), FAPI_NUMBERS_END};
     const char *name = in->physical ? "force_range" : "fe_range";
     if (!fapi_field_has(top, name))
         return 0;
@@ -52,9 +43,9 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                                "allowed only with criterion \"minmax\" or "
                                "\"exact-minmax\"");
     fapi_fields f;
-    force_range r = {0, 0};
-    if (fapi_fields_child(top, name, NULL, spec, &f) ||
-        fapi_fields_numbers(&f, spec, &r))
+    fapi_force_range r = {0, 0}; /* no range of their own: checked below */
+    if (fapi_fields_child(top, name, fapi_members_force_range, &f) ||
+        fapi_fields_numbers(&f, &r))
         return -1;
     /* N -> the force ratio F0/N of the system. */
     double scale = in->physical ? 1 / in->phys.normal_force : 1;
@@ -79,12 +70,11 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
 /* Opens the top level with the members of its form: SI when it has
  * "physical", else nondimensional. */
 int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
-                          const char *const *flat, fapi_fault *fault)
+                          const fapi_member *flat, const fapi_member *si,
+                          fapi_fault *fault)
 {
-    static const char *const si[] = {"physical", "criterion", "xi2",
-                                     "force_range", NULL};
     return fapi_fields_open(top, root, "", in->echo,
-                            json_object_get(root, "physical") ? si : flat, NULL,
+                            json_object_get(root, "physical") ? si : flat,
                             fault);
 }
 
@@ -107,15 +97,40 @@ static ftmd_physical absorber_si(const fapi_input *in, double r,
     return p;
 }
 
-/* {omega, y1, converged} and, for an SI request, frequency_hz and x1. */
+/* {omega, y1, converged, humps: [{omega, y1}]} and, for an SI request,
+ * frequency_hz and x1 of the peak and of each hump. */
 static void emit_peak_exact(fapi_out *o, json_t *obj,
                             const ftmd_peak_exact *pk, const fapi_input *in)
 {
     ftmd_peak p = {pk->omega, pk->y1};
     fapi_out_peak(o, obj, "peak_exact", &p, in);
     json_t *po = json_object_get(obj, "peak_exact");
-    if (po)
-        fapi_out_bool(o, po, "converged", pk->converged);
+    if (!po)
+        return;
+    fapi_out_bool(o, po, "converged", pk->converged);
+    json_t *humps = json_array();
+    fapi_out_set(o, po, "humps", json_incref(humps));
+    for (size_t i = 0; i < pk->n_humps; i++) {
+        ftmd_peak h = {pk->humps[i].omega, pk->humps[i].y1};
+        fapi_out_peak_members(o, fapi_out_append_object(o, humps), &h, in);
+    }
+    json_decref(humps);
+}
+
+/* meets_target (true, false or null with meets_target_reason) and
+ * target_margin of an inverse design. */
+static void emit_verdict(fapi_out *o, json_t *obj,
+                         const ftmd_design *d)
+{
+    if (d->meets_target < 0) {
+        fapi_out_set(o, obj, "meets_target", json_null());
+        fapi_out_string(o, obj, "meets_target_reason",
+                        ftmd_certificate_text(d->certificate));
+    } else {
+        fapi_out_bool(o, obj, "meets_target", d->meets_target);
+    }
+    fapi_out_number(o, obj, "target_margin", d->target_margin,
+                    FAPI_NULL_IF_INFINITE);
 }
 
 /* {fe, amplification, worst {fe, amplification}}, the exact peak / fe at
@@ -139,7 +154,7 @@ static void emit_robustness(fapi_out *o, json_t *obj,
  * (m2,) k2 and c2, the achieved peak, the exact peak, robustness and (with
  * r: an inverse design) meets_target. */
 static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
-                        int with_r, const ftmd_inverse_design *d)
+                        int with_r, const ftmd_design *d)
 {
     if (with_r)
         fapi_out_number(o, obj, "r", d->r, FAPI_FINITE);
@@ -158,13 +173,13 @@ static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
     if (d->robustness.n)
         emit_robustness(o, obj, &d->robustness);
     if (with_r)
-        fapi_out_bool(o, obj, "meets_target", d->meets_target);
+        emit_verdict(o, obj, d);
 }
 
 /* The design to build (d[0]) at the top level, the others (n >= 1 in all)
  * in "alternatives". */
 void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
-                               const ftmd_inverse_design *d, size_t n,
+                               const ftmd_design *d, size_t n,
                                int evaluations)
 {
     emit_tuning(o, o->root, in, with_r, &d[0]);
@@ -178,7 +193,7 @@ void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
 }
 
 void fapi_designs_emit_viscous(fapi_out *o, const fapi_input *in,
-                               const ftmd_viscous_inverse *v, int with_r)
+                               const ftmd_viscous *v, int with_r)
 {
     json_t *obj = fapi_out_object(o, o->root, "viscous_baseline");
     if (with_r)

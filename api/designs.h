@@ -5,8 +5,21 @@
 
 #include "request.h"
 
-/* The criterion names, indexed by ftmd_criterion. */
+/* The criterion names, indexed by ftmd_criterion; xi2's string choice. */
 extern const char *const fapi_designs_criteria[];
+extern const char *const fapi_designs_xi2_choices[];
+
+/* fe_range or force_range as read, before conversion. */
+typedef struct {
+    double from, to;
+} fapi_force_range;
+
+/* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns.  p
+ * comes first so that it reads like a physical system. */
+typedef struct {
+    ftmd_physical p;
+    double max_displacement;
+} fapi_inverse_si;
 
 /* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
  * fixes it otherwise), a number or "optimize" (sets opt->optimize_xi2). */
@@ -19,27 +32,29 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                             ftmd_criterion c, double fe,
                             ftmd_design_options *opt);
 
-/* Opens the top level with the members of its form: SI when it has
- * "physical", else nondimensional (the members flat). */
+/* Opens the top level with the members of its form: si when it has
+ * "physical", else flat. */
 int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
-                          const char *const *flat, fapi_fault *fault);
+                          const fapi_member *flat, const fapi_member *si,
+                          fapi_fault *fault);
 
 /* The system of the answer's SI conversions (ωa = 1 and μ = 0 stand in for
- * the unknowns).  Not validated: the core's design validates the inputs
- * once, and its refusal is mapped to the member (fault.c). */
+ * the unknowns).  Not validated here: the parsers validate the request with
+ * the core's own check (ftmd_design_request_validate), so that an invalid
+ * one is refused before it is queued, mapped to the member (fault.c). */
 void fapi_designs_system(fapi_input *in, double r, double fe, double xi1,
                          double xi2);
 
 /* The design to build (d[0]) at the top level, the others (n >= 1 in all)
  * in "alternatives"; with_r: the designs have their own r (inverse). */
 void fapi_designs_emit_designs(fapi_out *o, const fapi_input *in, int with_r,
-                               const ftmd_inverse_design *d, size_t n,
+                               const ftmd_design *d, size_t n,
                                int evaluations);
 
 /* viscous_baseline {(r,) omega_a, xi2, peak}, for an SI request also (m2,)
  * k2 and c2; with_r for inverse designs. */
 void fapi_designs_emit_viscous(fapi_out *o, const fapi_input *in,
-                               const ftmd_viscous_inverse *v, int with_r);
+                               const ftmd_viscous *v, int with_r);
 
 /* The caller's threads and progress into the options of a design. */
 void fapi_designs_options(const fapi_context *ctx, ftmd_design_options *opt);

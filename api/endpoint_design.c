@@ -1,40 +1,26 @@
 /* design: the optimum absorber for a structure (physics.md §4). */
+#include <math.h>
+
 #include "designs.h"
-
-static const fapi_number_spec design_spec[] = {
-    FAPI_NUMBER(ftmd_design_request, r, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_design_request, fe, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_design_request, xi1, FAPI_DEFAULT), FAPI_NUMBERS_END};
-
-/* k2 and c2 are the unknowns. */
-static const fapi_number_spec design_si_spec[] = {
-    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_physical, m2, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
-    FAPI_NUMBERS_END};
 
 int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    static const char *const flat_known[] = {"r",   "fe",       "xi1",
-                                             "criterion", "xi2", "fe_range",
-                                             NULL};
     ftmd_design_request *q = &in->u.design;
     fapi_fields top, f;
-    if (fapi_designs_open_top(&top, root, in, flat_known, fault))
+    if (fapi_designs_open_top(&top, root, in, fapi_members_design,
+                              fapi_members_design_si, fault))
         return -1;
     if (fapi_field_has(&top, "physical")) {
         ftmd_physical p = {0};
-        if (fapi_fields_child(&top, "physical", NULL, design_si_spec, &f) ||
-            fapi_fields_numbers(&f, design_si_spec, &p))
+        if (fapi_fields_child(&top, "physical", fapi_members_design_physical,
+                              &f) ||
+            fapi_fields_numbers(&f, &p))
             return -1;
         p.k2 = p.k1 * p.m2 / p.m1; /* ωa = 1 stands in for the unknown */
         if (fapi_input_physical(in, &p, fault))
             return -1;
         q->r = in->sys.r, q->fe = in->sys.fe, q->xi1 = in->sys.xi1;
-    } else if (fapi_fields_numbers(&top, design_spec, q)) {
+    } else if (fapi_fields_numbers(&top, q)) {
         return -1;
     }
     if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
@@ -42,7 +28,10 @@ int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options))
         return -1;
     fapi_designs_system(in, q->r, q->fe, q->xi1, q->xi2);
-    return 0;
+    ftmd_error err;
+    return ftmd_design_request_validate(q, &err)
+               ? fapi_core_fault(in, &err, fault)
+               : 0;
 }
 
 void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
@@ -55,24 +44,43 @@ void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
         fapi_core_fault(in, &err, fapi_out_refusal(o));
         return;
     }
-    ftmd_inverse_design d[FTMD_MAX_ROOTS];
-    for (size_t i = 0; i < res.n; i++)
-        d[i] = (ftmd_inverse_design){.r = q->r,
-                                     .omega_a = res.design[i].omega_a,
-                                     .mu = res.design[i].mu,
-                                     .xi2 = res.design[i].xi2,
-                                     .peak = res.design[i].peak,
-                                     .peak_exact = res.design[i].peak_exact,
-                                     .robustness = res.design[i].robustness};
     fapi_designs_emit_head(o, in, q->criterion);
     fapi_out_number(o, o->root, "r", q->r, FAPI_FINITE);
     fapi_out_number(o, o->root, "fe", q->fe, FAPI_FINITE);
     fapi_out_number(o, o->root, "xi1", q->xi1, FAPI_FINITE);
     fapi_out_number(o, o->root, "y1_uncontrolled_peak",
                     res.y1_uncontrolled_peak, FAPI_NULL_IF_INFINITE);
-    fapi_designs_emit_designs(o, in, 0, d, res.n, res.evaluations);
-    const ftmd_viscous *v = &res.viscous_baseline;
-    ftmd_viscous_inverse vb = {.r = q->r, .omega_a = v->omega_a,
-                               .xi2 = v->xi2, .peak = v->peak};
-    fapi_designs_emit_viscous(o, in, &vb, 0);
+    fapi_designs_emit_designs(o, in, 0, res.design, res.n, res.evaluations);
+    fapi_designs_emit_viscous(o, in, &res.viscous_baseline, 0);
+}
+
+/* Steps a period at the lowest frequency of the band the answer's exact
+ * peak searches (half the lower resonance), where a period needs the most;
+ * the tuning is Den Hartog's, near every design's. */
+static double peak_steps_per_period(const ftmd_design_request *q)
+{
+    ftmd_system s = {.r = q->r, .omega_a = 1 / (1 + q->r), .xi1 = q->xi1,
+                     .xi2 = q->xi2, .mu = 0, .fe = 1};
+    ftmd_resonances res;
+    ftmd_resonances_compute(&s, &res);
+    unsigned steps = ftmd_simulate_steps(&s, fmax(res.theta[0] / 2,
+                                                  FTMD_OMEGA_MIN));
+    return steps ? steps : INFINITY;
+}
+
+/* An exact criterion, an optimised ξ2 or a force range runs the exact
+ * searches.  The paper's closed form and an equivalent min-max design take
+ * tens of ms, and their answer's exact peak as many steps as its band
+ * needs: a large r is a stiff system at a low resonance; a force ratio so
+ * small that the motion is subnormal makes every step dearer. */
+fapi_cost fapi_design_cost(const fapi_input *in)
+{
+    const ftmd_design_request *q = &in->u.design;
+    int searches = q->criterion == FTMD_EXACT_MINMAX ||
+                   q->options.optimize_xi2 || q->options.fe_hi > 0;
+    double peak_steps = peak_steps_per_period(q) * FAPI_COST_PEAK_PERIODS;
+    return (fapi_cost){.expensive = searches ||
+                                    peak_steps > FAPI_COST_CHEAP_STEPS ||
+                                    q->fe < FAPI_COST_TINY_FORCE,
+                       .answer_bytes = FAPI_COST_ANSWER_BYTES};
 }

@@ -4,42 +4,20 @@
 
 #include "designs.h"
 
-static const fapi_number_spec inverse_spec[] = {
-    FAPI_NUMBER(ftmd_inverse_request, fe, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_inverse_request, ya, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_inverse_request, xi1, FAPI_DEFAULT), FAPI_NUMBERS_END};
-
-/* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns.  p
- * comes first so that the SI specs (offsets in an ftmd_physical) apply. */
-typedef struct {
-    ftmd_physical p;
-    double max_displacement;
-} inverse_si;
-
-_Static_assert(offsetof(inverse_si, p) == 0, "inverse_si must begin with p");
-
-static const fapi_number_spec inverse_si_spec[] = {
-    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
-    FAPI_NUMBER(inverse_si, max_displacement, FAPI_REQUIRED),
-    FAPI_NUMBERS_END};
-
 int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    static const char *const flat_known[] = {"fe",  "ya",       "xi1",
-                                             "criterion", "xi2", "fe_range",
-                                             NULL};
     ftmd_inverse_request *q = &in->u.inverse.req;
     fapi_fields top, f;
-    if (fapi_designs_open_top(&top, root, in, flat_known, fault))
+    /* margin in both forms, and the flat form's numbers */
+    if (fapi_designs_open_top(&top, root, in, fapi_members_inverse,
+                              fapi_members_inverse_si, fault) ||
+        fapi_fields_numbers(&top, q))
         return -1;
     if (fapi_field_has(&top, "physical")) {
-        inverse_si si = {{0}, 0};
-        if (fapi_fields_child(&top, "physical", NULL, inverse_si_spec, &f) ||
-            fapi_fields_numbers(&f, inverse_si_spec, &si))
+        fapi_inverse_si si = {{0}, 0};
+        if (fapi_fields_child(&top, "physical", fapi_members_inverse_physical,
+                              &f) ||
+            fapi_fields_numbers(&f, &si))
             return -1;
         /* the api's own member: the core sees ya */
         if (fapi_field_check(&f, "max_displacement", si.max_displacement))
@@ -50,15 +28,16 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         in->u.inverse.max_displacement = si.max_displacement;
         q->fe = in->sys.fe, q->xi1 = in->sys.xi1;
         q->ya = si.max_displacement / in->length;
-    } else if (fapi_fields_numbers(&top, inverse_spec, q)) {
-        return -1;
     }
     if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
                                     &q->options) ||
         fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options))
         return -1;
     fapi_designs_system(in, 1, q->fe, q->xi1, q->xi2);
-    return 0;
+    ftmd_error err;
+    return ftmd_inverse_request_validate(q, &err)
+               ? fapi_core_fault(in, &err, fault)
+               : 0;
 }
 
 void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
@@ -81,4 +60,12 @@ void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
         fapi_designs_emit_viscous(o, in, &res.viscous_baseline, 1);
     else /* no viscous absorber up to r = 10 meets ya */
         fapi_out_set(o, o->root, "viscous_baseline", json_null());
+}
+
+/* Every inverse design is a search over designs (0.1 s and more). */
+fapi_cost fapi_inverse_cost(const fapi_input *in)
+{
+    (void)in;
+    return (fapi_cost){.expensive = 1,
+                       .answer_bytes = FAPI_COST_ANSWER_BYTES};
 }

@@ -4,13 +4,10 @@
 
 #include "request.h"
 
-static const char *const members[] = {"system", "physical", "omega",
-                                      "frequency_hz", NULL};
-
 int fapi_limit_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
     fapi_fields top;
-    if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
+    if (fapi_fields_open(&top, root, "", in->echo, fapi_members_limit, fault) ||
         fapi_input_system(&top, in, FAPI_OPTIONAL) ||
         fapi_input_frequencies(&top, in))
         return -1;
@@ -77,4 +74,9 @@ void fapi_limit_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
     }
     free(mu);
     free(regime);
+}
+
+fapi_cost fapi_limit_cost(const fapi_input *in)
+{
+    return fapi_points_cost(in, 0);
 }

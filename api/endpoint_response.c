@@ -9,18 +9,16 @@
  * periodic steady state of up to FTMD_PERIODIC_MAX_PERIODS periods. */
 #define MAX_TIME_DOMAIN 2000u
 
-static const char *const members[] = {"system", "physical", "omega",
-                                      "frequency_hz", "method", NULL};
-static const char *const methods[] = {"equivalent", "time-domain", NULL};
 
 int fapi_response_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
     fapi_fields top;
     int method;
-    if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
+    if (fapi_fields_open(&top, root, "", in->echo, fapi_members_response,
+                         fault) ||
         fapi_input_system(&top, in, FAPI_REQUIRED) ||
         fapi_input_frequencies(&top, in) ||
-        fapi_field_choice(&top, "method", methods, 0, &method))
+        fapi_field_choice(&top, "method", &method))
         return -1;
     in->u.time_domain = method == 1;
     if (in->u.time_domain && in->n > MAX_TIME_DOMAIN) {
@@ -125,11 +123,19 @@ static void emit(fapi_out *o, const fapi_input *in, const ftmd_point *pt,
     fapi_out_frequencies(o, in);
     fapi_out_numbers(o, o->root, "y1", &pt->y1, n, st, 1, FAPI_FINITE);
     fapi_out_numbers(o, o->root, "y2", &pt->y2, n, st, 1, FAPI_FINITE);
+    fapi_out_numbers(o, o->root, "stroke", &pt->stroke, n, st, 1,
+                     FAPI_FINITE);
+    fapi_out_numbers(o, o->root, "friction_force", &pt->friction_force, n, st,
+                     1, FAPI_FINITE);
     if (in->physical) {
         fapi_out_numbers(o, o->root, "x1", &pt->y1, n, st, in->length,
                          FAPI_FINITE);
         fapi_out_numbers(o, o->root, "x2", &pt->y2, n, st, in->length,
                          FAPI_FINITE);
+        fapi_out_numbers(o, o->root, "stroke_m", &pt->stroke, n, st,
+                         in->length, FAPI_FINITE);
+        fapi_out_numbers(o, o->root, "friction_force_n", &pt->friction_force,
+                         n, st, in->phys.normal_force, FAPI_FINITE);
     }
     fapi_out_regimes(o, o->root, "regime", &pt->regime, n, st);
     fapi_out_numbers(o, o->root, "mu_limit", &pt->mu_limit, n, st, 1,
@@ -178,4 +184,10 @@ void fapi_response_run(const fapi_input *in, const fapi_context *ctx,
     }
     free(pt);
     free(converged);
+}
+
+/* A time-domain sweep takes a steady state a point: expensive. */
+fapi_cost fapi_response_cost(const fapi_input *in)
+{
+    return fapi_points_cost(in, in->u.time_domain);
 }

@@ -5,24 +5,18 @@
 
 #include "request.h"
 
-static const char *const members[] = {
-    "system",  "physical",       "omega",              "frequency_hz",
-    "periods", "record_periods", "samples_per_period", NULL};
-
 int fapi_simulate_parse(json_t *root, fapi_input *in, fapi_fault *fault)
 {
-    ftmd_sim_options *opt = &in->u.sim, def;
+    ftmd_sim_options *opt = &in->u.sim;
     fapi_fields top;
-    ftmd_sim_options_default(&def);
-    *opt = def;
-    if (fapi_fields_open(&top, root, "", in->echo, members, NULL, fault) ||
+    ftmd_sim_options_default(opt);
+    if (fapi_fields_open(&top, root, "", in->echo, fapi_members_simulate,
+                         fault) ||
         fapi_input_system(&top, in, FAPI_REQUIRED) ||
         fapi_input_frequency(&top, in) ||
-        fapi_field_count(&top, "periods", &def.max_periods,
-                         &opt->max_periods) ||
-        fapi_field_count(&top, "record_periods", &def.record_periods,
-                         &opt->record_periods) ||
-        fapi_field_count(&top, "samples_per_period", &def.samples_per_period,
+        fapi_field_count(&top, "periods", &opt->max_periods) ||
+        fapi_field_count(&top, "record_periods", &opt->record_periods) ||
+        fapi_field_count(&top, "samples_per_period",
                          &opt->samples_per_period))
         return -1;
     if (ftmd_simulate_samples(opt) > FTMD_SIM_MAX_SAMPLES) {
@@ -45,9 +39,16 @@ static void emit_steady(fapi_out *o, const fapi_input *in,
     json_t *s = fapi_out_object(o, o->root, "steady");
     fapi_out_number(o, s, "y1", st->y1, FAPI_FINITE);
     fapi_out_number(o, s, "y2", st->y2, FAPI_FINITE);
+    fapi_out_number(o, s, "stroke", st->stroke, FAPI_FINITE);
+    fapi_out_number(o, s, "friction_force", st->friction_force, FAPI_FINITE);
     if (in->physical) {
         fapi_out_number(o, s, "x1", st->y1 * in->length, FAPI_FINITE);
         fapi_out_number(o, s, "x2", st->y2 * in->length, FAPI_FINITE);
+        fapi_out_number(o, s, "stroke_m", st->stroke * in->length,
+                        FAPI_FINITE);
+        fapi_out_number(o, s, "friction_force_n",
+                        st->friction_force * in->phys.normal_force,
+                        FAPI_FINITE);
     }
     fapi_out_bool(o, s, "converged", st->converged);
     fapi_out_integer(o, s, "periods", st->periods);
@@ -83,6 +84,8 @@ void fapi_simulate_run(const fapi_input *in, const fapi_context *ctx,
         fapi_out_numbers(o, o->root, "t", &x->t, n, st, 1, FAPI_FINITE);
         fapi_out_numbers(o, o->root, "y1", &x->y1, n, st, 1, FAPI_FINITE);
         fapi_out_numbers(o, o->root, "y2", &x->y2, n, st, 1, FAPI_FINITE);
+        fapi_out_numbers(o, o->root, "friction_force", &x->friction_force, n,
+                         st, 1, FAPI_FINITE);
         if (in->physical) {
             fapi_out_numbers(o, o->root, "time_s", &x->t, n, st, 1 / in->omega1,
                              FAPI_FINITE);
@@ -90,9 +93,22 @@ void fapi_simulate_run(const fapi_input *in, const fapi_context *ctx,
                              FAPI_FINITE);
             fapi_out_numbers(o, o->root, "x2", &x->y2, n, st, in->length,
                              FAPI_FINITE);
+            fapi_out_numbers(o, o->root, "friction_force_n",
+                             &x->friction_force, n, st,
+                             in->phys.normal_force, FAPI_FINITE);
         }
         fapi_out_regimes(o, o->root, "regime", &x->regime, n, st);
         emit_steady(o, in, &steady);
     }
     free(x);
+}
+
+/* A recorded sample is about 100 bytes of answer in either form. */
+fapi_cost fapi_simulate_cost(const fapi_input *in)
+{
+    const ftmd_sim_options *o = &in->u.sim;
+    return (fapi_cost){
+        .expensive = o->max_periods > FAPI_COST_CHEAP_PERIODS,
+        .answer_bytes = FAPI_COST_ANSWER_BYTES +
+                        (size_t)o->record_periods * o->samples_per_period * 100};
 }

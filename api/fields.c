@@ -36,39 +36,24 @@ static const char *type_name(const json_t *v)
     return "null";
 }
 
-static int is_listed(const char *key, const char *const *known,
-                     const fapi_number_spec *spec)
-{
-    for (; known && *known; known++)
-        if (!strcmp(key, *known))
-            return 1;
-    for (; spec && spec->name; spec++)
-        if (!strcmp(key, spec->name))
-            return 1;
-    return 0;
-}
-
 /* "a, b, c" of the allowed members, for the detail of an unknown one. */
-static void list_members(char *dst, size_t cap, const char *const *known,
-                         const fapi_number_spec *spec)
+static void list_members(char *dst, size_t cap, const fapi_member *m)
 {
     size_t n = 0;
     dst[0] = '\0';
-    for (; spec && spec->name && n < cap; spec++)
-        n += (size_t)snprintf(dst + n, cap - n, "%s%s", n ? ", " : "",
-                              spec->name);
-    for (; known && *known && n < cap; known++)
-        n += (size_t)snprintf(dst + n, cap - n, "%s%s", n ? ", " : "", *known);
+    for (; m && m->name && n < cap; m++)
+        n += (size_t)snprintf(dst + n, cap - n, "%s%s", n ? ", " : "", m->name);
 }
 
 int fapi_fields_open(fapi_fields *f, json_t *obj, const char *path,
-                     json_t *echo, const char *const *known,
-                     const fapi_number_spec *spec, fapi_fault *fault)
+                     json_t *echo, const fapi_member *members,
+                     fapi_fault *fault)
 {
     const char *key;
     json_t *value;
     f->obj = obj;
     f->echo = echo;
+    f->members = members;
     f->fault = fault;
     snprintf(f->path, sizeof f->path, "%s", path);
     if (!json_is_object(obj))
@@ -76,9 +61,9 @@ int fapi_fields_open(fapi_fields *f, json_t *obj, const char *path,
                               *path ? path : NULL, "must be an object, not %s",
                               type_name(obj));
     json_object_foreach(obj, key, value) {
-        if (!is_listed(key, known, spec)) {
+        if (!fapi_member_get(members, key)) {
             char allowed[256];
-            list_members(allowed, sizeof allowed, known, spec);
+            list_members(allowed, sizeof allowed, members);
             return fapi_field_fail(
                 f, key, "unknown member \"%.64s\"; allowed: %s", key, allowed);
         }
@@ -87,8 +72,7 @@ int fapi_fields_open(fapi_fields *f, json_t *obj, const char *path,
 }
 
 int fapi_fields_child(fapi_fields *parent, const char *name,
-                      const char *const *known, const fapi_number_spec *spec,
-                      fapi_fields *child)
+                      const fapi_member *members, fapi_fields *child)
 {
     char path[sizeof parent->path];
     json_t *echo = json_object();
@@ -97,7 +81,7 @@ int fapi_fields_child(fapi_fields *parent, const char *name,
                               "out of memory while reading the request");
     fapi_pointer(path, sizeof path, parent->path, name);
     return fapi_fields_open(child, json_object_get(parent->obj, name), path,
-                            echo, known, spec, parent->fault);
+                            echo, members, parent->fault);
 }
 
 int fapi_field_has(const fapi_fields *f, const char *name)
@@ -126,46 +110,66 @@ int fapi_field_echo(fapi_fields *f, const char *name, json_t *value)
     return 0;
 }
 
-/* Reads member name, a number (echoed); def when absent unless required.
- * A refusal states what the member's range allows, whatever was wrong. */
-static int read_number(fapi_fields *f, const char *name, fapi_presence pres,
-                       double def, int integral, double *out)
+/* The row of member name, read on its own: required unless it has a
+ * default. */
+static fapi_member row_alone(const fapi_fields *f, const char *name)
+{
+    const fapi_member *m = fapi_member_get(f->members, name);
+    fapi_member row = m ? *m : (fapi_member){.name = name};
+    if (row.presence == FAPI_OPTIONAL)
+        row.presence = FAPI_REQUIRED;
+    return row;
+}
+
+/* Reads the member of row m, a number (echoed unless implied and absent);
+ * its default when absent unless required.  A refusal states what the
+ * member's range allows, whatever was wrong. */
+static int read_number(fapi_fields *f, const fapi_member *m, double *out)
 {
     char allowed[128];
-    json_t *v = json_object_get(f->obj, name);
-    fapi_range_text(fapi_range_of(name), integral, allowed, sizeof allowed);
+    json_t *v = json_object_get(f->obj, m->name);
+    fapi_range_text(fapi_range_of(m->name), m->kind == FAPI_KIND_INTEGER,
+                    allowed, sizeof allowed);
     if (!v) {
-        if (pres == FAPI_REQUIRED)
-            return fapi_field_fail(f, name, "missing; must be %s", allowed);
-        if (pres == FAPI_OPTIONAL)
+        if (m->presence == FAPI_REQUIRED)
+            return fapi_field_fail(f, m->name, "missing; must be %s", allowed);
+        if (m->presence == FAPI_OPTIONAL)
             return 0;
-        *out = def;
+        *out = m->def;
+        if (m->presence == FAPI_IMPLIED)
+            return 0;
     } else if (!json_is_number(v)) {
-        return fapi_field_fail(f, name, "must be %s, not %s", allowed,
+        return fapi_field_fail(f, m->name, "must be %s, not %s", allowed,
                                type_name(v));
     } else if (!isfinite(*out = json_number_value(v))) {
         /* jansson refuses such text; kept as a guard */
-        return fapi_field_fail(f, name, "must be %s, not a non-finite number",
-                               allowed);
+        return fapi_field_fail(f, m->name,
+                               "must be %s, not a non-finite number", allowed);
     }
-    return fapi_field_echo(f, name, json_real(*out));
+    return fapi_field_echo(f, m->name, json_real(*out));
 }
 
-int fapi_fields_numbers(fapi_fields *f, const fapi_number_spec *spec,
-                        void *dest)
+int fapi_fields_numbers(fapi_fields *f, void *dest)
 {
-    for (; spec->name; spec++)
-        if (read_number(f, spec->name, spec->presence, 0, 0,
-                        (double *)((char *)dest + spec->offset)))
+    for (const fapi_member *m = f->members; m && m->name; m++)
+        if (m->stored &&
+            read_number(f, m, (double *)((char *)dest + m->offset)))
             return -1;
     return 0;
 }
 
-int fapi_field_number(fapi_fields *f, const char *name, const double *def,
-                      double *out)
+int fapi_field_number(fapi_fields *f, const char *name, double *out)
 {
-    return read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED,
-                       def ? *def : 0, 0, out);
+    fapi_member row = row_alone(f, name);
+    return read_number(f, &row, out);
+}
+
+int fapi_field_mu(fapi_fields *f, fapi_presence presence, double *out)
+{
+    fapi_member row = row_alone(f, "mu");
+    row.presence = presence;
+    *out = 0;
+    return read_number(f, &row, out);
 }
 
 int fapi_field_check(fapi_fields *f, const char *name, double x)
@@ -180,14 +184,13 @@ int fapi_field_check(fapi_fields *f, const char *name, double x)
     return fapi_field_fail(f, name, "must be %s, not %g", allowed, x);
 }
 
-int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
-                     unsigned *out)
+int fapi_field_count(fapi_fields *f, const char *name, unsigned *out)
 {
     const ftmd_range *r = fapi_range_of(name);
+    fapi_member row = row_alone(f, name);
     char allowed[128];
     double x;
-    if (read_number(f, name, def ? FAPI_DEFAULT : FAPI_REQUIRED, def ? *def : 0,
-                    1, &x))
+    if (read_number(f, &row, &x))
         return -1;
     if (!(x >= r->lo && x <= r->hi && x == floor(x))) {
         fapi_range_text(r, 1, allowed, sizeof allowed);
@@ -197,9 +200,10 @@ int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
     return 0;
 }
 
-int fapi_field_choice(fapi_fields *f, const char *name,
-                      const char *const *choices, int def, int *out)
+int fapi_field_choice(fapi_fields *f, const char *name, int *out)
 {
+    fapi_member row = row_alone(f, name);
+    const char *const *choices = row.choices;
     json_t *v = json_object_get(f->obj, name);
     char allowed[128];
     size_t n = 0;
@@ -207,7 +211,7 @@ int fapi_field_choice(fapi_fields *f, const char *name,
     for (const char *const *c = choices; *c && n < sizeof allowed; c++)
         n += (size_t)snprintf(allowed + n, sizeof allowed - n, "%s\"%s\"",
                               n ? " or " : "", *c);
-    *out = def;
+    *out = 0;
     if (v) {
         const char *s = json_string_value(v);
         int i = 0;

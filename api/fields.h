@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "ftmd.h"
+#include "members.h"
 #include "problem.h"
 
 /* One object of the request being read. */
@@ -15,29 +16,12 @@ typedef struct {
     json_t *obj;      /* the object as received (borrowed) */
     char path[128];   /* its JSON Pointer, "" for the top level */
     json_t *echo;     /* its normalized copy (borrowed) */
+    const fapi_member *members; /* what it may hold (members.c) */
     fapi_fault *fault;
 } fapi_fields;
 
-typedef enum {
-    FAPI_REQUIRED,
-    FAPI_DEFAULT, /* absent: def is used and echoed */
-    FAPI_OPTIONAL /* absent: left alone, not echoed */
-} fapi_presence;
-
-/* A numeric member stored as a double at offset in a destination struct.
- * Its range is that of its name (fapi_range_of); absent, a default is 0. */
-typedef struct {
-    const char *name;
-    size_t offset;
-    fapi_presence presence;
-} fapi_number_spec;
-
-/* The spec of member M of struct T, read under the name M; a table of them
- * ends with FAPI_NUMBERS_END. */
-// clang-format off
-#define FAPI_NUMBER(T, M, presence) {#M, offsetof(T, M), presence}
-#define FAPI_NUMBERS_END {NULL, 0, FAPI_REQUIRED}
-// clang-format on
+/* Frequencies above this many are refused (too-large). */
+#define FAPI_MAX_POINTS 100000u
 
 /* The range of a request member: the core's (ftmd_range_of), else the
  * api's own for the members only it reads (max_displacement).  NULL for a
@@ -53,17 +37,15 @@ void fapi_range_text(const ftmd_range *r, int integral, char *dst, size_t cap);
 void fapi_pointer(char *dst, size_t cap, const char *base, const char *name);
 
 /* Starts reading obj, which lives at path and is echoed into echo.  Refuses a
- * non-object and any member named neither in known (NULL-terminated, may be
- * NULL) nor in spec (terminated by a NULL name, may be NULL). */
+ * non-object and any member not in members. */
 int fapi_fields_open(fapi_fields *f, json_t *obj, const char *path,
-                     json_t *echo, const char *const *known,
-                     const fapi_number_spec *spec, fapi_fault *fault);
+                     json_t *echo, const fapi_member *members,
+                     fapi_fault *fault);
 
 /* Opens the member name of parent (present) as a child object echoed under
  * the same name. */
 int fapi_fields_child(fapi_fields *parent, const char *name,
-                      const char *const *known, const fapi_number_spec *spec,
-                      fapi_fields *child);
+                      const fapi_member *members, fapi_fields *child);
 
 int fapi_field_has(const fapi_fields *f, const char *name);
 
@@ -71,28 +53,31 @@ int fapi_field_has(const fapi_fields *f, const char *name);
 int fapi_field_fail(fapi_fields *f, const char *name, const char *fmt, ...)
     FAPI_PRINTF(3, 4);
 
-/* Reads every member of spec into dest. */
-int fapi_fields_numbers(fapi_fields *f, const fapi_number_spec *spec,
-                        void *dest);
+/* Reads every stored number of f's members into dest, each with the
+ * presence and default its row gives. */
+int fapi_fields_numbers(fapi_fields *f, void *dest);
 
-/* One number; def is used (and echoed) when absent, required if def is
- * NULL.  Its range is not checked here: the core checks it. */
-int fapi_field_number(fapi_fields *f, const char *name, const double *def,
-                      double *out);
+/* The members below are read one at a time, each by its row in f's
+ * members: its default when absent, else it is required (the caller reads
+ * it because the request needs it). */
+
+/* One number.  Its range is not checked here: the core checks it. */
+int fapi_field_number(fapi_fields *f, const char *name, double *out);
+
+/* mu, whose presence depends on the endpoint (limit-friction may leave it
+ * out: then *out is 0, a placeholder that validates). */
+int fapi_field_mu(fapi_fields *f, fapi_presence presence, double *out);
 
 /* Refuses x, the value of member name, unless it lies in the member's range
  * (fapi_range_of): for the few members only the api checks. */
 int fapi_field_check(fapi_fields *f, const char *name, double x);
 
 /* An integer in the range of name (fapi_range_of), checked here since it
- * is stored as unsigned; def as above. */
-int fapi_field_count(fapi_fields *f, const char *name, const unsigned *def,
-                     unsigned *out);
+ * is stored as unsigned. */
+int fapi_field_count(fapi_fields *f, const char *name, unsigned *out);
 
-/* A string out of choices (NULL-terminated); *out is its index, def when
- * absent. */
-int fapi_field_choice(fapi_fields *f, const char *name,
-                      const char *const *choices, int def, int *out);
+/* A string out of the row's choices; *out is its index. */
+int fapi_field_choice(fapi_fields *f, const char *name, int *out);
 
 /* Echoes a value the request did not spell (a default) into f's echo. */
 int fapi_field_echo(fapi_fields *f, const char *name, json_t *value);

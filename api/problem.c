@@ -35,7 +35,18 @@ static const problem_kind kinds[] = {
     [FAPI_PROBLEM_BODY_TOO_LARGE] = {413, "/problems/body-too-large",
                                      "Body too large"},
     [FAPI_PROBLEM_CANCELLED] = {503, "/problems/cancelled", "Cancelled"},
+    [FAPI_PROBLEM_BAD_REQUEST] = {400, "/problems/bad-request", "Bad request"},
+    [FAPI_PROBLEM_NOT_IMPLEMENTED] = {501, "/problems/not-implemented",
+                                      "Not implemented"},
 };
+
+_Static_assert(sizeof kinds / sizeof *kinds == FAPI_PROBLEM_TYPES,
+               "every problem type has a kind");
+
+const char *fapi_problem_uri(fapi_problem_type type)
+{
+    return kinds[type].type;
+}
 
 int fapi_fault_set(fapi_fault *f, fapi_problem_type type, const char *field,
                    const char *fmt, ...)

@@ -7,9 +7,13 @@
 #include "fields.h"
 
 /* Members the core never sees as such: max_displacement is converted to ya,
- * which the core checks in its own range. */
+ * which the core checks in its own range; points makes the frequencies. */
 static const ftmd_range api_ranges[] = {
     {"max_displacement", 0, INFINITY, 1, 1, "m"},
+    {"points", 2, FAPI_MAX_POINTS, 0, 0, ""},
+    {"force_spread", 1, 1000, 0, 0, ""},
+    {"detuning", 0, 0.5, 0, 0, ""},
+    {"levels", 3, 101, 0, 0, ""},
 };
 
 const ftmd_range *fapi_range_of(const char *name)

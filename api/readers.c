@@ -9,35 +9,6 @@
 
 #define PI 3.14159265358979323846
 
-static const fapi_number_spec system_spec[] = {
-    FAPI_NUMBER(ftmd_system, r, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_system, omega_a, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_system, xi1, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_system, xi2, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_system, fe, FAPI_REQUIRED),
-    FAPI_NUMBERS_END};
-
-static const fapi_number_spec physical_spec[] = {
-    FAPI_NUMBER(ftmd_physical, m1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, k1, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, c1, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_physical, m2, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, k2, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, c2, FAPI_DEFAULT),
-    FAPI_NUMBER(ftmd_physical, normal_force, FAPI_REQUIRED),
-    FAPI_NUMBER(ftmd_physical, force, FAPI_REQUIRED),
-    FAPI_NUMBERS_END};
-
-static const char *const mu_member[] = {"mu", NULL};
-
-/* mu, read apart from the rest because limit-friction may leave it out. */
-static int read_mu(fapi_fields *f, double *mu, fapi_presence presence)
-{
-    const fapi_number_spec spec[] = {{"mu", 0, presence}, FAPI_NUMBERS_END};
-    *mu = 0; /* a placeholder that validates when mu is left out */
-    return fapi_fields_numbers(f, spec, mu);
-}
-
 int fapi_input_physical(fapi_input *in, const ftmd_physical *p,
                         fapi_fault *fault)
 {
@@ -66,16 +37,14 @@ int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu)
                                "physical (SI units)");
     if (phys) {
         ftmd_physical p;
-        if (fapi_fields_child(top, "physical", mu_member, physical_spec, &f) ||
-            fapi_fields_numbers(&f, physical_spec, &p) ||
-            read_mu(&f, &p.mu, mu))
+        if (fapi_fields_child(top, "physical", fapi_members_physical, &f) ||
+            fapi_fields_numbers(&f, &p) || fapi_field_mu(&f, mu, &p.mu))
             return -1;
         in->has_mu = fapi_field_has(&f, "mu");
         return fapi_input_physical(in, &p, top->fault);
     }
-    if (fapi_fields_child(top, "system", mu_member, system_spec, &f) ||
-        fapi_fields_numbers(&f, system_spec, &in->sys) ||
-        read_mu(&f, &in->sys.mu, mu))
+    if (fapi_fields_child(top, "system", fapi_members_system, &f) ||
+        fapi_fields_numbers(&f, &in->sys) || fapi_field_mu(&f, mu, &in->sys.mu))
         return -1;
     in->has_mu = fapi_field_has(&f, "mu");
     if (ftmd_system_validate(&in->sys, &err))
@@ -166,13 +135,13 @@ static int frequency_list(fapi_fields *top, fapi_input *in, json_t *list)
 
 static int frequency_range(fapi_fields *top, fapi_input *in)
 {
-    static const char *const members[] = {"from", "to", "points", NULL};
     fapi_fields f;
     double from, to, points, w0, w1;
-    if (fapi_fields_child(top, in->freq_name, members, NULL, &f) ||
-        fapi_field_number(&f, "from", NULL, &from) ||
-        fapi_field_number(&f, "to", NULL, &to) ||
-        fapi_field_number(&f, "points", NULL, &points))
+    if (fapi_fields_child(top, in->freq_name, fapi_members_frequency_range,
+                          &f) ||
+        fapi_field_number(&f, "from", &from) ||
+        fapi_field_number(&f, "to", &to) ||
+        fapi_field_number(&f, "points", &points))
         return -1;
     char pfrom[96], pto[96];
     fapi_pointer(pfrom, sizeof pfrom, f.path, "from");
@@ -225,7 +194,7 @@ int fapi_input_frequency(fapi_fields *top, fapi_input *in)
     char pointer[64];
     double x;
     if (frequency_member(top, in) ||
-        fapi_field_number(top, in->freq_name, NULL, &x) ||
+        fapi_field_number(top, in->freq_name, &x) ||
         alloc_omega(in, 1, top->fault))
         return -1;
     fapi_pointer(pointer, sizeof pointer, "", in->freq_name);

@@ -6,12 +6,11 @@
 
 #include <jansson.h>
 
+#include "api.h"
 #include "emit.h"
 #include "fields.h"
 #include "ftmd.h"
 
-/* Frequencies above this many are refused (too-large). */
-#define FAPI_MAX_POINTS 100000u
 
 /* Everything an endpoint may need, validated, with defaults filled. */
 typedef struct {
@@ -37,18 +36,33 @@ typedef struct {
             double max_displacement;  /* physical only, m */
         } inverse;                    /* inverse-design */
         ftmd_sim_options sim;         /* simulate */
+        struct {
+            int exact;                /* 1: the certified exact peak */
+            double spread, detuning;
+            unsigned levels;          /* odd */
+        } robust;                     /* robustness */
     } u;
 } fapi_input;
 
 typedef struct {
     const char *name;
     const char *example; /* one-line request, as examples/<name>.json */
+    /* The members of its forms at the top level (members.c): one, or the
+     * nondimensional and the SI form; the OpenAPI path's request schema is
+     * checked against them (api/gen/openapi.c). */
+    const fapi_member *forms[2];
+    int csv; /* its answers have a CSV form (csv.h) */
     /* Validates root into in (echoing into in->echo); -1 with *fault. */
     int (*parse)(json_t *root, fapi_input *in, fapi_fault *fault);
     /* Computes the answer into out (failures recorded there) with the
      * caller's resources ctx. */
     void (*run)(const fapi_input *in, const fapi_context *ctx, fapi_out *out);
+    /* What running in will cost (fapi_request_cost). */
+    fapi_cost (*cost)(const fapi_input *in);
 } fapi_endpoint;
+
+/* Row i of the endpoint table, NULL past the end. */
+const fapi_endpoint *fapi_endpoint_at(size_t i);
 
 /* ---- readers.c: inputs shared by several endpoints */
 
@@ -85,23 +99,38 @@ void fapi_out_frequencies(fapi_out *o, const fapi_input *in);
 /* obj[key] = {omega, y1} and, for an SI request, frequency_hz and x1. */
 void fapi_out_peak(fapi_out *o, json_t *obj, const char *key,
                    const ftmd_peak *peak, const fapi_input *in);
+/* The same members into the object p (NULL after a failure: nothing). */
+void fapi_out_peak_members(fapi_out *o, json_t *p, const ftmd_peak *peak,
+                           const fapi_input *in);
+
+/* The cost of an answer over in->n frequencies (response, limit-friction). */
+fapi_cost fapi_points_cost(const fapi_input *in, int expensive);
 
 /* ---- endpoint_*.c */
 
 int fapi_response_parse(json_t *root, fapi_input *in, fapi_fault *fault);
 void fapi_response_run(const fapi_input *in, const fapi_context *ctx,
                        fapi_out *out);
+fapi_cost fapi_response_cost(const fapi_input *in);
 int fapi_limit_parse(json_t *root, fapi_input *in, fapi_fault *fault);
 void fapi_limit_run(const fapi_input *in, const fapi_context *ctx,
                     fapi_out *out);
+fapi_cost fapi_limit_cost(const fapi_input *in);
 int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault);
 void fapi_design_run(const fapi_input *in, const fapi_context *ctx,
                      fapi_out *out);
+fapi_cost fapi_design_cost(const fapi_input *in);
 int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault);
 void fapi_inverse_run(const fapi_input *in, const fapi_context *ctx,
                       fapi_out *out);
+fapi_cost fapi_inverse_cost(const fapi_input *in);
 int fapi_simulate_parse(json_t *root, fapi_input *in, fapi_fault *fault);
 void fapi_simulate_run(const fapi_input *in, const fapi_context *ctx,
                        fapi_out *out);
+fapi_cost fapi_simulate_cost(const fapi_input *in);
+int fapi_robustness_parse(json_t *root, fapi_input *in, fapi_fault *fault);
+void fapi_robustness_run(const fapi_input *in, const fapi_context *ctx,
+                         fapi_out *out);
+fapi_cost fapi_robustness_cost(const fapi_input *in);
 
 #endif

@@ -29,7 +29,12 @@ void fapi_out_frequencies(fapi_out *o, const fapi_input *in)
 void fapi_out_peak(fapi_out *o, json_t *obj, const char *key,
                    const ftmd_peak *peak, const fapi_input *in)
 {
-    json_t *p = fapi_out_object(o, obj, key);
+    fapi_out_peak_members(o, fapi_out_object(o, obj, key), peak, in);
+}
+
+void fapi_out_peak_members(fapi_out *o, json_t *p, const ftmd_peak *peak,
+                           const fapi_input *in)
+{
     fapi_out_number(o, p, "omega", peak->omega, FAPI_FINITE);
     fapi_out_number(o, p, "y1", peak->y1, FAPI_FINITE);
     if (in->physical) {

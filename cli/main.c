@@ -53,6 +53,22 @@ static int known_endpoint(const char *name)
     return 0;
 }
 
+/* "ftmd: --csv is for a, b and c", the endpoints from the api's table. */
+static int csv_unsupported(void)
+{
+    const char *names[16];
+    size_t n = 0;
+    for (size_t i = 0; i < fapi_endpoint_count() && n < 16; i++)
+        if (fapi_csv_supported(fapi_endpoint_name(i)))
+            names[n++] = fapi_endpoint_name(i);
+    fprintf(stderr, "ftmd: --csv is for");
+    for (size_t i = 0; i < n; i++)
+        fprintf(stderr, "%s %s", i == 0 ? "" : i + 1 < n ? "," : " and",
+                names[i]);
+    fprintf(stderr, "\n");
+    return EXIT_USAGE;
+}
+
 static int unknown_endpoint(const char *name)
 {
     fprintf(stderr, "ftmd: unknown endpoint \"%s\"; the endpoints are:", name);
@@ -213,10 +229,7 @@ int main(int argc, char **argv)
     }
     if (!known_endpoint(arg[0]))
         return unknown_endpoint(arg[0]);
-    if (csv && !fapi_csv_supported(arg[0])) {
-        fprintf(stderr, "ftmd: --csv is for response, limit-friction and "
-                        "simulate\n");
-        return EXIT_USAGE;
-    }
+    if (csv && !fapi_csv_supported(arg[0]))
+        return csv_unsupported();
     return answer(arg[0], arg[1], csv);
 }

@@ -1,6 +1,10 @@
-/* Private helpers shared by the core's modules; not installed. */
+/* Private helpers shared by the core's modules (params.c, parallel.c,
+ * progress.c); each module folder has its own header too.  Not installed. */
 #ifndef FTMD_INTERNAL_H
 #define FTMD_INTERNAL_H
+
+#include <pthread.h>
+#include <stdatomic.h>
 
 #include "ftmd.h"
 
@@ -33,6 +37,18 @@ ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
 ftmd_status ftmdi_check_range(double x, double lo, int lo_open, double hi,
                               int hi_open, const char *field, ftmd_error *err);
 
+/* FTMD_EINVAL naming the field unless c is a known criterion and r, xi1,
+ * xi2 (min-max only) and fe lie in the system's ranges (params.c). */
+ftmd_status ftmdi_design_inputs_validate(ftmd_criterion c, double r, double xi1,
+                                         double xi2, double fe,
+                                         ftmd_error *err);
+
+/* FTMD_EINVAL naming the field for options the criterion does not take or
+ * a force range that does not hold fe (params.c). */
+ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
+                                   const ftmd_design_options *opt,
+                                   ftmd_error *err);
+
 /* Whether x lies in r (and is finite). */
 int ftmdi_in_range(double x, const ftmd_range *r);
 
@@ -40,19 +56,42 @@ int ftmdi_in_range(double x, const ftmd_range *r);
  * names the field in the refusal. */
 ftmd_status ftmdi_check_param(double x, const char *param, ftmd_error *err);
 
-/* The simulator's compute budget (core/simulate.c), shared with the sweep:
- * refuses `steps` integration steps past FTMD_SIM_STEP_BUDGET, naming field. */
-ftmd_status ftmdi_sim_check_budget(double steps, const char *field,
-                                   ftmd_error *err);
+/* One item of ftmdi_parallel_for: FTMD_OK, or a refusal in *err (the
+ * calling thread's own) that stops the loop at item i. */
+typedef ftmd_status (*ftmdi_item_fn)(void *ctx, size_t i, ftmd_error *err);
 
-/* Threads a job of n items runs on: the caller's count (at least one), no
- * more than the items, nor than FTMD_SWEEP_MAX_THREADS. */
-static inline size_t ftmdi_worker_count(unsigned threads, size_t n)
-{
-    size_t nw = threads > 1 ? threads : 1;
-    if (nw > n)
-        nw = n;
-    return nw > FTMD_SWEEP_MAX_THREADS ? FTMD_SWEEP_MAX_THREADS : nw;
-}
+/* fn(ctx, i, ...) for every item i < n, on up to `threads` threads (the
+ * caller's among them; no more than the items, nor than
+ * FTMD_SWEEP_MAX_THREADS; parallel.c).  fn runs concurrently and writes
+ * only item i's results, so they do not depend on the thread count.  After
+ * a failure no later item is started and the lowest failing item's status
+ * is returned, its error in *err and its index in *failed (either may be
+ * NULL). */
+ftmd_status ftmdi_parallel_for(size_t n, unsigned threads, ftmdi_item_fn fn,
+                               void *ctx, size_t *failed, ftmd_error *err);
+
+/* Progress reports and cancellation shared by the long computations (one
+ * ftmd_progress seen through a lock, so that calls are serialised and the
+ * fraction reported never decreases; progress.c). */
+typedef struct {
+    ftmd_progress user; /* fn may be NULL */
+    pthread_mutex_t lock;
+    double last;        /* fraction last reported */
+    atomic_int stop;    /* the callback asked to stop */
+} ftmdi_progress;
+
+/* p may be NULL (no reports). */
+void ftmdi_progress_init(ftmdi_progress *pr, const ftmd_progress *p);
+void ftmdi_progress_destroy(ftmdi_progress *pr);
+
+/* Reports fraction (clamped into [last, 1]) and best; returns 1 when the
+ * computation must stop (now or at an earlier report). */
+int ftmdi_progress_report(ftmdi_progress *pr, double fraction, double best);
+
+/* Whether a stop was asked, without reporting. */
+int ftmdi_progress_stopped(ftmdi_progress *pr);
+
+/* The refusal of a stopped computation. */
+ftmd_status ftmdi_cancelled(ftmd_error *err);
 
 #endif

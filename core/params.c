@@ -8,6 +8,20 @@
 
 const char *ftmd_version(void) { return FTMD_VERSION_STRING; }
 
+const char *ftmd_strerror(ftmd_status code)
+{
+    switch (code) {
+    case FTMD_OK: return "success";
+    case FTMD_EINVAL: return "invalid parameter";
+    case FTMD_ENOSOLUTION: return "no solution";
+    case FTMD_EUNBOUNDED: return "unbounded response";
+    case FTMD_ELIMIT: return "compute limit exceeded";
+    case FTMD_ENOMEM: return "out of memory";
+    case FTMD_ECANCELLED: return "cancelled";
+    }
+    return "unknown status";
+}
+
 ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,
                        const char *fmt, ...)
 {
@@ -34,6 +48,7 @@ static const ftmd_range ranges[] = {
     {"mu", 0, FTMD_MAX_RATIO, 0, 0, ""},
     {"fe", 0, FTMD_MAX_RATIO, 1, 0, ""},
     {"ya", 0, FTMD_MAX_RATIO, 1, 0, ""},
+    {"margin", 0, 1, 0, 1, ""},
     {"omega", FTMD_OMEGA_MIN, FTMD_OMEGA_MAX, 0, 0, ""},
     {"m1", 0, INFINITY, 1, 1, "kg"},
     {"k1", 0, INFINITY, 1, 1, "N/m"},
@@ -214,4 +229,68 @@ ftmd_status ftmd_omega_validate(double omega, const char *field,
 {
     const ftmd_range *r = ftmd_range_of("omega");
     return ftmdi_in_range(omega, r) ? FTMD_OK : refuse_range(r, field, err);
+}
+
+ftmd_status ftmdi_design_inputs_validate(ftmd_criterion c, double r, double xi1,
+                                         double xi2, double fe, ftmd_error *err)
+{
+    if (c != FTMD_EQUAL_RESONANCE && c != FTMD_MINMAX &&
+        c != FTMD_EXACT_MINMAX)
+        return ftmdi_fail(err, FTMD_EINVAL, "criterion",
+                          "criterion must be equal-resonance, minmax or "
+                          "exact-minmax");
+    /* The ranges are the system's, checked as one (ωa = 1 and μ = 0 stand
+     * in for the unknowns).  ξ2 is an input of min-max only; equal
+     * resonance derives it. */
+    ftmd_system s = {.r = r, .omega_a = 1, .xi1 = xi1,
+                     .xi2 = c == FTMD_EQUAL_RESONANCE ? 0 : xi2, .mu = 0,
+                     .fe = fe};
+    return ftmd_system_validate(&s, err);
+}
+
+ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
+                                   const ftmd_design_options *opt,
+                                   ftmd_error *err)
+{
+    int minmax = c == FTMD_MINMAX || c == FTMD_EXACT_MINMAX;
+    if (opt->optimize_xi2 && !minmax)
+        return ftmdi_fail(err, FTMD_EINVAL, "xi2",
+                         "xi2 \"optimize\" needs criterion minmax or "
+                         "exact-minmax");
+    if (opt->fe_lo == 0 && opt->fe_hi == 0)
+        return FTMD_OK;
+    if (!minmax)
+        return ftmdi_fail(err, FTMD_EINVAL, "fe_range",
+                         "a force range needs criterion minmax or "
+                         "exact-minmax");
+    if (!(opt->fe_lo > 0 && opt->fe_lo <= fe && fe <= opt->fe_hi &&
+          opt->fe_hi <= FTMD_MAX_RATIO))
+        return ftmdi_fail(err, FTMD_EINVAL, "fe_range",
+                         "the force range must satisfy 0 < from <= fe <= to "
+                         "<= %g (fe = %g)",
+                         FTMD_MAX_RATIO, fe);
+    return FTMD_OK;
+}
+
+ftmd_status ftmd_design_request_validate(const ftmd_design_request *q,
+                                         ftmd_error *err)
+{
+    double xi2 = q->options.optimize_xi2 ? 0 : q->xi2;
+    ftmd_status st = ftmdi_design_inputs_validate(q->criterion, q->r, q->xi1,
+                                                  xi2, q->fe, err);
+    return st ? st : ftmdi_options_validate(q->criterion, q->fe, &q->options,
+                                            err);
+}
+
+/* r = 1 stands in for the unknown mass ratio. */
+ftmd_status ftmd_inverse_request_validate(const ftmd_inverse_request *q,
+                                          ftmd_error *err)
+{
+    ftmd_design_request d = {.r = 1, .fe = q->fe, .xi1 = q->xi1,
+                             .xi2 = q->xi2, .criterion = q->criterion,
+                             .options = q->options};
+    ftmd_status st = ftmd_design_request_validate(&d, err);
+    if (st || (st = ftmdi_check_param(q->margin, "margin", err)))
+        return st;
+    return ftmdi_check_param(q->ya, "ya", err);
 }

@@ -1,5 +1,5 @@
-/* Progress reports and cancellation (core/progress.h). */
-#include "progress.h"
+/* Progress reports and cancellation (internal.h). */
+#include "internal.h"
 
 void ftmdi_progress_init(ftmdi_progress *pr, const ftmd_progress *p)
 {

@@ -4,8 +4,7 @@
 #include <stdio.h>
 
 #include "internal.h"
-#include "scalar.h"
-#include "vector.h"
+#include "numeric/numeric.h"
 
 /* |x + iy|.  hypot() guards against an overflow that the validated ranges
  * cannot reach, and costs a third of a response point. */
@@ -38,6 +37,11 @@ double ftmd_mu_limit(const ftmd_system *s, double omega)
 double ftmd_friction_margin(const ftmd_system *s, double omega)
 {
     return (ftmd_mu_limit(s, omega) - s->mu) / s->r;
+}
+
+double ftmd_friction_force(const ftmd_system *s, double omega)
+{
+    return ftmdi_min2(s->mu, ftmd_mu_limit(s, omega));
 }
 
 double ftmd_uncontrolled_amplitude(const ftmd_system *s, double omega)
@@ -211,11 +215,13 @@ static void response_block_at(const ftmd_system *s,
     }
 }
 
-static ftmd_status block_point(const response_block *b, size_t i,
+static ftmd_status block_point(const response_block *b, size_t i, double mu,
                                ftmd_point *out)
 {
     out->y1 = b->y1[i];
     out->y2 = b->y2[i];
+    out->stroke = b->slip[i] ? b->z[i] : 0; /* |Z| = |Y1 - Y2| */
+    out->friction_force = ftmdi_min2(mu, b->mu_limit[i]);
     out->mu_limit = b->mu_limit[i];
     out->y1_uncontrolled = b->y1_uncontrolled[i];
     out->regime = b->slip[i] ? FTMD_SLIP : FTMD_STICK;
@@ -228,7 +234,7 @@ ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
 {
     response_block b;
     response_block_at(s, &omega, 1, &b);
-    return block_point(&b, 0, out);
+    return block_point(&b, 0, s->mu, out);
 }
 
 /* out[0..n-1] block by block; returns the index of the first unbounded point
@@ -241,7 +247,7 @@ static size_t response_sweep(const ftmd_system *s, const double *omega,
         size_t m = n - i0 < RESPONSE_BLOCK ? n - i0 : RESPONSE_BLOCK;
         response_block_at(s, omega + i0, m, &b);
         for (size_t j = 0; j < m; j++)
-            if (block_point(&b, j, &out[i0 + j]))
+            if (block_point(&b, j, s->mu, &out[i0 + j]))
                 return i0 + j;
     }
     return n;
@@ -251,6 +257,15 @@ ftmd_status ftmd_response_equivalent(const ftmd_system *s, const double *omega,
                                      size_t n, ftmd_point *out,
                                      ftmd_error *err)
 {
+    ftmd_status code = ftmd_system_validate(s, err);
+    if (code)
+        return code;
+    /* The band's constants (the range table's "omega" row) inline: a
+     * lookup or a call a point would cost a third of the point itself
+     * (docs/BENCHMARKS.md); the refusal's text is the table's. */
+    for (size_t k = 0; k < n; k++)
+        if (!(omega[k] >= FTMD_OMEGA_MIN && omega[k] <= FTMD_OMEGA_MAX))
+            return ftmd_omega_validate(omega[k], "omega", err);
     size_t i = response_sweep(s, omega, n, out);
     if (i < n)
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",

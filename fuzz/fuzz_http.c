@@ -1,5 +1,5 @@
 /* libFuzzer target: the HTTP request path, end to end.  One server (the real
- * libmicrohttpd daemon of server/http.c in front of server/service.c and the
+ * libmicrohttpd daemon of server/http/ in front of server/service.c and the
  * api) listens on 127.0.0.1 for the whole run; each input is written as the
  * raw bytes of one connection, the write side is then shut, and everything
  * the server sends is read until it closes.  So the bytes go through MHD's
@@ -23,15 +23,15 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "http.h"
+#include "http/daemon.h"
 
 /* Far above any honest request: the compute budget (FTMD_SIM_STEP_BUDGET)
  * keeps each under ~2 s in a normal build, but a request at the budget
  * takes ~30 s with the fuzzer's instrumentation. */
 #define HANG_MS 120000
 
-static ftmd_service *service;
-static ftmd_http *server;
+static srv_service *service;
+static srv_http *server;
 static struct sockaddr_in addr;
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
@@ -40,20 +40,20 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     /* A server that closes early must not kill the fuzzer with SIGPIPE. */
     signal(SIGPIPE, SIG_IGN);
     /* A small cache, so that eviction is exercised too. */
-    ftmd_server_config c;
-    ftmd_server_config_defaults(&c, 2);
+    srv_config c;
+    srv_config_defaults(&c, 2);
     c.port = 0;
     c.cache_mb = 1;
     c.quiet = 1;
-    if (!(service = ftmd_service_new(&c)))
+    if (!(service = srv_service_new(&c)))
         abort();
     char err[256];
-    if (!(server = ftmd_http_start(&c, service, err, sizeof err))) {
+    if (!(server = srv_http_start(&c, service, err, sizeof err))) {
         fprintf(stderr, "fuzz_http: %s\n", err);
         abort();
     }
     addr.sin_family = AF_INET;
-    addr.sin_port = htons((uint16_t)ftmd_http_port(server));
+    addr.sin_port = htons((uint16_t)srv_http_port(server));
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     return 0;
 }

@@ -1,8 +1,8 @@
 /* Files served by the server, embedded in the binary at build time
  * (scripts/embed-assets writes the table): nothing is ever read from a path
  * taken from a URL. */
-#ifndef FTMD_SERVER_ASSETS_H
-#define FTMD_SERVER_ASSETS_H
+#ifndef SRV_ASSETS_H
+#define SRV_ASSETS_H
 
 #include <stddef.h>
 
@@ -10,9 +10,9 @@ typedef struct {
     const char *path;          /* "/" + the file's base name */
     const unsigned char *data; /* length bytes, then a NUL */
     size_t length;
-} ftmd_asset;
+} srv_asset;
 
-extern const ftmd_asset ftmd_assets[];
-extern const size_t ftmd_asset_count;
+extern const srv_asset srv_assets[];
+extern const size_t srv_asset_count;
 
 #endif

@@ -1,11 +1,12 @@
 /* A ceiling on bytes (--memory-mb): request bodies while they arrive, the
  * parse trees of requests being decoded, and answer bodies from their
- * creation to the moment the last connection sending them is done.  Taking
- * may fail (the request is then refused); charging never does (the bytes
- * exist already), so the sum may pass the limit for a while, and
- * ftmd_budget_full then tells admission to refuse new expensive work. */
-#ifndef FTMD_SERVER_BUDGET_H
-#define FTMD_SERVER_BUDGET_H
+ * creation to the moment the last connection sending them is done, and
+ * the bound of each answer being computed, reserved before it starts.
+ * Taking may fail (the request is then refused); charging never does (the
+ * bytes exist already: an answer is charged while its reservation is still
+ * held, so the sum stays above what is really held). */
+#ifndef SRV_BUDGET_H
+#define SRV_BUDGET_H
 
 #include <stdatomic.h>
 #include <stddef.h>
@@ -13,9 +14,9 @@
 typedef struct {
     atomic_size_t used;
     size_t limit;
-} ftmd_budget;
+} srv_budget;
 
-static inline void ftmd_budget_init(ftmd_budget *b, size_t limit)
+static inline void srv_budget_init(srv_budget *b, size_t limit)
 {
     atomic_init(&b->used, 0);
     b->limit = limit;
@@ -23,7 +24,7 @@ static inline void ftmd_budget_init(ftmd_budget *b, size_t limit)
 
 /* 0 when n more bytes fit under the limit (they are then counted), -1 when
  * not (nothing counted). */
-static inline int ftmd_budget_take(ftmd_budget *b, size_t n)
+static inline int srv_budget_take(srv_budget *b, size_t n)
 {
     size_t used = atomic_load(&b->used);
     do {
@@ -33,26 +34,19 @@ static inline int ftmd_budget_take(ftmd_budget *b, size_t n)
     return 0;
 }
 
-static inline void ftmd_budget_charge(ftmd_budget *b, size_t n)
+static inline void srv_budget_charge(srv_budget *b, size_t n)
 {
     atomic_fetch_add(&b->used, n);
 }
 
-static inline void ftmd_budget_give(ftmd_budget *b, size_t n)
+static inline void srv_budget_give(srv_budget *b, size_t n)
 {
     atomic_fetch_sub(&b->used, n);
 }
 
-static inline size_t ftmd_budget_used(ftmd_budget *b)
+static inline size_t srv_budget_used(srv_budget *b)
 {
     return atomic_load(&b->used);
-}
-
-/* 1 when less than headroom bytes are left. */
-static inline int ftmd_budget_tight(ftmd_budget *b, size_t headroom)
-{
-    size_t used = atomic_load(&b->used);
-    return used >= b->limit || b->limit - used < headroom;
 }
 
 #endif

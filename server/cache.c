@@ -1,5 +1,5 @@
 /* LRU answer cache: a chained hash table for lookup plus a doubly linked
- * list in recency order (head = most recent, tail = next to evict).  Keys
+ * list in recency order (front = most recent, back = next to evict).  Keys
  * are bytes (a raw request may hold any byte); a body held by several
  * entries counts once, while the first of them lives (body->cache_entries). */
 #include <pthread.h>
@@ -8,30 +8,31 @@
 
 #include "cache.h"
 #include "hash.h"
+#include "list.h"
 
 typedef struct entry {
     struct entry *chain;      /* next in the same bucket */
-    struct entry *newer, *older;
+    srv_list recency;         /* in srv_cache.lru */
     uint64_t hash;
     size_t key_length;
-    ftmd_body *body;          /* one reference */
+    srv_body *body;          /* one reference */
     char data[];              /* the key, then a NUL */
 } entry;
 
-struct ftmd_cache {
+struct srv_cache {
     pthread_mutex_t lock;
     entry **buckets;
     size_t nbuckets;          /* a power of two */
-    entry *newest, *oldest;
+    srv_list lru;             /* most recent first */
     size_t capacity, bytes, entries;
     uint64_t hits, misses;
 };
 
 enum { FIRST_BUCKETS = 64 };
 
-ftmd_cache *ftmd_cache_new(size_t capacity)
+srv_cache *srv_cache_new(size_t capacity)
 {
-    ftmd_cache *c = calloc(1, sizeof *c);
+    srv_cache *c = calloc(1, sizeof *c);
     if (!c)
         return NULL;
     c->buckets = calloc(FIRST_BUCKETS, sizeof *c->buckets);
@@ -40,19 +41,21 @@ ftmd_cache *ftmd_cache_new(size_t capacity)
         free(c);
         return NULL;
     }
+    srv_list_init(&c->lru);
     c->nbuckets = FIRST_BUCKETS;
     c->capacity = capacity;
     return c;
 }
 
-void ftmd_cache_free(ftmd_cache *c)
+void srv_cache_free(srv_cache *c)
 {
     if (!c)
         return;
-    for (entry *e = c->newest, *next; e; e = next) {
-        next = e->older;
+    while (!srv_list_empty(&c->lru)) {
+        entry *e = SRV_LIST_ENTRY(c->lru.next, entry, recency);
+        srv_list_unlink(&e->recency);
         e->body->cache_entries--;
-        ftmd_body_unref(e->body);
+        srv_body_unref(e->body);
         free(e);
     }
     free(c->buckets);
@@ -65,7 +68,7 @@ void ftmd_cache_free(ftmd_cache *c)
  * reach the high bits of the state. */
 static uint64_t key_hash(const void *key, size_t key_length)
 {
-    uint64_t h = ftmd_hash_words(key, key_length);
+    uint64_t h = srv_hash_words(key, key_length);
     return h ^ h >> 32;
 }
 
@@ -74,26 +77,26 @@ static size_t key_cost(size_t key_length)
     return sizeof(entry) + key_length + 1;
 }
 
-static size_t body_cost(const ftmd_body *b) { return b->length + 1; }
+static size_t body_cost(const srv_body *b) { return b->length + 1; }
 
-size_t ftmd_cache_entry_cost(const char *key, size_t length)
+size_t srv_cache_entry_cost(const char *key, size_t length)
 {
     return key_cost(strlen(key)) + length + 1;
 }
 
-size_t ftmd_cache_alias_cost(size_t key_length)
+size_t srv_cache_alias_cost(size_t key_length)
 {
     return key_cost(key_length);
 }
 
 /* What storing one more entry of body b adds: its key, and the body unless
  * another entry already holds it. */
-static size_t added_cost(size_t key_length, const ftmd_body *b)
+static size_t added_cost(size_t key_length, const srv_body *b)
 {
     return key_cost(key_length) + (b->cache_entries ? 0 : body_cost(b));
 }
 
-static entry **slot_of(ftmd_cache *c, uint64_t hash, const char *key,
+static entry **slot_of(srv_cache *c, uint64_t hash, const char *key,
                        size_t key_length)
 {
     entry **p = &c->buckets[hash & (c->nbuckets - 1)];
@@ -103,47 +106,23 @@ static entry **slot_of(ftmd_cache *c, uint64_t hash, const char *key,
     return p;
 }
 
-static void list_unlink(ftmd_cache *c, entry *e)
-{
-    if (e->newer)
-        e->newer->older = e->older;
-    else
-        c->newest = e->older;
-    if (e->older)
-        e->older->newer = e->newer;
-    else
-        c->oldest = e->newer;
-    e->newer = e->older = NULL;
-}
-
-static void list_push_newest(ftmd_cache *c, entry *e)
-{
-    e->newer = NULL;
-    e->older = c->newest;
-    if (c->newest)
-        c->newest->newer = e;
-    c->newest = e;
-    if (!c->oldest)
-        c->oldest = e;
-}
-
 /* Unlinks e from its bucket and the list and frees it. */
-static void drop(ftmd_cache *c, entry *e)
+static void drop(srv_cache *c, entry *e)
 {
     entry **p = slot_of(c, e->hash, e->data, e->key_length);
     *p = e->chain;
-    list_unlink(c, e);
+    srv_list_unlink(&e->recency);
     c->bytes -= key_cost(e->key_length);
     if (--e->body->cache_entries == 0)
         c->bytes -= body_cost(e->body);
     c->entries--;
-    ftmd_body_unref(e->body);
+    srv_body_unref(e->body);
     free(e);
 }
 
 /* Doubles the table when it is fuller than one entry per bucket, so chains
  * stay short.  A failed allocation only leaves the chains longer. */
-static void maybe_grow(ftmd_cache *c)
+static void maybe_grow(srv_cache *c)
 {
     if (c->entries <= c->nbuckets)
         return;
@@ -163,17 +142,17 @@ static void maybe_grow(ftmd_cache *c)
     c->nbuckets = n;
 }
 
-static ftmd_body *lookup(ftmd_cache *c, const void *key, size_t key_length,
-                         int count_miss)
+static srv_body *lookup(srv_cache *c, const void *key, size_t key_length,
+                        int count_miss)
 {
     uint64_t h = key_hash(key, key_length);
     pthread_mutex_lock(&c->lock);
     entry *e = *slot_of(c, h, key, key_length);
-    ftmd_body *b = NULL;
+    srv_body *b = NULL;
     if (e) {
-        b = ftmd_body_ref(e->body);
-        list_unlink(c, e);
-        list_push_newest(c, e);
+        b = srv_body_ref(e->body);
+        srv_list_unlink(&e->recency);
+        srv_list_push_front(&c->lru, &e->recency);
         c->hits++;
     } else if (count_miss) {
         c->misses++;
@@ -182,19 +161,19 @@ static ftmd_body *lookup(ftmd_cache *c, const void *key, size_t key_length,
     return b;
 }
 
-ftmd_body *ftmd_cache_get(ftmd_cache *c, const char *key)
+srv_body *srv_cache_get(srv_cache *c, const char *key)
 {
     return lookup(c, key, strlen(key), 1);
 }
 
-ftmd_body *ftmd_cache_get_first(ftmd_cache *c, const void *key,
-                                size_t key_length)
+srv_body *srv_cache_get_first(srv_cache *c, const void *key,
+                              size_t key_length)
 {
     return lookup(c, key, key_length, 0);
 }
 
-int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
-                         ftmd_body *body)
+int srv_cache_put_bytes(srv_cache *c, const void *key, size_t key_length,
+                        srv_body *body)
 {
     if (key_cost(key_length) + body_cost(body) > c->capacity)
         return 0;
@@ -203,7 +182,7 @@ int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
         return 0;
     e->hash = key_hash(key, key_length);
     e->key_length = key_length;
-    e->body = ftmd_body_ref(body);
+    e->body = srv_body_ref(body);
     memcpy(e->data, key, key_length);
     e->data[key_length] = '\0';
 
@@ -213,12 +192,13 @@ int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
         drop(c, old);
     /* An eviction may drop the body's other entries: the cost is
      * recomputed after each. */
-    while (c->oldest && c->bytes + added_cost(key_length, body) > c->capacity)
-        drop(c, c->oldest);
+    while (!srv_list_empty(&c->lru) &&
+           c->bytes + added_cost(key_length, body) > c->capacity)
+        drop(c, SRV_LIST_ENTRY(c->lru.prev, entry, recency));
     entry **p = &c->buckets[e->hash & (c->nbuckets - 1)];
     e->chain = *p;
     *p = e;
-    list_push_newest(c, e);
+    srv_list_push_front(&c->lru, &e->recency);
     c->bytes += added_cost(key_length, body);
     body->cache_entries++;
     c->entries++;
@@ -227,12 +207,12 @@ int ftmd_cache_put_bytes(ftmd_cache *c, const void *key, size_t key_length,
     return 1;
 }
 
-int ftmd_cache_put(ftmd_cache *c, const char *key, ftmd_body *body)
+int srv_cache_put(srv_cache *c, const char *key, srv_body *body)
 {
-    return ftmd_cache_put_bytes(c, key, strlen(key), body);
+    return srv_cache_put_bytes(c, key, strlen(key), body);
 }
 
-void ftmd_cache_stats_get(ftmd_cache *c, ftmd_cache_stats *out)
+void srv_cache_stats_get(srv_cache *c, srv_cache_stats *out)
 {
     pthread_mutex_lock(&c->lock);
     out->hits = c->hits;

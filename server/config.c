@@ -9,7 +9,7 @@
 
 #include "config.h"
 
-const char ftmd_server_usage[] =
+const char srv_usage[] =
     "usage: ftmd-server [--bind ADDR] [--port N] [--threads N] "
     "[--cache-mb N] [--memory-mb N] [--queue-wait S] [--quiet] ...\n"
     "  --bind ADDR          numeric address to listen on (FTMD_BIND, "
@@ -53,10 +53,10 @@ typedef struct {
     size_t offset;   /* of the unsigned member */
 } option;
 
-#define AT(m) offsetof(ftmd_server_config, m)
+#define AT(m) offsetof(srv_config, m)
 static const option options[] = {
     {"--port", "FTMD_PORT", 0, 65535, 8080, AT(port)},
-    {"--threads", "FTMD_THREADS", 1, FTMD_SERVER_MAX_THREADS, 0, AT(threads)},
+    {"--threads", "FTMD_THREADS", 1, SRV_MAX_THREADS, 0, AT(threads)},
     {"--cheap-threads", "FTMD_CHEAP_THREADS", 1, 64, 1, AT(cheap_threads)},
     {"--io-threads", "FTMD_IO_THREADS", 1, 64, 2, AT(io_threads)},
     {"--cache-mb", "FTMD_CACHE_MB", 0, 65536, 64, AT(cache_mb)},
@@ -85,7 +85,7 @@ static int fail(char *err, size_t errlen, const char *what, const char *flag,
     return -1;
 }
 
-static int set_bind(ftmd_server_config *c, const char *value,
+static int set_bind(srv_config *c, const char *value,
                     const char *from, char *err, size_t errlen)
 {
     unsigned char addr[16];
@@ -99,7 +99,7 @@ static int set_bind(ftmd_server_config *c, const char *value,
 }
 
 /* Stores value for option o in *c; from names --flag or its variable. */
-static int set(ftmd_server_config *c, const option *o, const char *value,
+static int set(srv_config *c, const option *o, const char *value,
                const char *from, char *err, size_t errlen)
 {
     char *end;
@@ -126,7 +126,7 @@ static int match(const char *arg, const char *flag, const char **value)
     return 1;
 }
 
-static int parse_arg(ftmd_server_config *c, int argc, char *const argv[],
+static int parse_arg(srv_config *c, int argc, char *const argv[],
                      int *i, char *err, size_t errlen)
 {
     const char *arg = argv[*i], *value;
@@ -146,37 +146,37 @@ static int parse_arg(ftmd_server_config *c, int argc, char *const argv[],
                 : set(c, o, value, o->flag, err, errlen);
 }
 
-void ftmd_server_config_defaults(ftmd_server_config *c, unsigned cores)
+void srv_config_defaults(srv_config *c, unsigned cores)
 {
-    *c = (ftmd_server_config){.bind = "127.0.0.1"};
+    *c = (srv_config){.bind = "127.0.0.1"};
     c->cores = cores ? cores : 1;
     for (size_t k = 0; k < NOPTIONS; k++)
         *(unsigned *)((char *)c + options[k].offset) = options[k].def;
-    c->threads = c->cores < FTMD_SERVER_MAX_THREADS ? c->cores
-                                                    : FTMD_SERVER_MAX_THREADS;
+    c->threads = c->cores < SRV_MAX_THREADS ? c->cores
+                                                    : SRV_MAX_THREADS;
 }
 
-ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
+srv_config_outcome srv_config_parse(srv_config *c,
                                              unsigned cores, int argc,
                                              char *const argv[], char *err,
                                              size_t errlen)
 {
-    ftmd_server_config_defaults(c, cores);
+    srv_config_defaults(c, cores);
     const char *v = getenv("FTMD_BIND");
     if (v && *v && set_bind(c, v, "FTMD_BIND", err, errlen) != 0)
-        return FTMD_CONFIG_ERROR;
+        return SRV_CONFIG_ERROR;
     for (size_t k = 0; k < NOPTIONS; k++) {
         v = getenv(options[k].env);
         if (v && *v && set(c, &options[k], v, options[k].env, err, errlen))
-            return FTMD_CONFIG_ERROR;
+            return SRV_CONFIG_ERROR;
     }
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
-            return FTMD_CONFIG_HELP;
+            return SRV_CONFIG_HELP;
         if (strcmp(argv[i], "--quiet") == 0)
             c->quiet = 1;
         else if (parse_arg(c, argc, argv, &i, err, errlen) != 0)
-            return FTMD_CONFIG_ERROR;
+            return SRV_CONFIG_ERROR;
     }
-    return FTMD_CONFIG_RUN;
+    return SRV_CONFIG_RUN;
 }

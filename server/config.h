@@ -2,8 +2,8 @@
  * FTMD_PORT, FTMD_THREADS, ...: each option's variable is in the usage
  * text), then the command line.  The defaults are stated once, in the
  * option table of config.c. */
-#ifndef FTMD_SERVER_CONFIG_H
-#define FTMD_SERVER_CONFIG_H
+#ifndef SRV_CONFIG_H
+#define SRV_CONFIG_H
 
 #include <stddef.h>
 
@@ -26,26 +26,26 @@ typedef struct {
     unsigned drain_seconds;  /* s given to running work on SIGTERM */
     unsigned cores;       /* the machine's, for the sweep threads */
     int quiet;            /* no access log */
-} ftmd_server_config;
+} srv_config;
 
-#define FTMD_SERVER_MAX_THREADS 1024u
+#define SRV_MAX_THREADS 1024u
 
 typedef enum {
-    FTMD_CONFIG_RUN,  /* start the server */
-    FTMD_CONFIG_HELP, /* --help: print ftmd_server_usage, exit 0 */
-    FTMD_CONFIG_ERROR /* err says what is wrong: exit 2 */
-} ftmd_config_outcome;
+    SRV_CONFIG_RUN,  /* start the server */
+    SRV_CONFIG_HELP, /* --help: print srv_usage, exit 0 */
+    SRV_CONFIG_ERROR /* err says what is wrong: exit 2 */
+} srv_config_outcome;
 
 /* The defaults alone (cores = the machine's core count). */
-void ftmd_server_config_defaults(ftmd_server_config *c, unsigned cores);
+void srv_config_defaults(srv_config *c, unsigned cores);
 
 /* Fills *c from the defaults, the environment and argv[1..argc-1];
  * accepts "--opt N" and "--opt=N". */
-ftmd_config_outcome ftmd_server_config_parse(ftmd_server_config *c,
+srv_config_outcome srv_config_parse(srv_config *c,
                                              unsigned cores, int argc,
                                              char *const argv[], char *err,
                                              size_t errlen);
 
-extern const char ftmd_server_usage[];
+extern const char srv_usage[];
 
 #endif

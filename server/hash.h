@@ -1,14 +1,14 @@
 /* FNV-1a, 64 bits, and its word-wise form: the ETag of an answer and the
  * cache's bucket hash.  Not cryptographic; an ETag only has to change when
  * the body does. */
-#ifndef FTMD_SERVER_HASH_H
-#define FTMD_SERVER_HASH_H
+#ifndef SRV_HASH_H
+#define SRV_HASH_H
 
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 
-static inline uint64_t ftmd_hash(const void *data, size_t length)
+static inline uint64_t srv_hash(const void *data, size_t length)
 {
     const unsigned char *p = data;
     uint64_t h = 14695981039346656037u; /* the FNV-1a offset basis */
@@ -25,7 +25,7 @@ static inline uint64_t ftmd_hash(const void *data, size_t length)
  * request).  Each step (xor a word, times an odd prime) is a bijection of
  * the state, so a body that differs from another in one word always hashes
  * differently. */
-static inline uint64_t ftmd_hash_words(const void *data, size_t length)
+static inline uint64_t srv_hash_words(const void *data, size_t length)
 {
     const unsigned char *p = data;
     uint64_t h = 14695981039346656037u;

@@ -1,4 +1,4 @@
-/* A ring of FTMD_LOG_BUFFER bytes under one mutex; the writer copies out a
+/* A ring of SRV_LOG_BUFFER bytes under one mutex; the writer copies out a
  * contiguous run and writes it without the lock.  The state is the
  * process's one log, so it is a module-level singleton (server/ may hold
  * globals; core/ and api/ do not). */
@@ -15,7 +15,7 @@
 static struct {
     pthread_mutex_t lock;
     pthread_cond_t more, empty;
-    char ring[FTMD_LOG_BUFFER];
+    char ring[SRV_LOG_BUFFER];
     size_t head, used; /* head: first queued byte */
     unsigned long long dropped;
     int fd, running, stopping, writing;
@@ -47,13 +47,13 @@ static void *writer(void *arg)
             pthread_cond_wait(&L.more, &L.lock);
         if (!L.used)
             break;
-        size_t n = FTMD_LOG_BUFFER - L.head;
+        size_t n = SRV_LOG_BUFFER - L.head;
         if (n > L.used)
             n = L.used;
         if (n > sizeof chunk)
             n = sizeof chunk;
         memcpy(chunk, L.ring + L.head, n);
-        L.head = (L.head + n) % FTMD_LOG_BUFFER;
+        L.head = (L.head + n) % SRV_LOG_BUFFER;
         L.used -= n;
         L.writing = 1;
         pthread_mutex_unlock(&L.lock);
@@ -68,14 +68,14 @@ static void *writer(void *arg)
     return NULL;
 }
 
-int ftmd_log_start(int fd)
+int srv_log_start(int fd)
 {
     L.fd = fd;
     L.running = pthread_create(&L.thread, NULL, writer, NULL) == 0;
     return L.running ? 0 : -1;
 }
 
-void ftmd_log(const char *fmt, ...)
+void srv_log(const char *fmt, ...)
 {
     char line[1024];
     va_list ap;
@@ -92,11 +92,11 @@ void ftmd_log(const char *fmt, ...)
         write_all(L.fd, line, len);
         return;
     }
-    if (FTMD_LOG_BUFFER - L.used < len) {
+    if (SRV_LOG_BUFFER - L.used < len) {
         L.dropped++;
     } else {
-        size_t tail = (L.head + L.used) % FTMD_LOG_BUFFER;
-        size_t first = FTMD_LOG_BUFFER - tail < len ? FTMD_LOG_BUFFER - tail
+        size_t tail = (L.head + L.used) % SRV_LOG_BUFFER;
+        size_t first = SRV_LOG_BUFFER - tail < len ? SRV_LOG_BUFFER - tail
                                                     : len;
         memcpy(L.ring + tail, line, first);
         memcpy(L.ring, line + first, len - first);
@@ -106,7 +106,7 @@ void ftmd_log(const char *fmt, ...)
     pthread_mutex_unlock(&L.lock);
 }
 
-unsigned long long ftmd_log_dropped(void)
+unsigned long long srv_log_dropped(void)
 {
     pthread_mutex_lock(&L.lock);
     unsigned long long n = L.dropped;
@@ -114,7 +114,7 @@ unsigned long long ftmd_log_dropped(void)
     return n;
 }
 
-void ftmd_log_stop(double seconds)
+void srv_log_stop(double seconds)
 {
     if (!L.running)
         return;
@@ -137,7 +137,7 @@ void ftmd_log_stop(double seconds)
         pthread_detach(L.thread);
 }
 
-void ftmd_log_escape(char *dst, size_t size, const char *src, size_t n)
+void srv_log_escape(char *dst, size_t size, const char *src, size_t n)
 {
     static const char hex[] = "0123456789abcdef";
     size_t k = 0;

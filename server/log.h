@@ -2,29 +2,29 @@
  * that no request thread ever blocks on a reader that does not read.  A
  * line that does not fit in the buffer is dropped and counted
  * (ftmd_log_dropped_total in /metrics).  Bytes outside printable ASCII, and
- * the backslash, are written as \xHH by ftmd_log_escape, so that a line
+ * the backslash, are written as \xHH by srv_log_escape, so that a line
  * from a client is always one line and never a terminal escape. */
-#ifndef FTMD_SERVER_LOG_H
-#define FTMD_SERVER_LOG_H
+#ifndef SRV_LOG_H
+#define SRV_LOG_H
 
 #include <stddef.h>
 
-#define FTMD_LOG_BUFFER (256u * 1024u)
+#define SRV_LOG_BUFFER (256u * 1024u)
 
 /* Starts the writer on fd; -1 when the thread cannot be made. */
-int ftmd_log_start(int fd);
+int srv_log_start(int fd);
 
 /* Queues one line (a newline is added), printf-style; never blocks on the
- * fd.  Before ftmd_log_start (or after ftmd_log_stop) it writes directly. */
-void ftmd_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+ * fd.  Before srv_log_start (or after srv_log_stop) it writes directly. */
+void srv_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
-unsigned long long ftmd_log_dropped(void);
+unsigned long long srv_log_dropped(void);
 
 /* Writes out what is queued, for at most seconds, and stops the writer. */
-void ftmd_log_stop(double seconds);
+void srv_log_stop(double seconds);
 
 /* Writes src (n bytes) into dst (size bytes, NUL-terminated, truncated as
  * needed) with every byte outside 0x21..0x7e and '\\' as \xHH. */
-void ftmd_log_escape(char *dst, size_t size, const char *src, size_t n);
+void srv_log_escape(char *dst, size_t size, const char *src, size_t n);
 
 #endif

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "config.h"
-#include "http.h"
+#include "http/daemon.h"
 #include "log.h"
 #include "service.h"
 
@@ -28,24 +28,24 @@ static int wait_for_stop(const sigset_t *set)
             continue;
         if (sig == SIGTERM || sig == SIGINT || sig == SIGQUIT)
             return sig;
-        ftmd_log("ftmd-server: %s ignored",
-                 sig == SIGHUP ? "SIGHUP" : "SIGUSR1");
+        srv_log("ftmd-server: %s ignored",
+                sig == SIGHUP ? "SIGHUP" : "SIGUSR1");
     }
 }
 
 int main(int argc, char **argv)
 {
-    ftmd_server_config cfg;
+    srv_config cfg;
     char err[256];
-    switch (ftmd_server_config_parse(&cfg, cores(), argc, argv, err,
+    switch (srv_config_parse(&cfg, cores(), argc, argv, err,
                                      sizeof err)) {
-    case FTMD_CONFIG_HELP:
-        fputs(ftmd_server_usage, stdout);
+    case SRV_CONFIG_HELP:
+        fputs(srv_usage, stdout);
         return 0;
-    case FTMD_CONFIG_ERROR:
-        fprintf(stderr, "ftmd-server: %s\n%s", err, ftmd_server_usage);
+    case SRV_CONFIG_ERROR:
+        fprintf(stderr, "ftmd-server: %s\n%s", err, srv_usage);
         return 2;
-    case FTMD_CONFIG_RUN:
+    case SRV_CONFIG_RUN:
         break;
     }
 
@@ -58,62 +58,62 @@ int main(int argc, char **argv)
         sigaddset(&set, signals[i]);
     pthread_sigmask(SIG_BLOCK, &set, NULL);
     signal(SIGPIPE, SIG_IGN);
-    if (ftmd_log_start(2) != 0) {
+    if (srv_log_start(2) != 0) {
         fprintf(stderr, "ftmd-server: cannot start the log\n");
         return 1;
     }
 
-    ftmd_service *service = ftmd_service_new(&cfg);
+    srv_service *service = srv_service_new(&cfg);
     if (!service) {
-        ftmd_log("ftmd-server: out of memory or threads");
-        ftmd_log_stop(1);
+        srv_log("ftmd-server: out of memory or threads");
+        srv_log_stop(1);
         return 1;
     }
-    ftmd_http *http = ftmd_http_start(&cfg, service, err, sizeof err);
+    srv_http *http = srv_http_start(&cfg, service, err, sizeof err);
     if (!http) {
-        ftmd_log("ftmd-server: %s", err);
-        ftmd_service_free(service);
-        ftmd_log_stop(1);
+        srv_log("ftmd-server: %s", err);
+        srv_service_free(service);
+        srv_log_stop(1);
         return 1;
     }
     int v6 = strchr(cfg.bind, ':') != NULL;
     printf("ftmd-server: listening on http://%s%s%s:%u/\n", v6 ? "[" : "",
-           cfg.bind, v6 ? "]" : "", ftmd_http_port(http));
+           cfg.bind, v6 ? "]" : "", srv_http_port(http));
     fflush(stdout);
 
     int sig = wait_for_stop(&set);
-    ftmd_log("ftmd-server: %s", sig == SIGINT    ? "SIGINT"
-                                : sig == SIGQUIT ? "SIGQUIT"
-                                                 : "SIGTERM");
-    unsigned left = ftmd_http_drain(http, cfg.drain_seconds);
+    srv_log("ftmd-server: %s", sig == SIGINT    ? "SIGINT"
+                               : sig == SIGQUIT ? "SIGQUIT"
+                                                : "SIGTERM");
+    unsigned left = srv_http_drain(http, cfg.drain_seconds);
     if (left) {
         /* Their computations cannot be interrupted, and both stopping the
          * daemon and exit()'s library destructors would wait for them:
          * leave at once, saying so. */
-        ftmd_log("ftmd-server: %u request(s) left unanswered after %u s, "
-                 "exiting 1",
-                 left, cfg.drain_seconds);
-        ftmd_log_stop(1);
+        srv_log("ftmd-server: %u request(s) left unanswered after %u s, "
+                "exiting 1",
+                left, cfg.drain_seconds);
+        srv_log_stop(1);
         _exit(1);
     }
     /* Running computations, and answers still on their way back (each is
      * counted by one of the two, or both). */
-    unsigned running = ftmd_service_running(service);
-    unsigned unheard = ftmd_http_pending(http);
+    unsigned running = srv_service_running(service);
+    unsigned unheard = srv_http_pending(http);
     if (unheard > running)
         running = unheard;
     if (running) {
         /* Every request was answered; what still computes is for clients
          * told 503 already, and waiting for it would only delay the exit. */
-        ftmd_log("ftmd-server: %u computation(s) abandoned, every request "
-                 "answered",
-                 running);
-        ftmd_log_stop(1);
+        srv_log("ftmd-server: %u computation(s) abandoned, every request "
+                "answered",
+                running);
+        srv_log_stop(1);
         _exit(0);
     }
-    ftmd_http_stop(http);
-    ftmd_service_free(service);
-    ftmd_log("ftmd-server: stopped");
-    ftmd_log_stop(1);
+    srv_http_stop(http);
+    srv_service_free(service);
+    srv_log("ftmd-server: stopped");
+    srv_log_stop(1);
     return 0;
 }

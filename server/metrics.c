@@ -8,70 +8,70 @@
 
 #include "metrics.h"
 
-static const double bounds[FTMD_METRICS_BUCKETS] = {
+static const double bounds[SRV_METRICS_BUCKETS] = {
     0.0001, 0.0005, 0.001, 0.005, 0.01, 0.05, 0.1, 0.5, 1, 5, 10, 30};
 
-int ftmd_metrics_init(ftmd_metrics *m)
+int srv_metrics_init(srv_metrics *m)
 {
     memset(m, 0, sizeof *m);
     return pthread_mutex_init(&m->lock, NULL) == 0 ? 0 : -1;
 }
 
-void ftmd_metrics_destroy(ftmd_metrics *m) { pthread_mutex_destroy(&m->lock); }
+void srv_metrics_destroy(srv_metrics *m) { pthread_mutex_destroy(&m->lock); }
 
-static ftmd_metrics_series *series_of(ftmd_metrics *m, const char *path,
-                                      int status)
+static srv_metrics_series *series_of(srv_metrics *m, const char *path,
+                                     int status)
 {
     for (size_t i = 0; i < m->nseries; i++) {
-        ftmd_metrics_series *s = &m->series[i];
+        srv_metrics_series *s = &m->series[i];
         if (s->status == status && strcmp(s->path, path) == 0)
             return s;
     }
-    if (m->nseries == FTMD_METRICS_SERIES) {
+    if (m->nseries == SRV_METRICS_SERIES) {
         if (strcmp(path, "other") == 0)
-            return &m->series[FTMD_METRICS_SERIES - 1]; /* full even so */
+            return &m->series[SRV_METRICS_SERIES - 1]; /* full even so */
         return series_of(m, "other", status);
     }
-    ftmd_metrics_series *s = &m->series[m->nseries++];
+    srv_metrics_series *s = &m->series[m->nseries++];
     s->path = path;
     s->status = status;
     s->count = 0;
     return s;
 }
 
-void ftmd_metrics_observe(ftmd_metrics *m, const char *path, int status,
-                          double seconds)
+void srv_metrics_observe(srv_metrics *m, const char *path, int status,
+                         double seconds)
 {
     size_t b = 0;
-    while (b < FTMD_METRICS_BUCKETS && seconds > bounds[b])
+    while (b < SRV_METRICS_BUCKETS && seconds > bounds[b])
         b++;
     pthread_mutex_lock(&m->lock);
     series_of(m, path, status)->count++;
-    if (b < FTMD_METRICS_BUCKETS)
+    if (b < SRV_METRICS_BUCKETS)
         m->bucket[b]++;
     m->count++;
     m->sum += seconds;
     pthread_mutex_unlock(&m->lock);
 }
 
-void ftmd_metrics_event(ftmd_metrics *m, const char *family,
-                        const char *label_name, const char *label)
+void srv_metrics_event(srv_metrics *m, const char *family,
+                       const char *label_name, const char *label)
 {
     pthread_mutex_lock(&m->lock);
     size_t i = 0;
     while (i < m->nevents && (strcmp(m->events[i].family, family) != 0 ||
                               strcmp(m->events[i].label, label) != 0))
         i++;
-    if (i < FTMD_METRICS_EVENTS) {
+    if (i < SRV_METRICS_EVENTS) {
         if (i == m->nevents)
-            m->events[m->nevents++] = (ftmd_metrics_event_count){
+            m->events[m->nevents++] = (srv_metrics_event_count){
                 .family = family, .label_name = label_name, .label = label};
         m->events[i].count++;
     }
     pthread_mutex_unlock(&m->lock);
 }
 
-void ftmd_metrics_render_events(ftmd_metrics *m, FILE *f)
+void srv_metrics_render_events(srv_metrics *m, FILE *f)
 {
     pthread_mutex_lock(&m->lock);
     for (size_t i = 0; i < m->nevents; i++) {
@@ -92,7 +92,7 @@ void ftmd_metrics_render_events(ftmd_metrics *m, FILE *f)
 }
 
 /* Label values are route names: no quote, backslash or newline to escape. */
-static void render_locked(ftmd_metrics *m, FILE *f)
+static void render_locked(srv_metrics *m, FILE *f)
 {
     fputs("# HELP ftmd_requests_total HTTP requests answered, by path and "
           "status.\n# TYPE ftmd_requests_total counter\n", f);
@@ -104,7 +104,7 @@ static void render_locked(ftmd_metrics *m, FILE *f)
           "headers to its answer.\n# TYPE ftmd_request_duration_seconds "
           "histogram\n", f);
     uint64_t cumulative = 0;
-    for (size_t b = 0; b < FTMD_METRICS_BUCKETS; b++) {
+    for (size_t b = 0; b < SRV_METRICS_BUCKETS; b++) {
         cumulative += m->bucket[b];
         fprintf(f, "ftmd_request_duration_seconds_bucket{le=\"%g\"} %llu\n",
                 bounds[b], (unsigned long long)cumulative);
@@ -116,10 +116,10 @@ static void render_locked(ftmd_metrics *m, FILE *f)
             (unsigned long long)m->count);
 }
 
-static void render_cache(ftmd_cache *cache, FILE *f)
+static void render_cache(srv_cache *cache, FILE *f)
 {
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(cache, &s);
+    srv_cache_stats s;
+    srv_cache_stats_get(cache, &s);
     fprintf(f,
             "# HELP ftmd_cache_hits_total Answers served from the cache.\n"
             "# TYPE ftmd_cache_hits_total counter\n"
@@ -137,7 +137,7 @@ static void render_cache(ftmd_cache *cache, FILE *f)
             s.bytes, s.entries);
 }
 
-char *ftmd_metrics_render(ftmd_metrics *m, ftmd_cache *cache, size_t *length)
+char *srv_metrics_render(srv_metrics *m, srv_cache *cache, size_t *length)
 {
     char *text = NULL;
     size_t n = 0;

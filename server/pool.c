@@ -14,57 +14,49 @@
 #include "pool.h"
 
 typedef struct {
-    ftmd_job *head, *tail;
+    srv_list jobs; /* oldest first */
     unsigned length;
 } queue;
 
-struct ftmd_pool {
+struct srv_pool {
     pthread_mutex_t lock;
     pthread_cond_t work, reap;
-    queue q[FTMD_COST_CLASSES];
+    queue q[SRV_COST_CLASSES];
     unsigned max_queued;
     int stopping; /* 1: refuse submissions; 2: threads exit */
-    ftmd_pool_stats stats;
+    srv_pool_stats stats;
     unsigned nthreads;
     pthread_t *threads;
 };
 
 typedef struct {
-    ftmd_pool *pool;
-    ftmd_cost_class cls;
+    srv_pool *pool;
+    srv_cost_class cls;
 } worker_arg;
 
-static int before(const struct timespec *a, const struct timespec *b)
+static srv_job *oldest(queue *q)
 {
-    return a->tv_sec < b->tv_sec ||
-           (a->tv_sec == b->tv_sec && a->tv_nsec < b->tv_nsec);
+    if (srv_list_empty(&q->jobs))
+        return NULL;
+    return SRV_LIST_ENTRY(q->jobs.next, srv_job, link);
 }
 
-static double seconds_between(const struct timespec *a,
-                              const struct timespec *b)
+static srv_job *pop(queue *q)
 {
-    return (double)(b->tv_sec - a->tv_sec) +
-           1e-9 * (double)(b->tv_nsec - a->tv_nsec);
-}
-
-static ftmd_job *pop(queue *q)
-{
-    ftmd_job *j = q->head;
+    srv_job *j = oldest(q);
     if (j) {
-        q->head = j->next;
-        if (!q->head)
-            q->tail = NULL;
+        srv_list_unlink(&j->link);
         q->length--;
     }
     return j;
 }
 
 /* The job a worker of class c takes next, or NULL. */
-static ftmd_job *take(ftmd_pool *p, ftmd_cost_class c, ftmd_cost_class *from)
+static srv_job *take(srv_pool *p, srv_cost_class c, srv_cost_class *from)
 {
-    ftmd_cost_class order[2] = {c, FTMD_CHEAP};
-    for (int i = 0; i < (c == FTMD_CHEAP ? 1 : 2); i++) {
-        ftmd_job *j = pop(&p->q[order[i]]);
+    srv_cost_class order[2] = {c, SRV_CHEAP};
+    for (int i = 0; i < (c == SRV_CHEAP ? 1 : 2); i++) {
+        srv_job *j = pop(&p->q[order[i]]);
         if (j) {
             *from = order[i];
             return j;
@@ -77,30 +69,29 @@ static void *worker(void *arg)
 {
     worker_arg a = *(worker_arg *)arg;
     free(arg);
-    ftmd_pool *p = a.pool;
-    if (a.cls == FTMD_EXPENSIVE) {
+    srv_pool *p = a.pool;
+    if (a.cls == SRV_EXPENSIVE) {
         id_t self = (id_t)gettid();
-        int nice = getpriority(PRIO_PROCESS, self) + FTMD_POOL_EXPENSIVE_NICE;
+        int nice = getpriority(PRIO_PROCESS, self) + SRV_POOL_EXPENSIVE_NICE;
         setpriority(PRIO_PROCESS, self, nice < 19 ? nice : 19);
     }
     pthread_mutex_lock(&p->lock);
     for (;;) {
-        ftmd_cost_class from;
-        ftmd_job *j = take(p, a.cls, &from);
+        srv_cost_class from;
+        srv_job *j = take(p, a.cls, &from);
         if (!j) {
             if (p->stopping == 2)
                 break;
             pthread_cond_wait(&p->work, &p->lock);
             continue;
         }
-        struct timespec now;
-        clock_gettime(CLOCK_MONOTONIC, &now);
+        struct timespec now = srv_time_now();
         p->stats.queued[from]--;
         p->stats.running[from]++;
         p->stats.started[from]++;
-        p->stats.waited[from] += seconds_between(&j->queued, &now);
+        p->stats.waited[from] += srv_time_between(&j->queued, &now);
         pthread_mutex_unlock(&p->lock);
-        j->fn(j, FTMD_JOB_RUN);
+        j->fn(j, SRV_JOB_RUN);
         pthread_mutex_lock(&p->lock);
         p->stats.running[from]--;
     }
@@ -109,17 +100,17 @@ static void *worker(void *arg)
 }
 
 /* Hands back, without the lock, every job of the queues that expired (or
- * all of them when e is FTMD_JOB_CANCELLED).  FIFO with one wait for all:
+ * all of them when e is SRV_JOB_CANCELLED).  FIFO with one wait for all:
  * the oldest job of a queue is the first to expire. */
-static void hand_back(ftmd_pool *p, ftmd_job_event e)
+static void hand_back(srv_pool *p, srv_job_event e)
 {
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    for (int c = 0; c < FTMD_COST_CLASSES; c++) {
+    struct timespec now = srv_time_now();
+    for (int c = 0; c < SRV_COST_CLASSES; c++) {
         queue *q = &p->q[c];
-        while (q->head && (e == FTMD_JOB_CANCELLED ||
-                           !before(&now, &q->head->deadline))) {
-            ftmd_job *j = pop(q);
+        srv_job *j;
+        while ((j = oldest(q)) && (e == SRV_JOB_CANCELLED ||
+                                   !srv_time_before(&now, &j->deadline))) {
+            pop(q);
             p->stats.queued[c]--;
             p->stats.expired[c]++;
             pthread_mutex_unlock(&p->lock);
@@ -131,19 +122,20 @@ static void hand_back(ftmd_pool *p, ftmd_job_event e)
 
 static void *reaper(void *arg)
 {
-    ftmd_pool *p = arg;
+    srv_pool *p = arg;
     pthread_mutex_lock(&p->lock);
     while (p->stopping != 2) {
-        hand_back(p, FTMD_JOB_EXPIRED);
+        hand_back(p, SRV_JOB_EXPIRED);
         /* hand_back let go of the lock: a stop may have come meanwhile
          * (new jobs are seen below). */
         if (p->stopping == 2)
             break;
         const struct timespec *next = NULL;
-        for (int c = 0; c < FTMD_COST_CLASSES; c++)
-            if (p->q[c].head &&
-                (!next || before(&p->q[c].head->deadline, next)))
-                next = &p->q[c].head->deadline;
+        for (int c = 0; c < SRV_COST_CLASSES; c++) {
+            srv_job *j = oldest(&p->q[c]);
+            if (j && (!next || srv_time_before(&j->deadline, next)))
+                next = &j->deadline;
+        }
         if (next) {
             struct timespec at = *next;
             pthread_cond_timedwait(&p->reap, &p->lock, &at);
@@ -155,9 +147,9 @@ static void *reaper(void *arg)
     return NULL;
 }
 
-static int sync_init(ftmd_pool *p)
+static int sync_init(srv_pool *p)
 {
-    if (ftmd_cond_init_monotonic(&p->reap) != 0)
+    if (srv_cond_init_monotonic(&p->reap) != 0)
         return -1;
     if (pthread_cond_init(&p->work, NULL) != 0) {
         pthread_cond_destroy(&p->reap);
@@ -171,7 +163,7 @@ static int sync_init(ftmd_pool *p)
     return 0;
 }
 
-static int spawn(ftmd_pool *p, ftmd_cost_class c)
+static int spawn(srv_pool *p, srv_cost_class c)
 {
     worker_arg *a = malloc(sizeof *a);
     if (!a)
@@ -185,12 +177,16 @@ static int spawn(ftmd_pool *p, ftmd_cost_class c)
     return 0;
 }
 
-ftmd_pool *ftmd_pool_new(const unsigned workers[FTMD_COST_CLASSES],
-                         unsigned max_queued)
+srv_pool *srv_pool_new(const unsigned workers[SRV_COST_CLASSES],
+                       unsigned max_queued)
 {
-    ftmd_pool *p = calloc(1, sizeof *p);
-    unsigned n = 1 + workers[FTMD_CHEAP] + workers[FTMD_EXPENSIVE];
-    if (!p || sync_init(p) != 0) {
+    srv_pool *p = calloc(1, sizeof *p);
+    unsigned n = 1 + workers[SRV_CHEAP] + workers[SRV_EXPENSIVE];
+    if (!p)
+        return NULL;
+    for (int c = 0; c < SRV_COST_CLASSES; c++)
+        srv_list_init(&p->q[c].jobs);
+    if (sync_init(p) != 0) {
         free(p);
         return NULL;
     }
@@ -199,20 +195,20 @@ ftmd_pool *ftmd_pool_new(const unsigned workers[FTMD_COST_CLASSES],
         pthread_create(&p->threads[0], NULL, reaper, p) != 0) {
         free(p->threads);
         p->threads = NULL;
-        ftmd_pool_free(p);
+        srv_pool_free(p);
         return NULL;
     }
     p->nthreads = 1;
-    for (int c = 0; c < FTMD_COST_CLASSES; c++)
+    for (int c = 0; c < SRV_COST_CLASSES; c++)
         for (unsigned i = 0; i < workers[c]; i++)
-            if (spawn(p, (ftmd_cost_class)c) != 0) {
-                ftmd_pool_free(p);
+            if (spawn(p, (srv_cost_class)c) != 0) {
+                srv_pool_free(p);
                 return NULL;
             }
     return p;
 }
 
-int ftmd_pool_submit(ftmd_pool *p, ftmd_job *j, ftmd_cost_class c)
+int srv_pool_submit(srv_pool *p, srv_job *j, srv_cost_class c)
 {
     pthread_mutex_lock(&p->lock);
     queue *q = &p->q[c];
@@ -221,44 +217,39 @@ int ftmd_pool_submit(ftmd_pool *p, ftmd_job *j, ftmd_cost_class c)
         pthread_mutex_unlock(&p->lock);
         return -1;
     }
-    clock_gettime(CLOCK_MONOTONIC, &j->queued);
-    j->next = NULL;
-    if (q->tail)
-        q->tail->next = j;
-    else
-        q->head = j;
-    q->tail = j;
+    j->queued = srv_time_now();
+    srv_list_push_back(&q->jobs, &j->link);
     q->length++;
     p->stats.queued[c]++;
     /* Every worker may take a cheap job, only some an expensive one. */
     pthread_cond_broadcast(&p->work);
-    if (q->head == j)
+    if (oldest(q) == j)
         pthread_cond_signal(&p->reap);
     pthread_mutex_unlock(&p->lock);
     return 0;
 }
 
-void ftmd_pool_cancel_queued(ftmd_pool *p)
+void srv_pool_cancel_queued(srv_pool *p)
 {
     pthread_mutex_lock(&p->lock);
     if (!p->stopping)
         p->stopping = 1;
-    hand_back(p, FTMD_JOB_CANCELLED);
+    hand_back(p, SRV_JOB_CANCELLED);
     pthread_mutex_unlock(&p->lock);
 }
 
-void ftmd_pool_stats_get(ftmd_pool *p, ftmd_pool_stats *out)
+void srv_pool_stats_get(srv_pool *p, srv_pool_stats *out)
 {
     pthread_mutex_lock(&p->lock);
     *out = p->stats;
     pthread_mutex_unlock(&p->lock);
 }
 
-void ftmd_pool_free(ftmd_pool *p)
+void srv_pool_free(srv_pool *p)
 {
     if (!p)
         return;
-    ftmd_pool_cancel_queued(p);
+    srv_pool_cancel_queued(p);
     pthread_mutex_lock(&p->lock);
     p->stopping = 2;
     pthread_cond_broadcast(&p->work);

@@ -4,6 +4,9 @@
  *   - info.version from ftmd_version();
  *   - the POST paths checked against the api's endpoint list (a path the
  *     api does not serve, or an endpoint without a path, fails);
+ *   - the problem types' list from the api's table (fapi_problem_uri);
+ *   - the properties and required list of every request object, from the
+ *     api's member table (members.c: kind, default, choices, doc);
  *   - in every schema a request reaches, the range of each number member
  *     that has one (fapi_range_of: the core's table, ftmd_range_of), as
  *     minimum/exclusiveMinimum and maximum/exclusiveMaximum, and the
@@ -19,6 +22,8 @@
 
 #include "api.h"
 #include "fields.h"
+#include "members.h"
+#include "request.h"
 
 static int fail(const char *what, const char *name)
 {
@@ -26,16 +31,20 @@ static int fail(const char *what, const char *name)
     return -1;
 }
 
-/* The schema a "$ref": "#/components/schemas/NAME" names. */
+/* The schema a "$ref": "#/components/schemas/NAME" names, through any
+ * chain of them (System is SystemParameters requiring mu). */
 static json_t *resolve(json_t *doc, json_t *schema)
 {
-    const char *ref = json_string_value(json_object_get(schema, "$ref"));
     const char *prefix = "#/components/schemas/";
-    if (!ref || strncmp(ref, prefix, strlen(prefix)))
-        return schema;
-    return json_object_get(
-        json_object_get(json_object_get(doc, "components"), "schemas"),
-        ref + strlen(prefix));
+    for (int depth = 0; depth < 8; depth++) {
+        const char *ref = json_string_value(json_object_get(schema, "$ref"));
+        if (!ref || strncmp(ref, prefix, strlen(prefix)))
+            break;
+        schema = json_object_get(
+            json_object_get(json_object_get(doc, "components"), "schemas"),
+            ref + strlen(prefix));
+    }
+    return schema;
 }
 
 static void set_range(json_t *prop, const ftmd_range *r)
@@ -49,6 +58,85 @@ static void set_range(json_t *prop, const ftmd_range *r)
     if (isfinite(r->hi))
         json_object_set_new(prop, r->hi_open ? "exclusiveMaximum" : "maximum",
                             json_real(r->hi));
+}
+
+static json_t *ref_to(const char *schema)
+{
+    char ref[128];
+    snprintf(ref, sizeof ref, "#/components/schemas/%s", schema);
+    return json_pack("{ss}", "$ref", ref);
+}
+
+static json_t *choice_list(const char *const *choices)
+{
+    json_t *list = json_array();
+    for (; *choices; choices++)
+        json_array_append_new(list, json_string(*choices));
+    return list;
+}
+
+/* The property of member m: its kind as a JSON schema, its default and
+ * doc (ranges come later, by name: complete). */
+static json_t *property(const fapi_member *m)
+{
+    json_t *p = NULL;
+    switch (m->kind) {
+    case FAPI_KIND_NUMBER:
+    case FAPI_KIND_INTEGER:
+        p = json_pack("{ss}", "type",
+                      m->kind == FAPI_KIND_NUMBER ? "number" : "integer");
+        break;
+    case FAPI_KIND_CHOICE:
+        p = json_pack("{ssso}", "type", "string", "enum",
+                      choice_list(m->choices));
+        if (m->presence == FAPI_DEFAULT)
+            json_object_set_new(p, "default", json_string(m->choices[0]));
+        break;
+    case FAPI_KIND_NUMBER_OR_CHOICE: {
+        json_t *number = json_pack("{ss}", "type", "number");
+        const ftmd_range *r = fapi_range_of(m->name);
+        if (r)
+            set_range(number, r);
+        p = json_pack("{s[o{ssso}]}", "oneOf", number, "type", "string",
+                      "enum", choice_list(m->choices));
+        break;
+    }
+    case FAPI_KIND_OBJECT: p = ref_to(m->schema); break;
+    case FAPI_KIND_FREQUENCIES: p = ref_to("Frequencies"); break;
+    }
+    int numeric = m->kind == FAPI_KIND_NUMBER || m->kind == FAPI_KIND_INTEGER ||
+                  m->kind == FAPI_KIND_NUMBER_OR_CHOICE;
+    if (numeric && (m->presence == FAPI_DEFAULT || m->presence == FAPI_IMPLIED))
+        json_object_set_new(p, "default", m->kind == FAPI_KIND_INTEGER
+                                              ? json_integer((json_int_t)m->def)
+                                              : json_real(m->def));
+    json_object_set_new(p, "description", json_string(m->doc));
+    return p;
+}
+
+/* Writes the properties and required list of every request object of the
+ * member table into its template schema, which must exist. */
+static int members_to_schemas(json_t *doc)
+{
+    json_t *schemas =
+        json_object_get(json_object_get(doc, "components"), "schemas");
+    for (const fapi_schema *s = fapi_schemas; s->name; s++) {
+        json_t *schema = json_object_get(schemas, s->name);
+        if (!json_is_object(schema))
+            return fail("no template schema for the request object", s->name);
+        json_t *props = json_object(), *required = json_array();
+        for (const fapi_member *m = s->members; m->name; m++) {
+            json_object_set_new(props, m->name, property(m));
+            if (m->presence == FAPI_REQUIRED)
+                json_array_append_new(required, json_string(m->name));
+        }
+        json_object_set_new(schema, "properties", props);
+        if (json_array_size(required))
+            json_object_set_new(schema, "required", required);
+        else
+            json_decref(required);
+    }
+    return 0;
 }
 
 /* Completes every number member of schema and of what it reaches. */
@@ -76,6 +164,40 @@ static void complete(json_t *doc, json_t *schema, int depth)
     complete(doc, json_object_get(schema, "items"), depth + 1);
 }
 
+/* The schema name of a member table (fapi_schemas). */
+static const char *schema_name(const fapi_member *members)
+{
+    for (const fapi_schema *s = fapi_schemas; s->name; s++)
+        if (s->members == members)
+            return s->name;
+    return NULL;
+}
+
+static int refers_to(json_t *schema, const char *name)
+{
+    const char *ref = json_string_value(json_object_get(schema, "$ref"));
+    const char *prefix = "#/components/schemas/";
+    return ref && name && !strncmp(ref, prefix, strlen(prefix)) &&
+           !strcmp(ref + strlen(prefix), name);
+}
+
+/* The request schema of endpoint e's path is its forms: a $ref to the one,
+ * or a oneOf of $refs to each, in order (through one $ref). */
+static int check_forms(json_t *doc, const fapi_endpoint *e, json_t *request)
+{
+    size_t n = e->forms[1] ? 2 : 1;
+    if (n == 1 && refers_to(request, schema_name(e->forms[0])))
+        return 0;
+    json_t *alts = json_object_get(resolve(doc, request), "oneOf");
+    int same = json_array_size(alts) == n;
+    for (size_t i = 0; same && i < n; i++)
+        same = refers_to(json_array_get(alts, i), schema_name(e->forms[i]));
+    return same ? 0
+                : fail("the request schema is not the member table's forms "
+                       "for endpoint",
+                       e->name);
+}
+
 /* Checks the POST paths against the endpoints and completes their request
  * schemas. */
 static int complete_paths(json_t *doc)
@@ -99,14 +221,15 @@ static int complete_paths(json_t *doc)
             i++;
         if (i == fapi_endpoint_count())
             return fail("the api has no endpoint for POST", path);
-        complete(doc,
-                 json_object_get(
-                     json_object_get(
-                         json_object_get(json_object_get(post, "requestBody"),
-                                         "content"),
-                         "application/json"),
-                     "schema"),
-                 0);
+        json_t *request = json_object_get(
+            json_object_get(
+                json_object_get(json_object_get(post, "requestBody"),
+                                "content"),
+                "application/json"),
+            "schema");
+        if (check_forms(doc, fapi_endpoint_at(i), request))
+            return -1;
+        complete(doc, request, 0);
     }
     return 0;
 }
@@ -125,7 +248,16 @@ int main(int argc, char **argv)
     }
     json_object_set_new(json_object_get(doc, "info"), "version",
                         json_string(ftmd_version()));
-    int rc = complete_paths(doc);
+    json_t *types = json_array();
+    for (int t = 0; t < FAPI_PROBLEM_TYPES; t++)
+        json_array_append_new(types, json_string(fapi_problem_uri(t)));
+    json_t *problem = json_object_get(
+        json_object_get(json_object_get(doc, "components"), "schemas"),
+        "Problem");
+    json_object_set_new(
+        json_object_get(json_object_get(problem, "properties"), "type"),
+        "enum", types);
+    int rc = members_to_schemas(doc) ? -1 : complete_paths(doc);
     if (rc == 0 && (json_dumpf(doc, stdout,
                                JSON_INDENT(1) | JSON_ENSURE_ASCII |
                                    JSON_REAL_PRECISION(12)) ||

@@ -39,7 +39,7 @@ D='{"r":0.05,"fe":0.5,"xi1":0.01}'
 answer_of "$D" >"$TMP/want"
 
 # ------------------------------------------- oversized request line, headers
-# The connection's memory pool (64 KiB, server/http.h) holds the request
+# The connection's memory pool (64 KiB, server/http/daemon.h) holds the request
 # line and headers; past it the answer is 414 or 431 (RFC 9110 §15.5.15,
 # RFC 6585 §5), or at worst a close.
 long=$(repeat a 100000)
@@ -187,7 +187,7 @@ check "a design after them is answered right" test "$got" = "$(cat "$TMP/want")"
 # ------------------------------------------------------------ slowloris
 # 300 half-open connections from 127.0.0.2 (each sending a header line a
 # second) and 200 from 127.0.0.1: one address may hold at most 256
-# (server/http.h), so a normal request still gets a connection and is
+# (server/http/daemon.h), so a normal request still gets a connection and is
 # answered.
 # The connections of the sections before are closed first (a client that
 # vanished mid-computation is seen only when its answer is sent): the
@@ -328,7 +328,7 @@ check "and the drained server exits 0 ($RC)" test "$RC" -eq 0
 
 # ------------------------------------------- cancellation
 # A computation nobody will hear is stopped at its next progress report
-# (core/ftmd.h, ftmd_progress_fn): a client gone from its event stream, a
+# (core/include/ftmd.h, ftmd_progress_fn): a client gone from its event stream, a
 # client that vanished while waiting, and the drain's deadline.  The robust
 # exact inverse design below runs for about 50 s here when left alone, so a
 # cancellation seen within the 30 s bound is the cancellation, not its end.
@@ -409,6 +409,43 @@ check "  the computation is cancelled, not abandoned" \
 check "  the exit is 0 ($RC) after 'stopped'" \
     sh -c "test $RC -eq 0 && grep -q 'ftmd-server: stopped' '$TMP/log' && ! grep -q abandoned '$TMP/log'"
 
+# ------------------------------------------- refusals at decode time
+# With the expensive lane full (one robust design running, one queued, a
+# third refused queue-full), an invalid design is still refused 422 at
+# once, plain whatever the Accept: every member is validated when the
+# request is decoded, not when a worker would run it.
+start_server --quiet --threads 1 --queue-max 1 --queue-wait 600 --drain-seconds 1 ||
+    not_ok "the server restarts with one expensive slot"
+c --max-time 120 -o /dev/null -d "$(robust 0.95)" "$URL/inverse-design" &
+running=$!
+check "a long design runs" metric_is 'ftmd_computations_running{class="expensive"}' 1
+c --max-time 120 -o /dev/null -d "$(robust 0.96)" "$URL/inverse-design" &
+queued=$!
+check "  and another waits for its slot" metric_is 'ftmd_queue_length{class="expensive"}' 1
+check "  so that a third valid one is refused queue-full" \
+    test "$(code -d "$(robust 0.97)" "$URL/inverse-design")" = 503
+# A valid design of seconds (the issue's tiny fe: a subnormal motion) is
+# expensive by its cost: refused with the lane full, never run as cheap.
+check "a tiny-fe design counts as expensive: 503 with the lane full" \
+    test "$(code -d '{"r":1e6,"fe":1e-315}' "$URL/design")" = 503
+check "  counted queue-full in the expensive class" \
+    metric_is 'ftmd_queue_full_total{class="expensive"}' 2
+check "  while a cheap design is answered" \
+    test "$(code -d "$D" "$URL/design")" = 200
+for accept in application/json text/event-stream; do
+    for req in 'inverse-design {"fe":1,"ya":-5}' \
+        'design {"r":0.1,"fe":1,"criterion":"exact-minmax","xi2":2}'; do
+        got=$(c -o "$TMP/inv" -w '%{http_code} %{content_type}' \
+            -H "Accept: $accept" -d "${req#* }" "$URL/${req%% *}")
+        check "an invalid /${req%% *} under a full queue, Accept $accept: 422 problem ($got)" \
+            test "$got" = "422 application/problem+json"
+        check "  the CLI's refusal, byte for byte" \
+            cmp -s "$TMP/inv" <(printf '%s' "${req#* }" | "$CLI" "${req%% *}")
+    done
+done
+stop_server
+wait "$running" "$queued"
+
 # ---------------------------------------------------------- deadlines
 # --header-timeout 1: connections that trickle a header line a second are
 # closed by the server (the watchdog), counted in /metrics; a body slower
@@ -462,6 +499,41 @@ check "  saying why" grep -q 'decoding this body would take over 16 MiB' "$TMP/m
 hwm=$(awk '/^VmHWM:/ { print $2 }' "/proc/$PID/status")
 check "the peak RSS stayed under 256 MiB (${hwm} kB)" test "${hwm:-999999}" -lt 262144
 healthy "after the hostile bodies"
+stop_server
+
+# ------------------------------------------- a full memory account
+# Eight connections hold 600 kB of a 1 MiB body each: their buffers, grown
+# in powers of two, take the whole 8 MiB budget.  A new POST then gets 503
+# out-of-memory with Retry-After and a problem body, never a bare close;
+# /healthz still passes; once the bodies go, the same POST is answered.
+start_server --quiet --memory-mb 8 --header-timeout 600 --idle-timeout 600 \
+    --body-rate 1 || not_ok "the server restarts with an 8 MiB budget"
+part=$(repeat 1 600000)
+held=()
+for _ in $(seq 8); do
+    exec {fd}<>"/dev/tcp/127.0.0.1/$PORT"
+    printf 'POST /design HTTP/1.1\r\nHost: t\r\nContent-Length: 1048576\r\n\r\n%s' "$part" >&"$fd"
+    held+=("$fd")
+done
+check "eight held bodies fill the 8 MiB account" metric_is ftmd_memory_bytes 8388608
+got=$(c -D "$TMP/full.h" -o "$TMP/full" -w '%{http_code}' -d "$D" "$URL/design")
+check "a POST with the account full is 503, not a bare close ($got)" test "$got" = 503
+check "  with Retry-After" test -n "$(tr -d '\r' <"$TMP/full.h" | sed -n 's/^Retry-After: //Ip')"
+check "  and an out-of-memory problem" grep -q '"type":"/problems/out-of-memory"' "$TMP/full"
+check "  counted as a memory refusal" metric_is 'ftmd_refusals_total{reason="memory"}' 1
+healthy "with the account full"
+for fd in "${held[@]}"; do exec {fd}<&-; done
+check "the held bodies gone, the account is empty" metric_is ftmd_memory_bytes 0
+check "  and the same POST is answered" test "$(code -d "$D" "$URL/design")" = 200
+# Admission reserves an answer's bound whatever its cost class: a cheap
+# simulate of 100000 samples (bound 10 MB) does not fit in 8 MiB.
+big='{"system":{"r":0.1,"omega_a":0.95,"mu":0.3,"fe":1},"omega":0.9,"record_periods":1000,"samples_per_period":100}'
+got=$(c -o "$TMP/big" -w '%{http_code}' -d "$big" "$URL/simulate")
+check "a cheap simulate whose answer cannot fit the account is 503 before it runs ($got)" \
+    test "$got" = 503
+check "  an out-of-memory problem" grep -q '"type":"/problems/out-of-memory"' "$TMP/big"
+check "  that started no computation" \
+    metric_is 'ftmd_queue_started_total{class="cheap"}' 1
 stop_server
 
 # ------------------------------------------- a log nobody reads

@@ -74,7 +74,13 @@ bad_line "no endpoint" '{"request":{}}' 422 invalid-field /endpoint
 bad_line "endpoint not a string" '{"endpoint":3,"request":{}}' 422 invalid-field /endpoint
 bad_line "unknown endpoint" '{"endpoint":"desing","request":{}}' 404 not-found /endpoint
 bad_line "no request" '{"endpoint":"design"}' 422 invalid-field /request
-bad_line "unknown member" '{"endpoint":"design","request":{},"id":7}' 422 invalid-field /id
+bad_line "unknown member" '{"endpoint":"design","request":{},"tag":7}' 422 invalid-field /tag
+bad_line "an id neither string nor integer" '{"id":[7],"endpoint":"design","request":{}}' 422 invalid-field /id
+bad_line "a fractional id" '{"id":7.5,"endpoint":"design","request":{}}' 422 invalid-field /id
+# 2^53 + 1 reads as the double 2^53: refused rather than echoed as another id.
+bad_line "an integer id beyond 2^53" '{"id":9007199254740993,"endpoint":"design","request":{}}' 422 invalid-field /id
+long_id=$(head -c 127 /dev/zero | tr '\0' x)
+bad_line "an id over 128 bytes as JSON" "{\"id\":\"$long_id\",\"endpoint\":\"design\",\"request\":{}}" 422 invalid-field /id
 bad_line "duplicate member" '{"endpoint":"design","endpoint":"design","request":{}}' 400 not-json
 # Refusals of the request itself are the single CLI's body, pointers and
 # all (relative to the request).
@@ -83,6 +89,33 @@ bad_line "invalid request member" '{"endpoint":"design","request":{"r":0.1}}' 42
 # 1 MiB + 1 byte: refused like an over-large HTTP body (413).
 long=$(head -c 1048577 /dev/zero | tr '\0' ' ')
 bad_line "a line over 1 MiB" "{$long}" 413 body-too-large
+
+# ------------------------------------------------------------ ids
+# The contract (docs/api.md "Batches"): a line's "id" comes back first on
+# its answer line, the rest of the line being the id-less answer line.
+# id_line ID ANSWER-LINE: that line with ID in front.
+id_line() { printf '{"id":%s,%s\n' "$1" "${2#\{}"; }
+want_refused=$(expected_line design '{"r":-1,"fe":1}')
+want_unknown=$(echo '{"endpoint":"desing","request":{}}' | "$CLI" batch)
+cat >"$TMP/ids-in" <<'EOF'
+{"id":7,"endpoint":"design","request":{"r":0.1,"fe":1}}
+{"id":"r=0.1 \"a\"","endpoint":"design","request":{"r":0.1,"fe":1}}
+{"endpoint":"design","request":{"r":0.1,"fe":1}}
+{"id":-3.0,"endpoint":"design","request":{"r":-1,"fe":1}}
+{"id":"x","endpoint":"desing","request":{}}
+{"id":9007199254740991,"endpoint":"design","request":{"r":0.1,"fe":1}}
+EOF
+"$CLI" batch "$TMP/ids-in" >"$TMP/ids"
+{
+    id_line 7 "$want_good"
+    id_line '"r=0.1 \"a\""' "$want_good"
+    echo "$want_good"
+    id_line -3 "$want_refused"
+    id_line '"x"' "$want_unknown"
+    id_line 9007199254740991 "$want_good"
+} >"$TMP/ids-want"
+check "ids: echoed first (a string as written, -3.0 as -3, 2^53 - 1 exactly), refusals too" \
+    cmp -s "$TMP/ids" "$TMP/ids-want"
 
 # -------------------------------------------------- line handling
 printf '%s\r\n\n   \n%s' "$good" "$good" | "$CLI" batch >"$TMP/crlf"
@@ -112,7 +145,7 @@ fi
 check "--help names batch" grep -q 'ftmd batch' "$TMP/help"
 
 # ------------------------------------------------------- POST /batch
-# The same lines over HTTP (server/batch_stream.c through the service):
+# The same lines over HTTP (server/handlers/batch_stream.c through the service):
 # the same answer lines as `ftmd batch`, streamed as NDJSON.
 if [ -x "$SERVER" ]; then
     start_server --quiet || bail "the server starts"
@@ -129,6 +162,9 @@ if [ -x "$SERVER" ]; then
     check "POST /batch: a bad line gets its own problem, the rest go on" \
         test "$(sed -n 2p "$TMP/bad-out" | jq -r '.body.type'):$(sed -n 1p "$TMP/bad-out"):$(sed -n 3p "$TMP/bad-out")" \
         = "/problems/not-json:$want_good:$want_good"
+    curl -s --max-time 30 -o "$TMP/ids-out" --data-binary @"$TMP/ids-in" "$URL/batch"
+    check "POST /batch echoes each line's id: the bytes of ftmd batch" \
+        cmp -s "$TMP/ids-out" "$TMP/ids-want"
     seq 10001 | sed 's/.*/{}/' >"$TMP/many"
     code=$(curl -s --max-time 30 -o "$TMP/many-out" -w '%{http_code}' --data-binary @"$TMP/many" "$URL/batch")
     check "POST /batch over 10000 lines: 422 too-large, nothing run" \

@@ -20,7 +20,9 @@ UNITS = {"omega": "-", "t": "-", "mu_limit": "-", "friction_margin": "-",
          "y1": "N/k1", "y2": "N/k1", "y1_uncontrolled": "N/k1",
          "frequency_hz": "Hz", "time_s": "s", "x1": "m", "x2": "m",
          "m1": "kg", "m2": "kg", "k1": "N/m", "k2": "N/m", "c1": "N s/m",
-         "c2": "N s/m", "normal_force": "N", "force": "N"}
+         "c2": "N s/m", "normal_force": "N", "force": "N",
+         "stroke": "N/k1", "stroke_m": "m", "friction_force": "-",
+         "friction_force_n": "N"}
 
 failed = 0
 

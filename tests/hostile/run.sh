@@ -47,11 +47,11 @@ load() { # FILE: appends its cases
 }
 
 # fields.txt is generated: it must be what its generator writes now.
-if "$HERE/gen-fields.sh" >"$TMP/fields" 2>"$TMP/gen.err" &&
+if node "$HERE/../../scripts/gen/hostile-fields.mjs" >"$TMP/fields" 2>"$TMP/gen.err" &&
     cmp -s "$TMP/fields" "$HERE/fields.txt"; then
     ok
 else
-    not_ok "fields.txt is what gen-fields.sh writes (run it again)"
+    not_ok "fields.txt is what scripts/gen/hostile-fields.mjs writes (make generated)"
 fi
 load "$HERE/cases.txt"
 load "$HERE/fields.txt"

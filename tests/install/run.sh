@@ -24,7 +24,7 @@ check() { # check DESCRIPTION COMMAND...
 dest=$(mktemp -d) || exit 1
 log=$dest.log
 trap 'rm -rf "$dest" "$log"' EXIT
-version=$(sed -n 's/^#define FTMD_VERSION_STRING "\(.*\)"/\1/p' "$root/core/ftmd.h")
+version=$(sed -n 's/^#define FTMD_VERSION_STRING "\(.*\)"/\1/p' "$root/core/include/ftmd.h")
 major=${version%%.*}
 files="bin/ftmd bin/ftmd-server include/ftmd.h lib/libftmd.a
 lib/libftmd.so.$version lib/libftmd.so.$major lib/libftmd.so
@@ -71,7 +71,7 @@ soname=$(readelf -d "$so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 check "soname is libftmd.so.$major (got $soname)" test "$soname" = "libftmd.so.$major"
 check "libftmd.so.$major links to libftmd.so.$version" \
     test "$(readlink "$dest/usr/lib/libftmd.so.$major")" = "libftmd.so.$version"
-grep -oE '\bftmd_[a-z0-9_]+\(' "$root/core/ftmd.h" | tr -d '(' | sort -u \
+grep -oE '\bftmd_[a-z0-9_]+\(' "$root/core/include/ftmd.h" | tr -d '(' | sort -u \
     >"$dest/declared"
 nm -D --defined-only "$so" | awk '$2 == "T" { sub(/@.*/, "", $3); print $3 }' |
     sort -u >"$dest/exported"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The negotiation suite: CSV (Accept), gzip (Accept-Encoding), Vary,
-# Cache-Control and the versioned ETag over real HTTP (server/negotiate.c,
-# server/gzip.c, server/variant.c as hooked into server/http.c).  Expected
+# Cache-Control and the versioned ETag over real HTTP (server/repr/, as
+# hooked into server/http/respond.c).  Expected
 # bodies come from the CLI (`ftmd ENDPOINT`, `ftmd ENDPOINT --csv`: the
 # same api), compressed ones are checked by gzip(1) decompressing them, the
 # headers against the policy in the README ("Compression and caching").
@@ -50,10 +50,34 @@ post small design examples/design.json -H 'Accept-Encoding: gzip'
 check "a short answer (a design) is not worth compressing" \
     test -z "$(header "$TMP/small.h" Content-Encoding)" -a \
     "$("$CLI" design examples/design.json | cmp -s - "$TMP/small" && echo same)" = same
-c -D "$TMP/js.h" -o /dev/null "$URL/app.js"
-check "If-None-Match with an asset's ETag is 304, gzip accepted or not" \
-    test "$(c -o /dev/null -w '%{http_code}' -H "If-None-Match: $(header "$TMP/js.h" ETag)" \
-        -H 'Accept-Encoding: gzip' "$URL/app.js")" = 304
+# If-None-Match is compared with the tag of the representation chosen
+# (RFC 9110 §13.1.2): the identity's for a client without gzip, the gzip
+# variant's for one with it; a 304's Content-Length, when sent, is what
+# its 200 would have had (§8.6), and it has no body.
+c -D "$TMP/js.h" -o "$TMP/js" "$URL/app.js"
+c -D "$TMP/jsgz.h" -o "$TMP/jsgz" -H 'Accept-Encoding: gzip' "$URL/app.js"
+plain_tag=$(header "$TMP/js.h" ETag) gzip_tag=$(header "$TMP/jsgz.h" ETag)
+revalidate() { # NAME TAG [curl options]: headers in TMP/NAME.h; prints the status
+    local name=$1 tag=$2
+    shift 2
+    c -D "$TMP/$name.h" -o "$TMP/$name" -w '%{http_code}' -H "If-None-Match: $tag" "$@" "$URL/app.js"
+}
+check "the identity tag without gzip: 304" test "$(revalidate id "$plain_tag")" = 304
+check "the gzip tag with Accept-Encoding gzip: 304" \
+    test "$(revalidate gz "$gzip_tag" -H 'Accept-Encoding: gzip')" = 304
+check "  with the gzip tag" test "$(header "$TMP/gz.h" ETag)" = "$gzip_tag"
+check "the identity tag with Accept-Encoding gzip: 200, the gzip answer" \
+    test "$(revalidate idgz "$plain_tag" -H 'Accept-Encoding: gzip')" = 200 -a \
+    "$(header "$TMP/idgz.h" Content-Encoding)" = gzip
+check "the gzip tag without gzip: 200" test "$(revalidate gzid "$gzip_tag")" = 200
+for n in id gz; do
+    want=$(wc -c <"$TMP/$([ $n = id ] && echo js || echo jsgz)")
+    got=$(header "$TMP/$n.h" Content-Length)
+    check "a 304 ($n) has no body, and no Content-Length or its 200's ($want): ${got:-none}" \
+        test ! -s "$TMP/$n" -a "${got:-$want}" = "$want"
+done
+check "/healthz is never 304, even for If-None-Match: *" \
+    test "$(c -o /dev/null -w '%{http_code}' -H 'If-None-Match: *' "$URL/healthz")" = 200
 
 # -------------------------------------------------------------- CSV
 post csv response examples/response.json -H 'Accept: text/csv'
@@ -70,6 +94,9 @@ for f in limit-friction simulate; do
 done
 post prefer response examples/response.json -H 'Accept: text/csv;q=0.5, application/json'
 check "JSON preferred to CSV by q: JSON" cmp -s "$TMP/prefer" "$TMP/want.json"
+post csvnotstream response examples/response.json -H 'Accept: text/csv, text/event-stream;q=0.9'
+check "CSV preferred by q to the event stream: the CSV, not a stream" \
+    cmp -s "$TMP/csvnotstream" "$TMP/want.csv"
 post designcsv design examples/design.json -H 'Accept: text/csv'
 check "a design has no CSV form: JSON" \
     test "$(header "$TMP/designcsv.h" Content-Type)" = application/json
@@ -81,8 +108,8 @@ post bad design <(echo '{"r":0.1')
 check "a body that is not JSON (400): no-cache" \
     test "$(header "$TMP/bad.h" Cache-Control)" = no-cache
 c -D "$TMP/asset.h" -o "$TMP/asset" -H 'Accept-Encoding: gzip' "$URL/app.js"
-check "an asset: public, max-age=3600, gzip'ed, gzip -d gives web/app.js" \
-    test "$(header "$TMP/asset.h" Cache-Control)" = "public, max-age=3600" -a \
+check "an asset: no-cache (revalidated: no module of an older build), gzip'ed, gzip -d gives web/app.js" \
+    test "$(header "$TMP/asset.h" Cache-Control)" = "no-cache" -a \
     "$(gzip -dc <"$TMP/asset" | cmp -s - web/app.js && echo same)" = same
 c -D "$TMP/page.h" -o /dev/null "$URL/"
 check "the page: no-cache (revalidated: a new build shows at once)" \

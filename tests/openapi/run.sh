@@ -21,19 +21,24 @@ else
     not_ok "api/openapi.json is stale; run make openapi:"
     diff "$TMP/openapi.json" api/openapi.json | head -20
 fi
-# The generator refuses a template whose POST paths are not the api's.
-jq '.paths["/no-such-endpoint"] = {"post": {}}' api/openapi.in.json \
-    >"$TMP/extra.json" 2>/dev/null &&
-    if "$gen" "$TMP/extra.json" >/dev/null 2>&1; then
-        not_ok "a POST path the api does not serve is accepted"
+# refused WHAT JQ-FILTER: the generator refuses the template changed by the
+# filter.
+refused() {
+    jq "$2" api/openapi.in.json >"$TMP/changed.json" || { not_ok "$1: jq"; return; }
+    if "$gen" "$TMP/changed.json" >/dev/null 2>&1; then
+        not_ok "$1 is accepted"
     else
-        ok "a POST path the api does not serve is refused"
+        ok "$1 is refused"
     fi
-jq 'del(.paths["/simulate"])' api/openapi.in.json >"$TMP/missing.json" \
-    2>/dev/null &&
-    if "$gen" "$TMP/missing.json" >/dev/null 2>&1; then
-        not_ok "an endpoint without a POST path is accepted"
-    else
-        ok "an endpoint without a POST path is refused"
-    fi
+}
+# The POST paths must be the api's endpoints,
+refused "a POST path the api does not serve" '.paths["/no-such-endpoint"] = {"post": {}}'
+refused "an endpoint without a POST path" 'del(.paths["/simulate"])'
+# each request schema the endpoint's forms in the member table (design has
+# two: nondimensional and SI),
+refused "a request schema other than the endpoint's forms" \
+    '.paths["/design"].post.requestBody.content["application/json"].schema =
+        {"$ref": "#/components/schemas/DesignParameters"}'
+# and every object of the member table must have its schema.
+refused "a request object without a template schema" 'del(.components.schemas.ForceRange)'
 summary

@@ -2,8 +2,10 @@
 # The Python client suite: tests/python/test_client.py under Debian's
 # /usr/bin/python3 against the real BUILD/ftmd-server (on a free loopback
 # port) and the real BUILD/ftmd, once with numpy (answers as arrays) and
-# once with numpy made unimportable (plain lists); then `make install` of
-# the client into a DESTDIR and an import from there.
+# once with numpy made unimportable (plain lists); then the package
+# installed offline by pip into a fresh venv and the suite run from there,
+# the wheel of `make python-wheel`, and `make install` of the client into a
+# DESTDIR and an import from there.
 # Usage: tests/python/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
@@ -14,24 +16,36 @@ PY=/usr/bin/python3
 
 start_server --quiet || bail "the server starts"
 
-# run_suite LABEL [ENV...]: the unittest file, its counts added to ours.
-run_suite() {
-    local label=$1
-    shift
-    env "$@" FTMD_URL="$URL" FTMD="$CLI" PYTHONPATH="$ROOT/clients/python" \
-        "$PY" tests/python/test_client.py >"$TMP/py.out" 2>"$TMP/py.err"
-    local rc=$?
-    sed "s/^/[$label] /" "$TMP/py.out" | grep -v ' passed, .* failed$'
-    local counts
-    counts=$(tail -1 "$TMP/py.out")
-    if [[ $counts =~ ^([0-9]+)\ passed,\ ([0-9]+)\ failed$ ]]; then
-        passed=$((passed + BASH_REMATCH[1]))
-        failed=$((failed + BASH_REMATCH[2]))
-    fi
-    [ "$rc" -eq 0 ] || { not_ok "$label: the python suite exits 0"; cat "$TMP/py.err"; }
-}
-run_suite numpy
-run_suite lists FTMD_TEST_NO_NUMPY=1
+# shellcheck source=tests/python/suite.sh
+. tests/python/suite.sh
+run_suite numpy "$PY" tests/python/test_client.py PYTHONPATH="$ROOT/clients/python"
+run_suite lists "$PY" tests/python/test_client.py PYTHONPATH="$ROOT/clients/python" FTMD_TEST_NO_NUMPY=1
+
+# ------------------------------------------------------ pip, venv, wheel
+# No network: pip takes nothing from an index, and builds with Debian's
+# setuptools (the venv sees the system's packages).  A copy is installed,
+# so that setuptools' build files stay out of the tree.
+cp -r clients/python "$TMP/src"
+"$PY" -m venv --system-site-packages "$TMP/venv" &&
+    "$TMP/venv/bin/pip" install --no-build-isolation --no-index "$TMP/src" \
+        >"$TMP/pip.log" 2>&1
+check "pip installs clients/python into a fresh venv, offline" test $? -eq 0 ||
+    cat "$TMP/pip.log"
+where=$(cd "$TMP" && "$TMP/venv/bin/python" -c \
+    'import ftmd_client, importlib.metadata as m; print(ftmd_client.__file__, m.version("ftmd-client"))')
+version=$(sed -n 's/^#define FTMD_VERSION_STRING "\(.*\)"/\1/p' core/include/ftmd.h)
+check "the venv imports its own copy, whose metadata has ftmd.h's version" \
+    test "$where" = "$TMP/venv/lib/python3.11/site-packages/ftmd_client/__init__.py $version"
+run_suite venv "$TMP/venv/bin/python" tests/python/test_client.py
+make -s python-wheel BUILD="$BUILD" >"$TMP/wheel.log" 2>&1
+wheel=$BUILD/python/ftmd_client-$version-py3-none-any.whl
+check "make python-wheel builds ftmd_client-$version-py3-none-any.whl" test -f "$wheel" ||
+    cat "$TMP/wheel.log"
+"$PY" -m venv --system-site-packages "$TMP/venv2" &&
+    "$TMP/venv2/bin/pip" install --no-index "$wheel" >"$TMP/pip2.log" 2>&1
+check "the wheel installs and answers (omega_a = 1/sqrt(1.25), physics.md Eq 21)" \
+    "$TMP/venv2/bin/python" -c "import sys; from ftmd_client import Client
+sys.exit(abs(Client('$URL').design(r=0.25, fe=1)['omega_a'] - 1.25 ** -0.5) > 1e-11)"
 
 # --------------------------------------------------------------- example
 PYTHONPATH=$ROOT/clients/python "$PY" clients/python/examples/design_study.py \

@@ -17,6 +17,7 @@ import unittest
 if os.environ.get("FTMD_TEST_NO_NUMPY") == "1":
     sys.modules["numpy"] = None  # "import numpy" now raises ImportError
 
+import tap  # noqa: E402  (tests/python/tap.py, beside this file)
 from ftmd_client import Client, FtmdError  # noqa: E402
 
 URL = os.environ["FTMD_URL"]
@@ -32,6 +33,7 @@ CALLS = [
     ("inverse_design", dict(fe=1, ya=5)),
     ("simulate", dict(system=SYSTEM, omega=0.9, record_periods=1,
                       samples_per_period=16)),
+    ("robustness", dict(system=SYSTEM, levels=5)),
 ]
 
 
@@ -226,35 +228,234 @@ class PlainLists(unittest.TestCase):
             Client(URL, arrays="numpy")
 
 
-class Result(unittest.TextTestResult):
-    """One "ok - NAME" line per test, as the shell suites print."""
+class Methods(unittest.TestCase):
+    """The client's endpoint methods against the server's /openapi.json (the
+    api's endpoint and member tables): one method per POST path, and its
+    keywords the top-level members of the endpoint's request forms."""
 
-    def addSuccess(self, test):
-        super().addSuccess(test)
-        print(f"ok - {test.id()}", flush=True)
+    @classmethod
+    def setUpClass(cls):
+        import urllib.request
+        with urllib.request.urlopen(URL + "/openapi.json") as r:
+            cls.doc = json.load(r)
 
-    def addSkip(self, test, reason):
-        super().addSkip(test, reason)
-        print(f"ok - {test.id()} # skip {reason}", flush=True)
+    def members(self, schema):
+        if "$ref" in schema:
+            name = schema["$ref"].rsplit("/", 1)[1]
+            return self.members(self.doc["components"]["schemas"][name])
+        names = set(schema.get("properties", {}))
+        for alt in schema.get("oneOf", []):
+            names |= self.members(alt)
+        return names
 
-    def addFailure(self, test, err):
-        super().addFailure(test, err)
-        print(f"not ok - {test.id()}", flush=True)
+    def test_every_endpoint_has_a_method_with_every_member(self):
+        import inspect
+        endpoints = [p[1:] for p, item in self.doc["paths"].items() if "post" in item]
+        from ftmd_client.client import ENDPOINTS
+        self.assertEqual(sorted(endpoints), sorted(ENDPOINTS))
+        for endpoint in endpoints:
+            with self.subTest(endpoint=endpoint):
+                method = getattr(Client, endpoint.replace("-", "_"))
+                keywords = {name for name, p in inspect.signature(method).parameters.items()
+                            if p.kind == p.KEYWORD_ONLY}
+                schema = self.doc["paths"]["/" + endpoint]["post"]["requestBody"][
+                    "content"]["application/json"]["schema"]
+                self.assertEqual(keywords, self.members(schema))
 
-    def addError(self, test, err):
-        super().addError(test, err)
-        print(f"not ok - {test.id()}", flush=True)
 
-    def addSubTest(self, test, subtest, err):
-        super().addSubTest(test, subtest, err)
-        if err is not None:
-            print(f"not ok - {subtest.id()}", flush=True)
+class Stub:
+    """A server on a free loopback port standing in front of the real one:
+    ``script`` says, for the n-th POST (from 0), "503" (over-budget, with
+    ``retry_after`` as Retry-After when not None), "429", or "forward" (to
+    the real server; in the first POST /batch's answer, line ``busy_line``
+    is replaced by a 503 when set).  It records each POST's path and line count."""
+
+    def __init__(self, script, retry_after=None, busy_line=None):
+        import http.server
+        import threading
+        import urllib.request
+        stub = self
+        self.posts = []
+
+        class Handler(http.server.BaseHTTPRequestHandler):
+            def log_message(self, *args):
+                pass
+
+            def answer(self, status, kind, data, extra=()):
+                self.send_response(status)
+                self.send_header("Content-Type", kind)
+                self.send_header("Content-Length", str(len(data)))
+                for name, value in extra:
+                    self.send_header(name, value)
+                self.end_headers()
+                self.wfile.write(data)
+
+            def do_POST(self):
+                body = self.rfile.read(int(self.headers["Content-Length"]))
+                n = len(stub.posts)
+                stub.posts.append((self.path, body.count(b"\n")))
+                step = script[min(n, len(script) - 1)]
+                if step in ("503", "429"):
+                    status = int(step)
+                    problem = {"type": "/problems/over-budget", "title": "t",
+                               "status": status, "detail": "busy"}
+                    wait = [] if retry_after is None else [("Retry-After", str(retry_after))]
+                    self.answer(status, "application/problem+json",
+                                json.dumps(problem).encode(), wait)
+                    return
+                request = urllib.request.Request(URL + self.path, data=body, headers={
+                    "Content-Type": self.headers["Content-Type"]})
+                with urllib.request.urlopen(request) as real:
+                    data, kind = real.read(), real.headers["Content-Type"]
+                if self.path == "/batch" and busy_line is not None and n == 0:
+                    lines = data.splitlines(keepends=True)
+                    lines[busy_line] = json.dumps({"status": 503, "body": {
+                        "type": "/problems/over-budget", "status": 503}}).encode() + b"\n"
+                    data = b"".join(lines)
+                self.answer(200, kind, data)
+
+        self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.server.server_address[1]}"
+        self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
+        self.thread.start()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.server.shutdown()
+        self.server.server_close()
+
+
+class Retries(unittest.TestCase):
+    """docs/api.md: a busy server answers 503 over-budget with Retry-After;
+    the client waits that long (its waits recorded, not slept) and sends
+    again; a 4xx is the caller's to fix and is never sent again."""
+
+    def setUp(self):
+        import ftmd_client.client as module
+        self.module, self.waits = module, []
+        self.saved, module._sleep = module._sleep, self.waits.append
+
+    def tearDown(self):
+        self.module._sleep = self.saved
+
+    REQUEST = {"r": 0.1, "fe": 1}
+
+    def test_503_with_retry_after_is_waited_for_and_succeeds(self):
+        want = Client(URL).raw("design", self.REQUEST)
+        with Stub(["503", "503", "forward"], retry_after=7) as stub:
+            self.assertEqual(Client(stub.url).raw("design", self.REQUEST), want)
+        self.assertEqual(self.waits, [7, 7])
+        self.assertEqual(len(stub.posts), 3)
+
+    def test_503_without_retry_after_backs_off_exponentially(self):
+        with Stub(["503", "503", "503", "forward"]) as stub:
+            Client(stub.url, backoff=0.25).raw("design", self.REQUEST)
+        self.assertEqual(self.waits, [0.25, 0.5, 1.0])
+
+    def test_retries_run_out_with_the_503(self):
+        with Stub(["503"], retry_after=1) as stub:
+            with self.assertRaises(FtmdError) as caught:
+                Client(stub.url, retries=2).raw("design", self.REQUEST)
+        self.assertEqual((caught.exception.status, caught.exception.retry_after), (503, 1))
+        self.assertEqual(len(stub.posts), 3)
+
+    def test_a_4xx_is_never_sent_again(self):
+        with Stub(["429"], retry_after=1) as stub:
+            with self.assertRaises(FtmdError) as caught:
+                Client(stub.url).raw("design", self.REQUEST)
+        self.assertEqual(caught.exception.status, 429)
+        self.assertEqual((len(stub.posts), self.waits), (1, []))
+
+    def test_a_busy_batch_line_is_sent_again_alone(self):
+        # The server answers a line it cannot take now 503 in its place
+        # (README, POST /batch): only that line goes again.
+        pairs = [("design", {"r": 0.05 * k, "fe": 1}) for k in range(1, 5)]
+        want = Client(URL, arrays="list").batch(pairs)
+        with Stub(["forward"], busy_line=2) as stub:
+            got = Client(stub.url, arrays="list").batch(pairs)
+        self.assertEqual(got, want)
+        self.assertEqual(stub.posts, [("/batch", 4), ("/batch", 1)])
+        self.assertEqual(len(self.waits), 1)
+
+    def test_a_refused_connection_is_an_ftmd_error_after_its_retries(self):
+        import socket
+        with socket.socket() as s:  # a port nobody listens on
+            s.bind(("127.0.0.1", 0))
+            port = s.getsockname()[1]
+        with self.assertRaises(FtmdError) as caught:
+            Client(f"http://127.0.0.1:{port}", retries=1).raw("design", self.REQUEST)
+        self.assertIsNone(caught.exception.status)
+        self.assertIsInstance(caught.exception.__cause__, ConnectionRefusedError)
+        self.assertEqual(self.waits, [0.5])
+
+    def test_a_missing_program_is_an_ftmd_error(self):
+        with self.assertRaises(FtmdError) as caught:
+            Client(binary="/nonexistent/ftmd").raw("design", self.REQUEST)
+        self.assertIsNone(caught.exception.status)
+        self.assertEqual(self.waits, [])  # not a transport that may recover
+
+
+class Limits(unittest.TestCase):
+    """docs/api.md "Limits": an HTTP body is at most 1 MiB and a POST
+    /batch at most 10000 lines; a study beyond them is cut into batches
+    under both, and gives what one `ftmd batch` of all its lines gives."""
+
+    def test_over_10000_lines(self):
+        pairs = [("limit-friction", {"system": {"r": 0.1, "omega_a": 1, "fe": 1},
+                                     "omega": [0.5 + k * 1e-4]}) for k in range(10001)]
+        self.assertEqual(Client(URL, arrays="list").batch(pairs),
+                         Client(binary=CLI, arrays="list").batch(pairs))
+
+    def test_over_1_mib_of_lines(self):
+        omega = [0.5 + k * 1e-3 for k in range(1000)]  # about 10 KB a line
+        pairs = [("limit-friction", {"system": {"r": 0.01 * (k + 1), "omega_a": 1, "fe": 1},
+                                     "omega": omega}) for k in range(150)]
+        self.assertGreater(len(json.dumps(pairs)), 1 << 20)
+        self.assertEqual(Client(URL, arrays="list").batch(pairs),
+                         Client(binary=CLI, arrays="list").batch(pairs))
+
+    def test_a_line_over_1_mib_is_413_in_its_place(self):
+        big = {"system": SYSTEM, "omega": [1.0] * 300000}  # 1.2 MB of JSON
+        results = Client(URL).batch([("design", {"r": 0.1, "fe": 1}),
+                                     ("response", big)])
+        self.assertIsInstance(results[0], dict)
+        self.assertIsInstance(results[1], FtmdError)
+        self.assertEqual((results[1].status, results[1].type),
+                         (413, "/problems/body-too-large"))
+
+    def test_a_request_over_1_mib_is_a_413_ftmd_error(self):
+        big = {"system": SYSTEM, "omega": [1.0] * 300000}
+        with self.assertRaises(FtmdError) as caught:  # refused before sending
+            Client(URL).response(**big)
+        self.assertEqual(caught.exception.status, 413)
+        with self.assertRaises(FtmdError) as caught:  # sent: the server's 413
+            Client(URL, max_body=4 << 20).response(**big)
+        self.assertEqual((caught.exception.status, caught.exception.type),
+                         (413, "/problems/body-too-large"))
+
+
+class Ids(unittest.TestCase):
+    """docs/api.md "Batches": a line's id comes back on its answer line."""
+
+    def test_stream_echoes_ids_with_positions(self):
+        lines = [{"id": "a", "endpoint": "design", "request": {"r": 0.1, "fe": 1}},
+                 {"id": 2, "endpoint": "design", "request": {"r": -1, "fe": 1}}]
+        got = dict(Client(binary=CLI).stream(lines))
+        self.assertEqual((got[0]["id"], got[0]["status"]), ("a", 200))
+        self.assertEqual((got[1]["id"], got[1]["status"]), (2, 422))
+
+
+class Version(unittest.TestCase):
+    def test_version_is_the_headers(self):
+        # The one version: FTMD_VERSION_STRING in core/include/ftmd.h.
+        import re
+        import ftmd_client
+        header = open(os.environ["FTMD_HEADER"]).read()
+        want = re.search(r'#define FTMD_VERSION_STRING "([^"]+)"', header).group(1)
+        self.assertEqual(ftmd_client.__version__, want)
 
 
 if __name__ == "__main__":
-    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
-    outcome = unittest.TextTestRunner(resultclass=Result, verbosity=0,
-                                      stream=sys.stderr).run(suite)
-    bad = len(outcome.failures) + len(outcome.errors)
-    print(f"{outcome.testsRun - bad} passed, {bad} failed")
-    sys.exit(0 if outcome.wasSuccessful() else 1)
+    tap.main(sys.modules[__name__])

@@ -110,6 +110,8 @@ check "405 on /design has Allow: POST" test "$(header "$TMP/h" Allow)" = POST
 expect_problem "POST on a GET route" 405 method-not-allowed -d '{}' "$URL/healthz"
 check "405 on /healthz has Allow: GET, HEAD" \
     test "$(header "$TMP/h" Allow)" = "GET, HEAD"
+expect_problem "GET on /batch" 405 method-not-allowed "$URL/batch"
+check "405 on /batch has Allow: POST" test "$(header "$TMP/h" Allow)" = POST
 head -c 1100000 /dev/zero | tr '\0' ' ' >"$TMP/big"
 expect_problem "Content-Length over 1 MiB" 413 body-too-large \
     --data-binary "@$TMP/big" "$URL/design"
@@ -169,7 +171,7 @@ check "  its last event is the result, the CLI's answer" \
 check "  it is the only result or problem event" \
     test "$(events "$TMP/ev" | grep -c -E '^(result|problem) ')" = 1
 events "$TMP/ev" | sed -n 's/^progress //p' >"$TMP/progress"
-# fraction in [0, 1] and never decreasing (core/ftmd.h, ftmd_progress_fn);
+# fraction in [0, 1] and never decreasing (core/include/ftmd.h, ftmd_progress_fn);
 # best_peak a number or null.
 check "  progress events came first, fractions in [0, 1], never decreasing ($(wc -l <"$TMP/progress"))" \
     awk -F'[:,}]' 'BEGIN { last = 0 } { f = $2 + 0; if (f < last || f > 1 || $4 !~ /^(null|[0-9.e+-]+)$/) bad = 1; last = f; n++ }

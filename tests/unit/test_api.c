@@ -88,6 +88,10 @@ static void test_response_slip_matches_core(void **state)
         assert_rel(num(a, p), pt.y1, 1e-11);
         snprintf(p, sizeof p, "y2.%d", i);
         assert_rel(num(a, p), pt.y2, 1e-11);
+        snprintf(p, sizeof p, "stroke.%d", i);
+        assert_abs(num(a, p), pt.stroke, 1e-11 * pt.y2);
+        snprintf(p, sizeof p, "friction_force.%d", i);
+        assert_rel(num(a, p), pt.friction_force, 1e-11);
         snprintf(p, sizeof p, "regime.%d", i);
         assert_string_equal(str(a, p), pt.regime == FTMD_SLIP ? "slip" : "stick");
     }
@@ -139,6 +143,10 @@ static void test_response_time_domain_matches_core(void **state)
         char p[32];
         snprintf(p, sizeof p, "y1.%d", i);
         assert_rel(num(a, p), pt[i].y1, 1e-11);
+        snprintf(p, sizeof p, "stroke.%d", i);
+        assert_abs(num(a, p), pt[i].stroke, 1e-11 * pt[i].y2);
+        snprintf(p, sizeof p, "friction_force.%d", i);
+        assert_rel(num(a, p), pt[i].friction_force, 1e-11);
         snprintf(p, sizeof p, "converged.%d", i);
         assert_true(json_is_boolean(get(a, p)));
         assert_int_equal(json_is_true(get(a, p)), conv[i]);
@@ -210,6 +218,15 @@ static void test_response_physical_round_trip(void **state)
         assert_rel(y1, num(b, p), 1e-11);
         snprintf(p, sizeof p, "x1.%d", i);
         assert_rel(num(a, p), y1 * xs, 1e-11);
+        /* The stroke in m by x_s, the contact force in N by N = 10 N. */
+        snprintf(p, sizeof p, "stroke.%d", i);
+        double stroke = num(a, p);
+        snprintf(p, sizeof p, "stroke_m.%d", i);
+        assert_abs(num(a, p), stroke * xs, 1e-11 * xs * y1);
+        snprintf(p, sizeof p, "friction_force.%d", i);
+        double force = num(a, p);
+        snprintf(p, sizeof p, "friction_force_n.%d", i);
+        assert_rel(num(a, p), force * 10, 1e-11);
         snprintf(p, sizeof p, "frequency_hz.%d", i);
         assert_rel(num(a, p), hz[i], 1e-11);
         snprintf(p, sizeof p, "omega.%d", i);
@@ -791,9 +808,70 @@ static void test_random_systems_never_give_nan(void **state)
     }
 }
 
+/* ------------------------------------------------------------- costs */
+
+/* The endpoints' costs follow the documented thresholds (api/api.h) on the
+ * parsed requests: the closed form and equivalent min-max are cheap, exact,
+ * hybrid, ranged and inverse designs expensive; a response past
+ * FAPI_COST_CHEAP_POINTS frequencies or in the time domain, a simulation
+ * past FAPI_COST_CHEAP_PERIODS periods too. */
+static void test_costs_follow_the_documented_thresholds(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *endpoint, *body;
+        int expensive;
+    } cases[] = {
+        {"design", "{\"r\":0.1,\"fe\":1}", 0},
+        {"design", "{\"r\":0.1,\"fe\":1,\"criterion\":\"minmax\"}", 0},
+        {"design", "{\"r\":0.1,\"fe\":1,\"criterion\":\"exact-minmax\"}", 1},
+        {"design", "{\"r\":0.1,\"fe\":1,\"criterion\":\"minmax\","
+                   "\"xi2\":\"optimize\"}", 1},
+        {"design", "{\"r\":0.1,\"fe\":1,\"criterion\":\"minmax\","
+                   "\"fe_range\":{\"from\":0.5,\"to\":2}}", 1},
+        {"inverse-design", "{\"fe\":1,\"ya\":5}", 1},
+        {"response", "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.2,"
+                     "\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,"
+                     "\"points\":20000}}", 0},
+        {"response", "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.2,"
+                     "\"fe\":1},\"omega\":{\"from\":0.5,\"to\":1.5,"
+                     "\"points\":20001}}", 1},
+        {"response", "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.2,"
+                     "\"fe\":1},\"omega\":[0.9,1],\"method\":\"time-domain\"}", 1},
+        {"simulate", "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.2,"
+                     "\"fe\":1},\"omega\":0.9,\"periods\":1000}", 0},
+        {"simulate", "{\"system\":{\"r\":0.1,\"omega_a\":1,\"mu\":0.2,"
+                     "\"fe\":1},\"omega\":0.9,\"periods\":1001}", 1},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        fapi_answer refusal;
+        fapi_request *q = fapi_request_new(cases[i].endpoint, cases[i].body,
+                                           strlen(cases[i].body), &refusal);
+        if (!q)
+            fail_msg("%s %s refused: %s", cases[i].endpoint, cases[i].body,
+                     refusal.body);
+        fapi_cost c = fapi_request_cost(q);
+        if (c.expensive != cases[i].expensive)
+            fail_msg("%s %s: expensive %d, expected %d", cases[i].endpoint,
+                     cases[i].body, c.expensive, cases[i].expensive);
+        fapi_request_free(q);
+    }
+    /* Three frequencies: the fixed part and a point's bound each. */
+    const char *three = "{\"system\":{\"r\":0.1,\"omega_a\":1,\"fe\":1},"
+                        "\"omega\":[0.8,0.9,1.0]}";
+    fapi_answer refusal;
+    fapi_request *q =
+        fapi_request_new("limit-friction", three, strlen(three), &refusal);
+    assert_non_null(q);
+    assert_int_equal(fapi_request_cost(q).answer_bytes,
+                     FAPI_COST_ANSWER_BYTES + 3 * FAPI_COST_POINT_BYTES);
+    fapi_request_free(q);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_costs_follow_the_documented_thresholds),
         cmocka_unit_test(test_response_stuck_matches_closed_form),
         cmocka_unit_test(test_response_slip_matches_core),
         cmocka_unit_test(test_response_peak_ignores_list_order),

@@ -69,11 +69,34 @@ static void inverse_says_meets_target(void **state)
                      200);
     assert_true(json_is_false(get(a, "meets_target")));
     assert_true(num(a, "peak_exact.y1") > 5);
-    ftmd_viscous_inverse v;
+    ftmd_viscous v;
     assert_int_equal(ftmd_viscous_smallest(1, 5, 0.01, &v, NULL), FTMD_OK);
     assert_rel(num(a, "viscous_baseline.r"), v.r, 1e-9);
     assert_true(num(a, "viscous_baseline.peak.y1") <= 5);
     json_decref(a);
+}
+
+/* margin 0.02: the equivalent min-max inverse design aims at 0.98 ya, so
+ * it needs more mass than without; target_margin is 1 - peak/ya of its
+ * exact peak, which (physics.md §6: 5.34 at ya = 5 without margin) still
+ * misses: meets_target false, not null. */
+static void inverse_margin_moves_the_design_and_is_stated(void **state)
+{
+    (void)state;
+    const char *plain = "{\"fe\":1,\"ya\":5,\"xi1\":0.01,\"criterion\":\"minmax\"}";
+    const char *kept = "{\"fe\":1,\"ya\":5,\"xi1\":0.01,\"criterion\":"
+                       "\"minmax\",\"margin\":0.02}";
+    json_t *a = call("inverse-design", plain, 200);
+    json_t *b = call("inverse-design", kept, 200);
+    assert_below(num(a, "r"), num(b, "r"));
+    /* The bisection closes r to 1e-4: the peak that closely. */
+    assert_rel(num(b, "peak.y1"), 0.98 * 5, 1e-4);
+    /* 12 significant digits in the answer. */
+    assert_rel(num(b, "target_margin"), 1 - num(b, "peak_exact.y1") / 5, 1e-10);
+    assert_true(json_is_false(get(b, "meets_target")));
+    assert_null(get(b, "meets_target_reason"));
+    json_decref(a);
+    json_decref(b);
 }
 
 /* SI: the exact peak in Hz and m, the baseline's k2, c2 and peak.x1, from
@@ -90,6 +113,11 @@ static void physical_design_has_si_members(void **state)
     assert_rel(num(a, "peak_exact.frequency_hz"),
                num(a, "peak_exact.omega") * w1 / (2 * PI), 1e-9);
     assert_rel(num(a, "peak_exact.x1"), num(a, "peak_exact.y1") * xs, 1e-9);
+    /* The first hump is the peak, in the same units. */
+    assert_rel(num(a, "peak_exact.humps.0.y1"), num(a, "peak_exact.y1"), 0);
+    assert_rel(num(a, "peak_exact.humps.0.x1"), num(a, "peak_exact.x1"), 0);
+    assert_rel(num(a, "peak_exact.humps.0.frequency_hz"),
+               num(a, "peak_exact.frequency_hz"), 0);
     double wa = num(a, "viscous_baseline.omega_a");
     double xi2 = num(a, "viscous_baseline.xi2");
     /* k2 = r m1 (ωa ω1)², c2 = 2 ξ2 r m1 ωa ω1 (physics.md §1). */
@@ -210,6 +238,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(design_carries_peak_exact_and_viscous_baseline),
         cmocka_unit_test(equal_resonance_carries_peak_exact),
+        cmocka_unit_test(inverse_margin_moves_the_design_and_is_stated),
         cmocka_unit_test(optimize_xi2_is_no_worse_than_viscous),
         cmocka_unit_test(inverse_says_meets_target),
         cmocka_unit_test(physical_design_has_si_members),

@@ -1,6 +1,6 @@
 /* The answer cache (server/cache.c): hits share the stored body, LRU eviction order, the
  * byte bound, and consistency under concurrent use.  Capacities are built
- * from ftmd_cache_entry_cost, so each expected eviction follows from the
+ * from srv_cache_entry_cost, so each expected eviction follows from the
  * documented accounting rather than from a measured figure. */
 #include <pthread.h>
 #include <stdio.h>
@@ -11,34 +11,34 @@
 #include "support.h"
 
 /* Stores a copy of n bytes of text (the cache keeps its own reference). */
-static int put(ftmd_cache *c, const char *key, const char *text, size_t n)
+static int put(srv_cache *c, const char *key, const char *text, size_t n)
 {
     char *data = malloc(n + 1);
     assert_non_null(data);
     memcpy(data, text, n);
     data[n] = '\0';
-    ftmd_body *b = ftmd_body_adopt(data, n, NULL);
+    srv_body *b = srv_body_adopt(data, n, NULL);
     assert_non_null(b);
-    int stored = ftmd_cache_put(c, key, b);
-    ftmd_body_unref(b);
+    int stored = srv_cache_put(c, key, b);
+    srv_body_unref(b);
     return stored;
 }
 
-static void expect_hit(ftmd_cache *c, const char *key, const char *body)
+static void expect_hit(srv_cache *c, const char *key, const char *body)
 {
-    ftmd_body *got = ftmd_cache_get(c, key);
+    srv_body *got = srv_cache_get(c, key);
     if (!got)
         fail_msg("expected a hit for %s", key);
     assert_int_equal(got->length, strlen(body));
     assert_string_equal(got->data, body);
-    ftmd_body_unref(got);
+    srv_body_unref(got);
 }
 
-static void expect_miss(ftmd_cache *c, const char *key)
+static void expect_miss(srv_cache *c, const char *key)
 {
-    ftmd_body *got = ftmd_cache_get(c, key);
+    srv_body *got = srv_cache_get(c, key);
     if (got) {
-        ftmd_body_unref(got);
+        srv_body_unref(got);
         fail_msg("expected a miss for %s", key);
     }
 }
@@ -49,41 +49,41 @@ static void expect_miss(ftmd_cache *c, const char *key)
 static void hits_share_one_body(void **state)
 {
     (void)state;
-    size_t cost = ftmd_cache_entry_cost("a", 3);
-    ftmd_cache *c = ftmd_cache_new(cost);
+    size_t cost = srv_cache_entry_cost("a", 3);
+    srv_cache *c = srv_cache_new(cost);
     char *data = malloc(4);
     assert_non_null(data);
     memcpy(data, "abc", 4);
-    ftmd_body *stored = ftmd_body_adopt(data, 3, NULL);
-    assert_int_equal(ftmd_cache_put(c, "a", stored), 1);
-    ftmd_body *h1 = ftmd_cache_get(c, "a"), *h2 = ftmd_cache_get(c, "a");
+    srv_body *stored = srv_body_adopt(data, 3, NULL);
+    assert_int_equal(srv_cache_put(c, "a", stored), 1);
+    srv_body *h1 = srv_cache_get(c, "a"), *h2 = srv_cache_get(c, "a");
     assert_ptr_equal(h1, stored);
     assert_ptr_equal(h2, stored);
     assert_ptr_equal(h1->data, data);
     assert_int_equal(put(c, "b", "xyz", 3), 1); /* evicts "a" */
     expect_miss(c, "a");
     assert_string_equal(h1->data, "abc");
-    ftmd_body_unref(h1);
-    ftmd_body_unref(h2);
-    ftmd_body_unref(stored);
-    ftmd_cache_free(c);
+    srv_body_unref(h1);
+    srv_body_unref(h2);
+    srv_body_unref(stored);
+    srv_cache_free(c);
 }
 
 static void miss_then_hit_returns_the_stored_body(void **state)
 {
     (void)state;
-    ftmd_cache *c = ftmd_cache_new(1 << 20);
+    srv_cache *c = srv_cache_new(1 << 20);
     assert_non_null(c);
     expect_miss(c, "design\n{}");
     assert_int_equal(put(c, "design\n{}", "{\"mu\":0.1}\n", 11), 1);
     expect_hit(c, "design\n{}", "{\"mu\":0.1}\n");
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(c, &s);
+    srv_cache_stats s;
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.hits, 1);
     assert_int_equal(s.misses, 1);
     assert_int_equal(s.entries, 1);
-    assert_int_equal(s.bytes, ftmd_cache_entry_cost("design\n{}", 11));
-    ftmd_cache_free(c);
+    assert_int_equal(s.bytes, srv_cache_entry_cost("design\n{}", 11));
+    srv_cache_free(c);
 }
 
 /* Room for exactly three entries of equal cost: a fourth evicts the least
@@ -91,8 +91,8 @@ static void miss_then_hit_returns_the_stored_body(void **state)
 static void least_recently_used_is_evicted_first(void **state)
 {
     (void)state;
-    size_t cost = ftmd_cache_entry_cost("k1", 2);
-    ftmd_cache *c = ftmd_cache_new(3 * cost);
+    size_t cost = srv_cache_entry_cost("k1", 2);
+    srv_cache *c = srv_cache_new(3 * cost);
     put(c, "k1", "v1", 2);
     put(c, "k2", "v2", 2);
     put(c, "k3", "v3", 2);
@@ -104,7 +104,7 @@ static void least_recently_used_is_evicted_first(void **state)
     expect_hit(c, "k4", "v4");
     put(c, "k5", "v5", 2); /* oldest now: k3 */
     expect_miss(c, "k3");
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 /* Bodies of many sizes into a small cache: after every put the accounted
@@ -116,14 +116,14 @@ static void bytes_never_exceed_the_capacity(void **state)
     enum { CAP = 2000 };
     static char body[CAP + 1], want[CAP + 1];
     memset(body, 'x', CAP);
-    ftmd_cache *c = ftmd_cache_new(CAP);
-    ftmd_cache_stats s;
+    srv_cache *c = srv_cache_new(CAP);
+    srv_cache_stats s;
     for (int i = 0; i < 200; i++) {
         char key[16];
         snprintf(key, sizeof key, "key-%d", i);
         size_t n = (size_t)(i * 37) % 900; /* 0 .. 899 bytes */
         assert_int_equal(put(c, key, body, n), 1);
-        ftmd_cache_stats_get(c, &s);
+        srv_cache_stats_get(c, &s);
         assert_true(s.bytes <= CAP);
         memcpy(want, body, n);
         want[n] = '\0';
@@ -131,58 +131,58 @@ static void bytes_never_exceed_the_capacity(void **state)
     }
     size_t before = s.entries;
     assert_int_equal(put(c, "huge", body, CAP), 0);
-    ftmd_cache_stats_get(c, &s);
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.entries, before);
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 static void replacing_a_key_keeps_one_entry(void **state)
 {
     (void)state;
-    ftmd_cache *c = ftmd_cache_new(1 << 16);
+    srv_cache *c = srv_cache_new(1 << 16);
     put(c, "k", "first", 5);
     put(c, "k", "second!", 7);
     expect_hit(c, "k", "second!");
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(c, &s);
+    srv_cache_stats s;
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.entries, 1);
-    assert_int_equal(s.bytes, ftmd_cache_entry_cost("k", 7));
-    ftmd_cache_free(c);
+    assert_int_equal(s.bytes, srv_cache_entry_cost("k", 7));
+    srv_cache_free(c);
 }
 
 /* A body stored under two keys (the canonical and the raw one of
- * server/service.c) counts once; its bytes leave the count with the last
- * entry holding it.  A key is bytes: one with a NUL differs from its
- * prefix. */
+ * server/handlers/computation.c) counts once; its bytes leave the count
+ * with the last entry holding it.  A key is bytes: one with a NUL differs
+ * from its prefix. */
 static void a_body_under_two_keys_counts_once(void **state)
 {
     (void)state;
     static const char raw[] = "\001k\0raw"; /* 6 bytes, one NUL */
     size_t n = sizeof raw - 1;
-    ftmd_cache *c = ftmd_cache_new(1 << 16);
+    srv_cache *c = srv_cache_new(1 << 16);
     char *data = malloc(8);
     assert_non_null(data);
     memcpy(data, "answer!", 8);
-    ftmd_body *b = ftmd_body_adopt(data, 7, NULL);
-    assert_int_equal(ftmd_cache_put(c, "k", b), 1);
-    assert_int_equal(ftmd_cache_put_bytes(c, raw, n, b), 1);
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(c, &s);
+    srv_body *b = srv_body_adopt(data, 7, NULL);
+    assert_int_equal(srv_cache_put(c, "k", b), 1);
+    assert_int_equal(srv_cache_put_bytes(c, raw, n, b), 1);
+    srv_cache_stats s;
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.entries, 2);
     assert_int_equal(s.bytes,
-                     ftmd_cache_entry_cost("k", 7) + ftmd_cache_alias_cost(n));
-    ftmd_body *got = ftmd_cache_get_first(c, raw, n);
+                     srv_cache_entry_cost("k", 7) + srv_cache_alias_cost(n));
+    srv_body *got = srv_cache_get_first(c, raw, n);
     assert_ptr_equal(got, b);
-    ftmd_body_unref(got);
-    assert_null(ftmd_cache_get_first(c, raw, 2)); /* "\001k" */
+    srv_body_unref(got);
+    assert_null(srv_cache_get_first(c, raw, 2)); /* "\001k" */
     /* Replacing the canonical entry by another body leaves the raw entry
      * the only holder of b: b now counts in full under its key. */
     put(c, "k", "other", 5);
-    ftmd_cache_stats_get(c, &s);
-    assert_int_equal(s.bytes, ftmd_cache_entry_cost("k", 5) +
-                                  ftmd_cache_alias_cost(n) + 7 + 1);
-    ftmd_body_unref(b);
-    ftmd_cache_free(c);
+    srv_cache_stats_get(c, &s);
+    assert_int_equal(s.bytes, srv_cache_entry_cost("k", 5) +
+                                  srv_cache_alias_cost(n) + 7 + 1);
+    srv_body_unref(b);
+    srv_cache_free(c);
 }
 
 /* A first try counts its hit, not its miss (the lookup that follows it
@@ -190,27 +190,27 @@ static void a_body_under_two_keys_counts_once(void **state)
 static void a_first_try_counts_hits_only(void **state)
 {
     (void)state;
-    ftmd_cache *c = ftmd_cache_new(1 << 16);
-    assert_null(ftmd_cache_get_first(c, "x", 1));
+    srv_cache *c = srv_cache_new(1 << 16);
+    assert_null(srv_cache_get_first(c, "x", 1));
     put(c, "x", "1", 1);
-    ftmd_body *got = ftmd_cache_get_first(c, "x", 1);
+    srv_body *got = srv_cache_get_first(c, "x", 1);
     assert_non_null(got);
-    ftmd_body_unref(got);
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(c, &s);
+    srv_body_unref(got);
+    srv_cache_stats s;
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.hits, 1);
     assert_int_equal(s.misses, 0);
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 static void zero_capacity_stores_nothing(void **state)
 {
     (void)state;
-    ftmd_cache *c = ftmd_cache_new(0);
+    srv_cache *c = srv_cache_new(0);
     assert_non_null(c);
     assert_int_equal(put(c, "k", "v", 1), 0);
     expect_miss(c, "k");
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 /* More entries than the first table has buckets: the table grows and every
@@ -218,7 +218,7 @@ static void zero_capacity_stores_nothing(void **state)
 static void many_entries_stay_reachable(void **state)
 {
     (void)state;
-    ftmd_cache *c = ftmd_cache_new(1 << 24);
+    srv_cache *c = srv_cache_new(1 << 24);
     char key[32], body[32];
     for (int i = 0; i < 5000; i++) {
         snprintf(key, sizeof key, "k%d", i);
@@ -230,7 +230,7 @@ static void many_entries_stay_reachable(void **state)
         snprintf(body, sizeof body, "b%d", i);
         expect_hit(c, key, body);
     }
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 /* Four threads share 64 keys in a cache that holds 16: every hit must return
@@ -239,7 +239,7 @@ static void many_entries_stay_reachable(void **state)
 enum { THREADS = 4, ROUNDS = 4000, KEYS = 64, HELD = 16 };
 
 typedef struct {
-    ftmd_cache *cache;
+    srv_cache *cache;
     unsigned seed;
     int wrong;
 } worker;
@@ -255,11 +255,11 @@ static void *hammer(void *arg)
         int k = (int)((w->seed >> 16) % KEYS);
         snprintf(key, sizeof key, "key-%03d", k);
         body_of(k, want);
-        ftmd_body *got = ftmd_cache_get(w->cache, key);
+        srv_body *got = srv_cache_get(w->cache, key);
         if (got) {
             if (got->length != strlen(want) || strcmp(got->data, want) != 0)
                 w->wrong++;
-            ftmd_body_unref(got);
+            srv_body_unref(got);
         } else {
             put(w->cache, key, want, strlen(want));
         }
@@ -272,8 +272,8 @@ static void concurrent_use_stays_consistent(void **state)
     (void)state;
     char want[24];
     body_of(0, want);
-    size_t cost = ftmd_cache_entry_cost("key-000", strlen(want));
-    ftmd_cache *c = ftmd_cache_new(HELD * cost);
+    size_t cost = srv_cache_entry_cost("key-000", strlen(want));
+    srv_cache *c = srv_cache_new(HELD * cost);
     pthread_t t[THREADS];
     worker w[THREADS];
     for (int i = 0; i < THREADS; i++) {
@@ -284,13 +284,13 @@ static void concurrent_use_stays_consistent(void **state)
         pthread_join(t[i], NULL);
         assert_int_equal(w[i].wrong, 0);
     }
-    ftmd_cache_stats s;
-    ftmd_cache_stats_get(c, &s);
+    srv_cache_stats s;
+    srv_cache_stats_get(c, &s);
     assert_int_equal(s.hits + s.misses, THREADS * ROUNDS);
     assert_true(s.hits > 0 && s.misses > 0);
     assert_int_equal(s.entries, HELD);
     assert_int_equal(s.bytes, s.entries * cost);
-    ftmd_cache_free(c);
+    srv_cache_free(c);
 }
 
 int main(void)

@@ -307,7 +307,7 @@ static void inverse_undamped_closed_form(void **state)
     (void)state;
     double fe = 1.5, ya = 6;
     ftmd_inverse_result v = inverse(fe, ya, 0, 0, FTMD_EQUAL_RESONANCE);
-    ftmd_inverse_design d = v.design[0];
+    ftmd_design d = v.design[0];
     double th[2], thd[2];
     assert_int_equal(v.n, 1);
     assert_rel(d.r, fe * fe / (ya * (ya - 2 * fe)), 1e-15);
@@ -357,7 +357,7 @@ static void inverse_damped_meets_ya(void **state)
     (void)state;
     double fe = 1, ya = 5, xi1 = 0.05;
     ftmd_inverse_result v = inverse(fe, ya, xi1, 0, FTMD_EQUAL_RESONANCE);
-    ftmd_inverse_design d = v.design[0];
+    ftmd_design d = v.design[0];
     double th[2], thd[2];
     eq17_28_resonances(d.r, d.omega_a, xi1, th, thd);
     assert_rel(eq14_stuck(d.r, xi1, fe, thd[0]), ya, 1e-8);
@@ -382,7 +382,7 @@ static void inverse_minmax_keeps_promise(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         double fe = cases[i][0], ya = cases[i][1], xi1 = cases[i][2];
         ftmd_inverse_result v = inverse(fe, ya, xi1, 0, FTMD_MINMAX);
-        ftmd_inverse_design d = v.design[0];
+        ftmd_design d = v.design[0];
         ftmd_system s = {.r = d.r, .omega_a = d.omega_a, .xi1 = xi1,
                          .xi2 = d.xi2, .mu = d.mu, .fe = fe};
         assert_int_equal(v.n, 1);

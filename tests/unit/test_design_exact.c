@@ -1,5 +1,5 @@
-/* Exact, hybrid and force-range designs (core/design_exact.c,
- * core/inverse_exact.c, core/design_finish.c).  Every claim is checked with
+/* Exact, hybrid and force-range designs (core/design/design_exact.c,
+ * inverse_exact.c, design_finish.c).  Every claim is checked with
  * an independent evaluation: the exact peak of each design recomputed by
  * ftmd_peak_exact_global or a dense sweep of exact steady states (tested in
  * test_periodic.c against 2000-period transients), the force scaling
@@ -102,7 +102,10 @@ static double dense_exact_max(double r, double xi1, const double *x,
                                                 NULL),
                          FTMD_OK);
         for (int i = 0; i < N; i++) {
-            assert_int_equal(conv[i], 1);
+            /* Only at the edge of sticking (μ a hair below μ_lim) may the
+             * contact micro-slip without settling (physics.md §6). */
+            double lim = ftmd_mu_limit(&s, w[i]);
+            assert_true(conv[i] || (s.mu < lim && s.mu >= (1 - 1e-3) * lim));
             m = fmax(m, pt[i].y1);
         }
     }
@@ -119,7 +122,7 @@ static void exact_inverse_meets_ya_and_one_percent_less_does_not(void **state)
                               .criterion = FTMD_EXACT_MINMAX};
     ftmd_inverse_result res;
     assert_int_equal(ftmd_design_inverse(&q, &res, NULL), FTMD_OK);
-    const ftmd_inverse_design *d = &res.design[0];
+    const ftmd_design *d = &res.design[0];
     assert_int_equal(d->meets_target, 1);
     assert_abs(d->r, 0.0742, 0.001);
     const double x[3] = {d->omega_a, d->mu, d->xi2};
@@ -131,6 +134,43 @@ static void exact_inverse_meets_ya_and_one_percent_less_does_not(void **state)
     /* The viscous baseline meets ya too, with its own r. */
     assert_int_equal(res.has_viscous_baseline, 1);
     assert_true(res.viscous_baseline.peak.y1 <= 5);
+}
+
+/* margin 0.02 on Ya = 5: the exact inverse design keeps its certified
+ * peak, raised by the tolerance, below 0.98 Ya, says so, and states its
+ * margin as 1 - peak/Ya; it needs more mass than the r ≈ 0.0742 of no
+ * margin (physics.md §6). */
+static void exact_inverse_keeps_the_requested_margin(void **state)
+{
+    (void)state;
+    ftmd_inverse_request q = {.fe = 1, .ya = 5, .xi1 = 0.01, .margin = 0.02,
+                              .criterion = FTMD_EXACT_MINMAX};
+    ftmd_inverse_result res;
+    assert_int_equal(ftmd_design_inverse(&q, &res, NULL), FTMD_OK);
+    const ftmd_design *d = &res.design[0];
+    assert_int_equal(d->meets_target, 1);
+    assert_int_equal(d->certificate, FTMD_CERTIFIED);
+    assert_true(d->peak_exact.y1 * (1 + FTMD_PEAK_RTOL) <= 0.98 * 5);
+    assert_rel(d->target_margin, 1 - d->peak_exact.y1 / 5, 1e-15);
+    assert_true(d->target_margin >= 0.02);
+    assert_true(d->r > 0.0742 + 0.001);
+    /* Its exact peak on a dense sweep: within the margin too. */
+    const double x[3] = {d->omega_a, d->mu, d->xi2};
+    assert_true(dense_exact_max(d->r, 0.01, x, d->peak_exact.omega) <= 0.98 * 5);
+}
+
+/* A target out of reach only because of the margin (ya = 5, margin 0.9:
+ * 0.5, below the static deflection fe = 1) is refused naming margin, with
+ * the target it made. */
+static void margin_that_puts_the_target_out_of_reach_is_named(void **state)
+{
+    (void)state;
+    ftmd_inverse_request q = {.fe = 1, .ya = 5, .margin = 0.9};
+    ftmd_inverse_result res;
+    ftmd_error err = {0};
+    assert_int_equal(ftmd_design_inverse(&q, &res, &err), FTMD_ENOSOLUTION);
+    assert_string_equal(err.field, "margin");
+    assert_non_null(strstr(err.text, "(1 - margin) ya = 0.5"));
 }
 
 /* The equivalent min-max inverse design's promise fails on the exact
@@ -216,6 +256,8 @@ int main(void)
         cmocka_unit_test(exact_minmax_reaches_the_physics_reference),
         cmocka_unit_test(hybrid_is_no_worse_than_the_viscous_baseline),
         cmocka_unit_test(exact_inverse_meets_ya_and_one_percent_less_does_not),
+        cmocka_unit_test(exact_inverse_keeps_the_requested_margin),
+        cmocka_unit_test(margin_that_puts_the_target_out_of_reach_is_named),
         cmocka_unit_test(minmax_inverse_reports_its_miss),
         cmocka_unit_test(robust_worst_amplification_rechecked_on_50_levels),
         cmocka_unit_test(options_are_refused_naming_the_field),

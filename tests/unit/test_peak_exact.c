@@ -1,4 +1,4 @@
-/* The exact peak (core/peak_exact.c) and the exact periodic sweep
+/* The exact peak (core/peak/peak_exact.c) and the exact periodic sweep
  * (ftmd_response_periodic, core/sweep.c), checked against a dense exact sweep
  * (2001 points, made of ftmd_periodic_steady, tested in test_periodic.c
  * against 2000-period transients) and against a long transient at the
@@ -135,6 +135,66 @@ static void periodic_sweep_is_pointwise_steady_state(void **state)
     }
 }
 
+/* The issue-20 machine foundation's exact inverse design of the earlier
+ * search (r 0.22822, ωa 0.86627, μ 0.32761, ξ1 0.02): its 64-point grid
+ * saw the hump at 0.7485 (3.03165) and missed the higher one at 0.7727,
+ * 3.04698 in the issue's 1201-point time-domain sweep and an independent
+ * long transient (502.48 µm).  Two humps around a regime change. */
+static const ftmd_system foundation = {.r = 0.228216522764,
+                                       .omega_a = 0.866270387009,
+                                       .xi1 = 0.0199999986907, .xi2 = 0,
+                                       .mu = 0.327614005939, .fe = 1};
+
+/* Whether pk lists a hump within 1e-3 (relative) of omega, as high as y. */
+static int lists_hump(const ftmd_peak_exact *pk, double omega, double y)
+{
+    for (size_t i = 0; i < pk->n_humps; i++)
+        if (fabs(pk->humps[i].omega - omega) <= 1e-3 * omega &&
+            pk->humps[i].y1 >= y * (1 - FTMD_PEAK_RTOL))
+            return 1;
+    return 0;
+}
+
+static void peak_finds_the_hump_the_grid_missed(void **state)
+{
+    (void)state;
+    ftmd_peak_exact pk;
+    assert_int_equal(ftmd_peak_exact_global(&foundation, &pk, NULL), FTMD_OK);
+    assert_int_equal(pk.certified, 1);
+    /* The dense exact sweep around both humps, spacing 6e-5. */
+    double m = dense_max(&foundation, 0.70, 0.82);
+    assert_true(pk.y1 >= m * (1 - 1e-10));
+    assert_rel(pk.y1, m, 1e-6);
+    assert_abs(pk.omega, 0.7727, 5e-4);
+    assert_abs(pk.y1, 3.04698, 1e-5);
+    /* Both humps listed, the higher first. */
+    assert_true(lists_hump(&pk, 0.7727, 3.04698));
+    assert_true(lists_hump(&pk, 0.7485, 3.03165));
+    assert_true(pk.humps[0].y1 >= pk.humps[1].y1);
+}
+
+/* physics.md §6: r = 0.2, ξ1 = 0.05, ωa 0.8636, μ 0.2569 has a hump at ω
+ * 0.742, a dip at 0.755 and the peak 2.7808 at 0.770; each hump's height
+ * is the dense sweep's around it. */
+static void humps_are_every_local_maximum_near_the_top(void **state)
+{
+    (void)state;
+    const ftmd_system s = {.r = 0.2, .omega_a = 0.8636, .xi1 = 0.05,
+                           .mu = 0.2569, .fe = 1};
+    ftmd_peak_exact pk;
+    assert_int_equal(ftmd_peak_exact_global(&s, &pk, NULL), FTMD_OK);
+    double lower = dense_max(&s, 0.735, 0.752), upper = dense_max(&s, 0.76, 0.78);
+    assert_true(lists_hump(&pk, 0.742, lower));
+    assert_true(lists_hump(&pk, 0.770, upper));
+    assert_abs(upper, 2.7808, 1e-4);
+    assert_rel(pk.y1, upper, 1e-6);
+    /* Every hump listed is within 15 % of the peak, largest first. */
+    for (size_t i = 0; i < pk.n_humps; i++) {
+        assert_true(pk.humps[i].y1 >= 0.85 * pk.y1);
+        assert_true(i == 0 || pk.humps[i].y1 <= pk.humps[i - 1].y1);
+    }
+}
+
 /* FTMD_PERIODIC_MAX_PERIODS at every point is the sweep's worst case: past
  * the budget it is refused up front, naming omega. */
 static void periodic_sweep_budget_is_enforced(void **state)
@@ -160,6 +220,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(peak_bounds_a_dense_sweep_within_1e6),
+        cmocka_unit_test(peak_finds_the_hump_the_grid_missed),
+        cmocka_unit_test(humps_are_every_local_maximum_near_the_top),
         cmocka_unit_test(peaks_match_the_physics_reference),
         cmocka_unit_test(peak_equals_long_transient_at_its_frequency),
         cmocka_unit_test(undamped_weak_friction_is_unbounded),

@@ -1,4 +1,4 @@
-/* The exact periodic steady state (core/periodic.c) against independent
+/* The exact periodic steady state (core/sim/periodic.c) against independent
  * answers: a long transient of ftmd_simulate (>= 2000 periods from rest,
  * never stopped early), and the linear closed forms where the motion is
  * linear (μ = 0: the 2-DOF phasor solved by Cramer's rule here; μ >= μ_lim:
@@ -12,9 +12,10 @@
 #define SAMPLES 256u
 
 /* The transient's last-period amplitudes and how many of SAMPLES samples of
- * one more period are stuck. */
+ * one more period are stuck; the stroke half the peak-to-peak of y1 - y2
+ * over those samples (sampled: off by up to (π/SAMPLES)²/2 = 7.5e-5). */
 typedef struct {
-    double y1, y2;
+    double y1, y2, stroke, sampled_stroke;
     unsigned stuck;
 } transient;
 
@@ -29,9 +30,14 @@ static transient long_transient(const ftmd_system *s, double omega)
     ftmd_sample sm[SAMPLES];
     ftmd_steady st;
     assert_int_equal(ftmd_simulate(s, omega, &opt, sm, &st, NULL), FTMD_OK);
-    transient t = {st.y1, st.y2, 0};
-    for (unsigned i = 0; i < SAMPLES; i++)
+    transient t = {st.y1, st.y2, st.stroke, 0, 0};
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (unsigned i = 0; i < SAMPLES; i++) {
         t.stuck += sm[i].regime == FTMD_STICK;
+        lo = fmin(lo, sm[i].y1 - sm[i].y2);
+        hi = fmax(hi, sm[i].y1 - sm[i].y2);
+    }
+    t.sampled_stroke = 0.5 * (hi - lo);
     return t;
 }
 
@@ -55,6 +61,17 @@ static void check_against_transient(double omega, unsigned stuck_lo,
     assert_in_range(t.stuck, stuck_lo, stuck_hi);
     assert_rel(p.y1, t.y1, 1e-8);
     assert_rel(p.y2, t.y2, 1e-8);
+    /* The stroke: the transient's own, and its samples' within their
+     * sampling error; the contact force: μ once it slips, else μ_lim. */
+    assert_abs(p.stroke, t.stroke, 1e-8 * p.y2);
+    assert_abs(p.stroke, t.sampled_stroke, 1e-4 * p.y2);
+    if (t.stuck == SAMPLES) {
+        assert_abs(p.stroke, 0, 1e-12);
+        assert_rel(p.friction_force, ftmd_mu_limit(&s, omega), 1e-12);
+    } else {
+        assert_true(p.stroke > 0);
+        assert_rel(p.friction_force, s.mu, 0);
+    }
 }
 
 static void stuck_point_equals_long_transient(void **state)
@@ -94,9 +111,12 @@ static void viscous_absorber_equals_linear_closed_form(void **state)
         double complex a12 = -s.r * d, a21 = -d, a22 = d - w[i] * w[i];
         double complex det = a11 * a22 - a12 * a21;
         double y1 = cabs(s.fe * a22 / det), y2 = cabs(-a21 * s.fe / det);
+        double stroke = cabs(s.fe * (a22 + a21) / det); /* |Y1 - Y2| */
         ftmd_periodic p = steady(&s, w[i]);
         assert_rel(p.y1, y1, 1e-9);
         assert_rel(p.y2, y2, 1e-9);
+        assert_rel(p.stroke, stroke, 1e-9);
+        assert_abs(p.friction_force, 0, 0); /* no friction */
     }
 }
 

@@ -1,8 +1,8 @@
-/* Polynomial zeros for event location (core/poly.c), on polynomials whose
- * roots are known by construction. */
+/* Polynomial zeros for event location (core/numeric/poly.c), on
+ * polynomials whose roots are known by construction. */
 #include <float.h>
 
-#include "poly.h"
+#include "numeric/numeric.h"
 #include "support.h"
 
 /* 1 + 2x + 3x² at 2: 17, derivative 2 + 6x = 14. */

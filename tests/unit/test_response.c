@@ -39,6 +39,8 @@ static void zero_friction_is_linear_tmd(void **state)
         direct_solve(&s, w, 0, &y1, &y2);
         assert_rel(p.y1, cabs(y1), 1e-10);
         assert_rel(p.y2, cabs(y2), 1e-10);
+        assert_rel(p.stroke, cabs(y1 - y2), 1e-10);
+        assert_abs(p.friction_force, 0, 0);
         assert_int_equal(p.regime, FTMD_SLIP);
     }
 }
@@ -56,6 +58,9 @@ static void large_friction_is_stuck_sdof(void **state)
         assert_int_equal(p.regime, FTMD_STICK);
         assert_rel(p.y1, ys, 1e-12);
         assert_rel(p.y2, ys, 1e-12);
+        /* No relative motion; the contact holds r ω² Y1 (Eq 16). */
+        assert_abs(p.stroke, 0, 0);
+        assert_rel(p.friction_force, 0.1 * w * w * ys, 1e-12);
     }
 }
 
@@ -96,6 +101,8 @@ static void slip_amplitude_is_self_consistent(void **state)
         }
         assert_rel(p.y1, cabs(y1), 1e-9);
         assert_rel(p.y2, cabs(y2), 1e-9);
+        assert_rel(p.stroke, cabs(y1 - y2), 1e-9);
+        assert_rel(p.friction_force, s.mu, 0); /* Coulomb: slipping */
     }
     assert_true(slips > 50);
 }

@@ -1,8 +1,8 @@
-/* Root finding and maximisation (core/scalar.c) on functions whose roots and
- * maxima are known in closed form. */
+/* Root finding and maximisation (core/numeric/scalar.c) on functions whose
+ * roots and maxima are known in closed form. */
 #include <float.h>
 
-#include "scalar.h"
+#include "numeric/numeric.h"
 #include "support.h"
 
 static double square_minus_two(double x, void *ctx)

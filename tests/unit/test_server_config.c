@@ -6,11 +6,11 @@
 #include "config.h"
 #include "support.h"
 
-static ftmd_config_outcome parse(ftmd_server_config *c, int argc,
-                                 char *const argv[])
+static srv_config_outcome parse(srv_config *c, int argc,
+                                char *const argv[])
 {
     char err[256];
-    return ftmd_server_config_parse(c, 3, argc, argv, err, sizeof err);
+    return srv_config_parse(c, 3, argc, argv, err, sizeof err);
 }
 
 static void clear_env(void)
@@ -26,9 +26,9 @@ static void defaults_are_those_of_the_issue(void **state)
 {
     (void)state;
     clear_env();
-    ftmd_server_config c;
+    srv_config c;
     char *argv[] = {"ftmd-server", NULL};
-    assert_int_equal(parse(&c, 1, argv), FTMD_CONFIG_RUN);
+    assert_int_equal(parse(&c, 1, argv), SRV_CONFIG_RUN);
     assert_string_equal(c.bind, "127.0.0.1");
     assert_int_equal(c.port, 8080);
     assert_int_equal(c.threads, 3);
@@ -43,10 +43,10 @@ static void command_line_overrides_environment(void **state)
     setenv("FTMD_PORT", "9000", 1);
     setenv("FTMD_CACHE_MB", "0", 1);
     setenv("FTMD_BIND", "::1", 1);
-    ftmd_server_config c;
+    srv_config c;
     char *argv[] = {"ftmd-server", "--port=9100", "--threads", "7", "--quiet",
                     NULL};
-    assert_int_equal(parse(&c, 5, argv), FTMD_CONFIG_RUN);
+    assert_int_equal(parse(&c, 5, argv), SRV_CONFIG_RUN);
     assert_int_equal(c.port, 9100);
     assert_int_equal(c.threads, 7);
     assert_int_equal(c.cache_mb, 0);
@@ -57,11 +57,11 @@ static void command_line_overrides_environment(void **state)
 
 static void expect_error(int argc, char *const argv[], const char *named)
 {
-    ftmd_server_config c;
+    srv_config c;
     char err[256];
-    assert_int_equal(ftmd_server_config_parse(&c, 2, argc, argv, err,
+    assert_int_equal(srv_config_parse(&c, 2, argc, argv, err,
                                               sizeof err),
-                     FTMD_CONFIG_ERROR);
+                     SRV_CONFIG_ERROR);
     assert_non_null(strstr(err, named));
 }
 
@@ -90,9 +90,9 @@ static void bad_values_are_refused_by_name(void **state)
 static void help_is_recognised(void **state)
 {
     (void)state;
-    ftmd_server_config c;
+    srv_config c;
     char *argv[] = {"ftmd-server", "--help", NULL};
-    assert_int_equal(parse(&c, 2, argv), FTMD_CONFIG_HELP);
+    assert_int_equal(parse(&c, 2, argv), SRV_CONFIG_HELP);
 }
 
 int main(void)

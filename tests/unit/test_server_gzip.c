@@ -1,4 +1,4 @@
-/* gzip bodies (server/gzip.c).  Each compressed stream is checked by an
+/* gzip bodies (server/repr/gzip.c).  Each compressed stream is checked by an
  * independent decoder, zlib's inflate with gzip auto-detection, against
  * the original bytes; the format by RFC 1952's magic bytes. */
 #include <stdlib.h>
@@ -6,7 +6,7 @@
 #include <zlib.h>
 
 #include "api.h"
-#include "gzip.h"
+#include "repr/gzip.h"
 #include "support.h"
 
 /* Inflates a gzip stream; the caller frees the result. */
@@ -30,8 +30,8 @@ static void check_round_trip(const char *body, size_t length)
 {
     void *packed;
     size_t packed_length;
-    assert_int_equal(ftmd_gzip(body, length, &packed, &packed_length),
-                     FTMD_GZIP_DONE);
+    assert_int_equal(srv_gzip(body, length, &packed, &packed_length),
+                     SRV_GZIP_DONE);
     const unsigned char *p = packed;
     assert_int_equal(p[0], 0x1f); /* RFC 1952: ID1, ID2, CM = deflate */
     assert_int_equal(p[1], 0x8b);
@@ -73,12 +73,12 @@ static void repetitive_text_round_trips(void **state)
 static void short_bodies_are_left_alone(void **state)
 {
     (void)state;
-    char body[FTMD_GZIP_MIN_LENGTH - 1];
+    char body[SRV_GZIP_MIN_LENGTH - 1];
     memset(body, 'a', sizeof body); /* compressible, but short */
     void *packed = (void *)1;
     size_t n = 7;
-    assert_int_equal(ftmd_gzip(body, sizeof body, &packed, &n),
-                     FTMD_GZIP_NOT_WORTH);
+    assert_int_equal(srv_gzip(body, sizeof body, &packed, &n),
+                     SRV_GZIP_NOT_WORTH);
     assert_null(packed);
     assert_int_equal(n, 0);
 }
@@ -99,8 +99,8 @@ static void incompressible_bodies_are_left_alone(void **state)
     }
     void *packed;
     size_t packed_length;
-    assert_int_equal(ftmd_gzip(noise, n, &packed, &packed_length),
-                     FTMD_GZIP_NOT_WORTH);
+    assert_int_equal(srv_gzip(noise, n, &packed, &packed_length),
+                     SRV_GZIP_NOT_WORTH);
     assert_null(packed);
     free(noise);
 }

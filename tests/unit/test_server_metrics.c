@@ -18,18 +18,18 @@ static void expect_line(const char *text, const char *line)
 static void counts_and_buckets_are_rendered(void **state)
 {
     (void)state;
-    ftmd_metrics m;
-    assert_int_equal(ftmd_metrics_init(&m), 0);
-    ftmd_metrics_observe(&m, "/design", 200, 0.0002); /* le 0.0005 */
-    ftmd_metrics_observe(&m, "/design", 200, 0.0003); /* le 0.0005 */
-    ftmd_metrics_observe(&m, "/design", 422, 2.0);    /* le 5 */
-    ftmd_metrics_observe(&m, "/response", 200, 100);  /* past 30: +Inf only */
-    ftmd_cache *c = ftmd_cache_new(1000);
-    ftmd_body *v = ftmd_body_static("v", 1);
-    ftmd_cache_put(c, "k", v);
-    ftmd_body_unref(v);
+    srv_metrics m;
+    assert_int_equal(srv_metrics_init(&m), 0);
+    srv_metrics_observe(&m, "/design", 200, 0.0002); /* le 0.0005 */
+    srv_metrics_observe(&m, "/design", 200, 0.0003); /* le 0.0005 */
+    srv_metrics_observe(&m, "/design", 422, 2.0);    /* le 5 */
+    srv_metrics_observe(&m, "/response", 200, 100);  /* past 30: +Inf only */
+    srv_cache *c = srv_cache_new(1000);
+    srv_body *v = srv_body_static("v", 1);
+    srv_cache_put(c, "k", v);
+    srv_body_unref(v);
     size_t n;
-    char *text = ftmd_metrics_render(&m, c, &n);
+    char *text = srv_metrics_render(&m, c, &n);
     assert_non_null(text);
     assert_int_equal(n, strlen(text));
     expect_line(text, "# TYPE ftmd_requests_total counter");
@@ -49,11 +49,11 @@ static void counts_and_buckets_are_rendered(void **state)
     expect_line(text, "ftmd_cache_misses_total 0");
     char bytes[64];
     snprintf(bytes, sizeof bytes, "ftmd_cache_bytes %zu",
-             ftmd_cache_entry_cost("k", 1));
+             srv_cache_entry_cost("k", 1));
     expect_line(text, bytes);
     free(text);
-    ftmd_cache_free(c);
-    ftmd_metrics_destroy(&m);
+    srv_cache_free(c);
+    srv_metrics_destroy(&m);
 }
 
 int main(void)

@@ -19,16 +19,16 @@ typedef struct {
 static latch L = {PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, 0};
 
 typedef struct {
-    ftmd_job job; /* first: the pool's job is the test job */
+    srv_job job; /* first: the pool's job is the test job */
     int blocks;   /* waits for the latch when run */
     int seen;     /* 0 until handed back: 1 + the event */
 } test_job;
 
-static void job_fn(ftmd_job *j, ftmd_job_event e)
+static void job_fn(srv_job *j, srv_job_event e)
 {
     test_job *t = (test_job *)j;
     pthread_mutex_lock(&L.lock);
-    if (e == FTMD_JOB_RUN && t->blocks) {
+    if (e == SRV_JOB_RUN && t->blocks) {
         t->seen = -1; /* running */
         pthread_cond_broadcast(&L.changed);
         while (!L.open)
@@ -65,8 +65,8 @@ static void latch_set(int open)
     pthread_mutex_unlock(&L.lock);
 }
 
-enum { RAN = 1 + FTMD_JOB_RUN, EXPIRED = 1 + FTMD_JOB_EXPIRED,
-       CANCELLED = 1 + FTMD_JOB_CANCELLED, RUNNING = -1 };
+enum { RAN = 1 + SRV_JOB_RUN, EXPIRED = 1 + SRV_JOB_EXPIRED,
+       CANCELLED = 1 + SRV_JOB_CANCELLED, RUNNING = -1 };
 
 /* With the one expensive worker blocked and more expensive work queued, a
  * cheap job still runs: it has a worker of its own. */
@@ -74,26 +74,26 @@ static void cheap_work_runs_past_blocked_expensive_work(void **state)
 {
     (void)state;
     latch_set(0);
-    unsigned workers[FTMD_COST_CLASSES] = {1, 1};
-    ftmd_pool *p = ftmd_pool_new(workers, 8);
+    unsigned workers[SRV_COST_CLASSES] = {1, 1};
+    srv_pool *p = srv_pool_new(workers, 8);
     assert_non_null(p);
     test_job heavy, queued, cheap;
     job_init(&heavy, 1, 3600);
     job_init(&queued, 1, 3600);
     job_init(&cheap, 0, 3600);
-    assert_int_equal(ftmd_pool_submit(p, &heavy.job, FTMD_EXPENSIVE), 0);
+    assert_int_equal(srv_pool_submit(p, &heavy.job, SRV_EXPENSIVE), 0);
     wait_seen(&heavy, RUNNING);
-    assert_int_equal(ftmd_pool_submit(p, &queued.job, FTMD_EXPENSIVE), 0);
-    assert_int_equal(ftmd_pool_submit(p, &cheap.job, FTMD_CHEAP), 0);
+    assert_int_equal(srv_pool_submit(p, &queued.job, SRV_EXPENSIVE), 0);
+    assert_int_equal(srv_pool_submit(p, &cheap.job, SRV_CHEAP), 0);
     wait_seen(&cheap, RAN);
     assert_int_equal(queued.seen, 0); /* still behind the heavy one */
-    ftmd_pool_stats st;
-    ftmd_pool_stats_get(p, &st);
-    assert_int_equal(st.running[FTMD_EXPENSIVE], 1);
-    assert_int_equal(st.queued[FTMD_EXPENSIVE], 1);
+    srv_pool_stats st;
+    srv_pool_stats_get(p, &st);
+    assert_int_equal(st.running[SRV_EXPENSIVE], 1);
+    assert_int_equal(st.queued[SRV_EXPENSIVE], 1);
     latch_set(1);
     wait_seen(&queued, RAN);
-    ftmd_pool_free(p);
+    srv_pool_free(p);
 }
 
 /* A job whose deadline passes in the queue is handed back expired by the
@@ -102,19 +102,19 @@ static void a_job_past_its_deadline_expires_in_the_queue(void **state)
 {
     (void)state;
     latch_set(0);
-    unsigned workers[FTMD_COST_CLASSES] = {1, 1};
-    ftmd_pool *p = ftmd_pool_new(workers, 8);
+    unsigned workers[SRV_COST_CLASSES] = {1, 1};
+    srv_pool *p = srv_pool_new(workers, 8);
     test_job heavy, late;
     job_init(&heavy, 1, 3600);
     job_init(&late, 1, 0); /* the deadline is now */
-    ftmd_pool_submit(p, &heavy.job, FTMD_EXPENSIVE);
+    srv_pool_submit(p, &heavy.job, SRV_EXPENSIVE);
     wait_seen(&heavy, RUNNING);
-    assert_int_equal(ftmd_pool_submit(p, &late.job, FTMD_EXPENSIVE), 0);
+    assert_int_equal(srv_pool_submit(p, &late.job, SRV_EXPENSIVE), 0);
     wait_seen(&late, EXPIRED);
     assert_int_equal(heavy.seen, RUNNING);
     latch_set(1);
     wait_seen(&heavy, RAN);
-    ftmd_pool_free(p);
+    srv_pool_free(p);
 }
 
 /* A full queue refuses at once; draining hands every queued job back. */
@@ -122,71 +122,25 @@ static void a_full_queue_refuses_and_draining_cancels_the_queue(void **state)
 {
     (void)state;
     latch_set(0);
-    unsigned workers[FTMD_COST_CLASSES] = {1, 1};
-    ftmd_pool *p = ftmd_pool_new(workers, 2);
+    unsigned workers[SRV_COST_CLASSES] = {1, 1};
+    srv_pool *p = srv_pool_new(workers, 2);
     test_job heavy, q1, q2, over;
     job_init(&heavy, 1, 3600);
     job_init(&q1, 1, 3600);
     job_init(&q2, 1, 3600);
     job_init(&over, 1, 3600);
-    ftmd_pool_submit(p, &heavy.job, FTMD_EXPENSIVE);
+    srv_pool_submit(p, &heavy.job, SRV_EXPENSIVE);
     wait_seen(&heavy, RUNNING);
-    assert_int_equal(ftmd_pool_submit(p, &q1.job, FTMD_EXPENSIVE), 0);
-    assert_int_equal(ftmd_pool_submit(p, &q2.job, FTMD_EXPENSIVE), 0);
-    assert_int_equal(ftmd_pool_submit(p, &over.job, FTMD_EXPENSIVE), -1);
-    ftmd_pool_cancel_queued(p);
+    assert_int_equal(srv_pool_submit(p, &q1.job, SRV_EXPENSIVE), 0);
+    assert_int_equal(srv_pool_submit(p, &q2.job, SRV_EXPENSIVE), 0);
+    assert_int_equal(srv_pool_submit(p, &over.job, SRV_EXPENSIVE), -1);
+    srv_pool_cancel_queued(p);
     assert_int_equal(q1.seen, CANCELLED);
     assert_int_equal(q2.seen, CANCELLED);
-    assert_int_equal(ftmd_pool_submit(p, &over.job, FTMD_CHEAP), -1);
+    assert_int_equal(srv_pool_submit(p, &over.job, SRV_CHEAP), -1);
     latch_set(1);
     wait_seen(&heavy, RAN);
-    ftmd_pool_free(p);
-}
-
-/* The classes follow the documented thresholds (server/cost.h), on keys
- * spelled as fapi_request_key spells them. */
-static void costs_follow_the_documented_thresholds(void **state)
-{
-    (void)state;
-    static const struct {
-        const char *key;
-        ftmd_cost_class cls;
-    } cases[] = {
-        {"design\n{\"criterion\":\"equal-resonance\",\"fe\":1.0,\"r\":0.1}",
-         FTMD_CHEAP},
-        {"design\n{\"criterion\":\"exact-minmax\",\"fe\":1.0,\"r\":0.1}",
-         FTMD_EXPENSIVE},
-        {"inverse-design\n{\"criterion\":\"minmax\",\"fe\":1.0,\"ya\":5.0}",
-         FTMD_EXPENSIVE},
-        {"inverse-design\n{\"criterion\":\"equal-resonance\",\"fe\":1.0,"
-         "\"ya\":5.0}",
-         FTMD_EXPENSIVE},
-        {"design\n{\"criterion\":\"minmax\",\"fe\":1.0,\"r\":0.1}",
-         FTMD_CHEAP},
-        {"response\n{\"method\":\"equivalent\",\"omega\":{\"from\":0.5,"
-         "\"points\":201.0,\"to\":1.5}}",
-         FTMD_CHEAP},
-        {"response\n{\"method\":\"equivalent\",\"omega\":{\"from\":0.5,"
-         "\"points\":100000.0,\"to\":1.5}}",
-         FTMD_EXPENSIVE},
-        {"response\n{\"method\":\"time-domain\",\"omega\":[0.9,1.0]}",
-         FTMD_EXPENSIVE},
-        {"simulate\n{\"omega\":0.9,\"periods\":400.0,\"record_periods\":2.0,"
-         "\"samples_per_period\":32.0}",
-         FTMD_CHEAP},
-        {"simulate\n{\"omega\":0.9,\"periods\":90000.0,\"record_periods\":1.0,"
-         "\"samples_per_period\":4.0}",
-         FTMD_EXPENSIVE},
-    };
-    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
-        ftmd_cost c = ftmd_cost_of(cases[i].key);
-        if (c.cls != cases[i].cls)
-            fail_msg("%s: class %d, expected %d", cases[i].key, c.cls,
-                     cases[i].cls);
-    }
-    /* 3 points a 160 bytes, over the 4096 of any answer */
-    ftmd_cost c = ftmd_cost_of("limit-friction\n{\"omega\":[0.8,0.9,1.0]}");
-    assert_int_equal(c.answer_bytes, 4096 + 3 * 160);
+    srv_pool_free(p);
 }
 
 /* The decode bound counts what jansson would build: "[[],[]]" is 3
@@ -195,12 +149,12 @@ static void costs_follow_the_documented_thresholds(void **state)
 static void decode_bound_counts_containers_and_scalars(void **state)
 {
     (void)state;
-    assert_int_equal(ftmd_cost_decode_bytes("[[],[]]", 7), 7 + 3 * 160);
-    assert_int_equal(ftmd_cost_decode_bytes("[1,2,\"a,b\"]", 11),
+    assert_int_equal(srv_cost_decode_bytes("[[],[]]", 7), 7 + 3 * 160);
+    assert_int_equal(srv_cost_decode_bytes("[1,2,\"a,b\"]", 11),
                      11 + 160 + 3 * 64);
     static char deep[5000];
     memset(deep, '[', sizeof deep);
-    assert_int_equal(ftmd_cost_decode_bytes(deep, sizeof deep),
+    assert_int_equal(srv_cost_decode_bytes(deep, sizeof deep),
                      sizeof deep + 2048 * 160);
 }
 
@@ -210,7 +164,6 @@ int main(void)
         cmocka_unit_test(cheap_work_runs_past_blocked_expensive_work),
         cmocka_unit_test(a_job_past_its_deadline_expires_in_the_queue),
         cmocka_unit_test(a_full_queue_refuses_and_draining_cancels_the_queue),
-        cmocka_unit_test(costs_follow_the_documented_thresholds),
         cmocka_unit_test(decode_bound_counts_containers_and_scalars),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,22 +1,24 @@
-/* Routing and handlers of the server without HTTP (server/service.c):
- * statuses and Allow from the contract (api-contract.md, "Errors"), the
- * ETag rules of RFC 9110 §13.1.2, draining, and the cache in front of the
- * api layer, whose answer (fapi_handle) is the reference body. */
+/* Routing and handlers of the server without HTTP (server/service.c,
+ * server/handlers/): statuses and Allow from the contract (api-contract.md,
+ * "Errors"), the ETag rules of RFC 9110 §13.1.2, draining, and the cache in
+ * front of the api layer, whose answer (fapi_handle) is the reference
+ * body. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
 #include "context.h"
+#include "repr/etag.h"
 #include "service.h"
 #include "support.h"
 
 static int setup(void **state)
 {
-    ftmd_server_config c;
-    ftmd_server_config_defaults(&c, 2);
+    srv_config c;
+    srv_config_defaults(&c, 2);
     c.cache_mb = 1;
-    ftmd_service *s = ftmd_service_new(&c);
+    srv_service *s = srv_service_new(&c);
     if (!s)
         return -1;
     *state = s;
@@ -25,82 +27,84 @@ static int setup(void **state)
 
 static int teardown(void **state)
 {
-    ftmd_service_free(*state);
+    srv_service_free(*state);
     return 0;
 }
 
-static ftmd_service_reply ask(ftmd_service *s, const char *method,
-                              const char *path, const char *body,
-                              const char *if_none_match)
+static srv_reply ask(srv_service *s, const char *method, const char *path,
+                     const char *body)
 {
-    ftmd_service_request req = {.method = method, .path = path,
-                                .body = body ? body : "",
-                                .length = body ? strlen(body) : 0,
-                                .if_none_match = if_none_match};
-    ftmd_service_reply r;
-    ftmd_service_answer(s, &req, &r);
+    srv_request req = {.method = method, .path = path,
+                       .body = body ? body : "",
+                       .length = body ? strlen(body) : 0};
+    srv_reply r;
+    srv_service_answer(s, &req, &r);
     return r;
 }
 
-static void expect_problem(ftmd_service_reply *r, int status,
+static void expect_problem(srv_reply *r, int status,
                            const char *type)
 {
     assert_int_equal(r->status, status);
     assert_string_equal(r->content_type, "application/problem+json");
     assert_non_null(strstr(r->body->data, type));
-    ftmd_service_reply_free(r);
+    srv_reply_free(r);
 }
 
 static void unknown_path_is_404(void **state)
 {
-    ftmd_service_reply r = ask(*state, "GET", "/nope", NULL, NULL);
+    srv_reply r = ask(*state, "GET", "/nope", NULL);
     assert_string_equal(r.label, "other");
     expect_problem(&r, 404, "/problems/not-found");
 }
 
 static void wrong_method_is_405_with_allow(void **state)
 {
-    ftmd_service_reply r = ask(*state, "GET", "/design", NULL, NULL);
+    srv_reply r = ask(*state, "GET", "/design", NULL);
     assert_string_equal(r.allow, "POST");
     expect_problem(&r, 405, "/problems/method-not-allowed");
-    r = ask(*state, "POST", "/healthz", "{}", NULL);
+    r = ask(*state, "POST", "/healthz", "{}");
     assert_string_equal(r.allow, "GET, HEAD");
     expect_problem(&r, 405, "/problems/method-not-allowed");
-    r = ask(*state, "DELETE", "/openapi.json", NULL, NULL);
+    r = ask(*state, "DELETE", "/openapi.json", NULL);
     assert_string_equal(r.allow, "GET, HEAD");
+    expect_problem(&r, 405, "/problems/method-not-allowed");
+    r = ask(*state, "GET", "/batch", NULL);
+    assert_string_equal(r.label, "/batch");
+    assert_string_equal(r.allow, "POST");
     expect_problem(&r, 405, "/problems/method-not-allowed");
 }
 
 static void head_is_answered_like_get(void **state)
 {
-    ftmd_service_reply r = ask(*state, "HEAD", "/healthz", NULL, NULL);
+    srv_reply r = ask(*state, "HEAD", "/healthz", NULL);
     assert_int_equal(r.status, 200);
-    ftmd_service_reply_free(&r);
+    srv_reply_free(&r);
 }
 
 /* The body is the api layer's, byte for byte; the second, respelled ask is
  * a cache hit. */
 static void compute_answers_as_the_api_and_caches(void **state)
 {
-    ftmd_service *s = *state;
+    srv_service *s = *state;
     const char *a = "{\"r\":0.05,\"fe\":0.5}", *b = "{ \"fe\":0.50, \"r\":5e-2 }";
     fapi_answer want;
     fapi_handle("design", a, strlen(a), &test_context, &want);
-    ftmd_service_reply r1 = ask(s, "POST", "/design", a, NULL);
-    ftmd_service_reply r2 = ask(s, "POST", "/design", b, NULL);
+    srv_reply r1 = ask(s, "POST", "/design", a);
+    srv_reply r2 = ask(s, "POST", "/design", b);
     assert_int_equal(r1.status, 200);
     assert_string_equal(r1.content_type, "application/json");
     assert_string_equal(r1.label, "/design");
     assert_int_equal(r1.body->length, want.length);
     assert_memory_equal(r1.body->data, want.body, want.length);
     assert_ptr_equal(r2.body, r1.body); /* the hit is the stored body */
-    ftmd_cache_stats st;
-    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
+    srv_cache_stats st;
+    srv_cache_stats_get(srv_service_cache(s), &st);
     assert_int_equal(st.hits, 1);
     assert_int_equal(st.misses, 1);
     fapi_answer_free(&want);
-    ftmd_service_reply_free(&r1);
-    ftmd_service_reply_free(&r2);
+    srv_reply_free(&r1);
+    srv_reply_free(&r2);
 }
 
 /* A byte-identical repeat is answered from its raw key, before decoding:
@@ -108,89 +112,126 @@ static void compute_answers_as_the_api_and_caches(void **state)
  * ask), one hit, and two entries (the canonical and the raw key). */
 static void a_byte_identical_repeat_is_the_stored_answer(void **state)
 {
-    ftmd_service *s = *state;
+    srv_service *s = *state;
     const char *a = "{\"r\":0.05,\"fe\":0.5}";
-    ftmd_service_reply r1 = ask(s, "POST", "/design", a, NULL);
-    ftmd_service_reply r2 = ask(s, "POST", "/design", a, NULL);
+    srv_reply r1 = ask(s, "POST", "/design", a);
+    srv_reply r2 = ask(s, "POST", "/design", a);
     assert_int_equal(r2.status, 200);
     assert_string_equal(r2.content_type, "application/json");
     assert_string_equal(r2.label, "/design");
     assert_ptr_equal(r2.body, r1.body);
     assert_string_equal(r2.etag, r1.etag);
-    ftmd_cache_stats st;
-    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
+    srv_cache_stats st;
+    srv_cache_stats_get(srv_service_cache(s), &st);
     assert_int_equal(st.hits, 1);
     assert_int_equal(st.misses, 1);
     assert_int_equal(st.entries, 2);
     /* The same bytes sent to another endpoint are not its answer. */
-    ftmd_service_reply r3 = ask(s, "POST", "/response", a, NULL);
+    srv_reply r3 = ask(s, "POST", "/response", a);
     assert_ptr_not_equal(r3.body, r1.body);
-    ftmd_service_reply_free(&r1);
-    ftmd_service_reply_free(&r2);
-    ftmd_service_reply_free(&r3);
+    srv_reply_free(&r1);
+    srv_reply_free(&r2);
+    srv_reply_free(&r3);
 }
 
 static void refusals_are_not_cached(void **state)
 {
-    ftmd_service *s = *state;
-    ftmd_service_reply r = ask(s, "POST", "/design", "{\"r\":-1,\"fe\":1}", NULL);
+    srv_service *s = *state;
+    srv_reply r = ask(s, "POST", "/design", "{\"r\":-1,\"fe\":1}");
     expect_problem(&r, 422, "/problems/invalid-field");
-    ftmd_cache_stats st;
-    ftmd_cache_stats_get(ftmd_service_cache(s), &st);
+    srv_cache_stats st;
+    srv_cache_stats_get(srv_service_cache(s), &st);
     assert_int_equal(st.entries, 0);
 }
 
-/* §13.1.2: a listed tag (also weak, or "*") turns a GET into 304 without a
- * body; a POST is not evaluated. */
-static void if_none_match_gives_304_on_get_only(void **state)
+/* §13.1.2: a listed tag (also weak, or "*") turns a GET or HEAD into 304;
+ * a POST is not evaluated (repr/etag.h). */
+static void if_none_match_lists_the_tag_on_get_only(void **state)
 {
-    ftmd_service *s = *state;
-    ftmd_service_reply r = ask(s, "GET", "/openapi.json", NULL, NULL);
+    srv_reply r = ask(*state, "GET", "/openapi.json", NULL);
     assert_int_equal(r.status, 200);
     char tag[32], weak[64], list[96];
     strcpy(tag, r.etag);
     assert_int_equal(strlen(tag), 18); /* quoted 16 hex digits */
-    ftmd_service_reply_free(&r);
+    srv_reply_free(&r);
     snprintf(weak, sizeof weak, "W/%s", tag);
     snprintf(list, sizeof list, "\"x\", %s", tag);
     const char *match[] = {tag, weak, list, "*"};
     for (size_t i = 0; i < 4; i++) {
-        r = ask(s, "GET", "/openapi.json", NULL, match[i]);
-        assert_int_equal(r.status, 304);
-        assert_null(r.body);
-        assert_string_equal(r.etag, tag);
+        assert_true(srv_etag_not_modified("GET", match[i], tag));
+        assert_true(srv_etag_not_modified("HEAD", match[i], tag));
+        assert_false(srv_etag_not_modified("POST", match[i], tag));
     }
-    r = ask(s, "GET", "/openapi.json", NULL, "\"0000000000000000\"");
-    assert_int_equal(r.status, 200);
-    ftmd_service_reply_free(&r);
-    const char *d = "{\"r\":0.05,\"fe\":0.5}";
-    r = ask(s, "POST", "/design", d, "*");
-    assert_int_equal(r.status, 200);
-    ftmd_service_reply_free(&r);
+    assert_false(srv_etag_not_modified("GET", "\"0000000000000000\"", tag));
+    assert_false(srv_etag_not_modified("GET", NULL, tag));
+    /* a variant's tag extends the identity's: neither lists the other */
+    assert_false(srv_etag_not_modified("GET", "\"0123-gzip\"", "\"0123\""));
+    assert_false(srv_etag_not_modified("GET", "\"0123\"", "\"0123-gzip\""));
+}
+
+/* Live state is never revalidated: no ETag, so never a 304. */
+static void live_state_has_no_etag(void **state)
+{
+    const char *paths[] = {"/healthz", "/readyz", "/metrics"};
+    for (size_t i = 0; i < 3; i++) {
+        srv_reply r = ask(*state, "GET", paths[i], NULL);
+        assert_int_equal(r.status, 200);
+        assert_string_equal(r.etag, "");
+        srv_reply_free(&r);
+    }
 }
 
 static void draining_turns_readyz_and_late_work_into_503(void **state)
 {
-    ftmd_service *s = *state;
-    ftmd_service_reply r = ask(s, "GET", "/readyz", NULL, NULL);
+    srv_service *s = *state;
+    srv_reply r = ask(s, "GET", "/readyz", NULL);
     assert_int_equal(r.status, 200);
-    ftmd_service_reply_free(&r);
-    ftmd_service_drain(s);
-    r = ask(s, "GET", "/readyz", NULL, NULL);
+    srv_reply_free(&r);
+    srv_service_drain(s);
+    r = ask(s, "GET", "/readyz", NULL);
     expect_problem(&r, 503, "/problems/shutting-down");
-    r = ask(s, "GET", "/healthz", NULL, NULL);
+    r = ask(s, "GET", "/healthz", NULL);
     assert_int_equal(r.status, 200); /* still alive */
-    ftmd_service_reply_free(&r);
-    ftmd_service_request late = {.method = "POST", .path = "/design",
+    srv_reply_free(&r);
+    srv_request late = {.method = "POST", .path = "/design",
                                  .body = "{}", .length = 2, .late = 1};
-    ftmd_service_answer(s, &late, &r);
+    srv_service_answer(s, &late, &r);
     expect_problem(&r, 503, "/problems/shutting-down");
+}
+
+/* Each route says what its answers are, for caches (repr/negotiate.h): a
+ * computation's, with its endpoint, even refused; the page; live state; an
+ * asset; and an unknown path as an asset. */
+static void each_route_gives_its_cache_kind(void **state)
+{
+    srv_service *s = *state;
+    srv_reply r = ask(s, "POST", "/limit-friction", "{}");
+    assert_int_equal(r.kind, SRV_CACHE_ANSWER);
+    assert_string_equal(r.endpoint, "limit-friction");
+    srv_reply_free(&r);
+    r = ask(s, "GET", "/simulate", NULL);
+    assert_int_equal(r.kind, SRV_CACHE_ANSWER);
+    srv_reply_free(&r);
+    const struct {
+        const char *path;
+        srv_cache_kind kind;
+    } cases[] = {
+        {"/", SRV_CACHE_FILE},          {"/readyz", SRV_CACHE_STATE},
+        {"/metrics", SRV_CACHE_STATE},  {"/app.js", SRV_CACHE_FILE},
+        {"/designs", SRV_CACHE_FILE},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        r = ask(s, "GET", cases[i].path, NULL);
+        assert_int_equal(r.kind, cases[i].kind);
+        assert_null(r.endpoint);
+        srv_reply_free(&r);
+    }
 }
 
 static void too_large_is_413(void **state)
 {
-    ftmd_service_reply r;
-    ftmd_service_too_large(*state, "/design", &r);
+    srv_reply r;
+    srv_service_too_large(*state, "/design", &r);
     assert_string_equal(r.label, "/design");
     expect_problem(&r, 413, "/problems/body-too-large");
 }
@@ -205,8 +246,10 @@ int main(void)
         T(compute_answers_as_the_api_and_caches),
         T(a_byte_identical_repeat_is_the_stored_answer),
         T(refusals_are_not_cached),
-        T(if_none_match_gives_304_on_get_only),
+        T(if_none_match_lists_the_tag_on_get_only),
+        T(live_state_has_no_etag),
         T(draining_turns_readyz_and_late_work_into_503),
+        T(each_route_gives_its_cache_kind),
         T(too_large_is_413),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

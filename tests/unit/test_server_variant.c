@@ -1,4 +1,4 @@
-/* Representations of an answer (server/variant.c).  The gzip variants are
+/* Representations of an answer (server/repr/variant.c).  The gzip variants are
  * checked by an independent decoder (zlib's inflate) against the bytes they
  * stand for; the CSV by its layout (README, "CSV answers": version line,
  * units in the header); the tags by RFC 9110 §8.8.3 (a strong tag differs
@@ -11,12 +11,12 @@
 
 #include "api.h"
 #include "support.h"
-#include "variant.h"
+#include "repr/variant.h"
 
 typedef struct {
     fapi_answer json;
-    ftmd_original original;
-    _Atomic(ftmd_variants *) slot;
+    srv_original original;
+    _Atomic(srv_variants *) slot;
 } fixture;
 
 static void answer(fixture *f, const char *endpoint, const char *request)
@@ -24,17 +24,17 @@ static void answer(fixture *f, const char *endpoint, const char *request)
     fapi_context ctx = {.threads = 1};
     fapi_handle(endpoint, request, strlen(request), &ctx, &f->json);
     assert_int_equal(f->json.status, 200);
-    f->original = (ftmd_original){.data = f->json.body,
-                                  .length = f->json.length,
-                                  .content_type = "application/json",
-                                  .etag = "\"0123456789abcdef\"",
-                                  .endpoint = endpoint};
+    f->original = (srv_original){.data = f->json.body,
+                                 .length = f->json.length,
+                                 .content_type = "application/json",
+                                 .etag = "\"0123456789abcdef\"",
+                                 .endpoint = endpoint};
     atomic_init(&f->slot, NULL);
 }
 
 static void done(fixture *f)
 {
-    ftmd_variants_free(atomic_load(&f->slot));
+    srv_variants_free(atomic_load(&f->slot));
     fapi_answer_free(&f->json);
 }
 
@@ -42,7 +42,7 @@ static const char response_request[] =
     "{\"system\":{\"r\":0.1,\"omega_a\":0.95,\"mu\":0.3,\"fe\":1},"
     "\"omega\":{\"from\":0.5,\"to\":1.5,\"points\":401}}";
 
-static void assert_gunzips_to(const ftmd_variant *v, const char *data,
+static void assert_gunzips_to(const srv_variant *v, const char *data,
                               size_t length)
 {
     unsigned char *out = malloc(length + 1);
@@ -66,15 +66,15 @@ static void json_gzip_is_the_answer_compressed_and_kept(void **state)
     (void)state;
     fixture f;
     answer(&f, "response", response_request);
-    const ftmd_variant *v =
-        ftmd_variant_choose(&f.slot, &f.original, NULL, "gzip, br");
+    const srv_variant *v =
+        srv_variant_choose(&f.slot, &f.original, NULL, "gzip, br");
     assert_non_null(v);
     assert_gunzips_to(v, f.json.body, f.json.length);
     assert_true(v->length < f.json.length / 2);
     assert_string_equal(v->content_type, "application/json");
     assert_string_equal(v->etag, "\"0123456789abcdef-gzip\"");
     /* Kept with the body: the next request gets the same bytes, made once. */
-    assert_ptr_equal(ftmd_variant_choose(&f.slot, &f.original, "*/*", "gzip"),
+    assert_ptr_equal(srv_variant_choose(&f.slot, &f.original, "*/*", "gzip"),
                      v);
     done(&f);
 }
@@ -84,8 +84,8 @@ static void csv_when_asked_for_and_possible(void **state)
     (void)state;
     fixture f;
     answer(&f, "response", response_request);
-    const ftmd_variant *csv =
-        ftmd_variant_choose(&f.slot, &f.original, "text/csv", NULL);
+    const srv_variant *csv =
+        srv_variant_choose(&f.slot, &f.original, "text/csv", NULL);
     assert_non_null(csv);
     assert_null(csv->encoding);
     assert_string_equal(csv->content_type, "text/csv; charset=utf-8");
@@ -95,8 +95,8 @@ static void csv_when_asked_for_and_possible(void **state)
     assert_non_null(strstr(csv->data, "\nomega [-],y1 [N/k1],"));
     assert_string_equal(csv->etag, "\"0123456789abcdef-csv\"");
     /* CSV and gzip: the CSV compressed. */
-    const ftmd_variant *packed =
-        ftmd_variant_choose(&f.slot, &f.original, "text/csv", "gzip");
+    const srv_variant *packed =
+        srv_variant_choose(&f.slot, &f.original, "text/csv", "gzip");
     assert_non_null(packed);
     assert_gunzips_to(packed, csv->data, csv->length);
     assert_string_equal(packed->content_type, "text/csv; charset=utf-8");
@@ -109,12 +109,12 @@ static void json_without_gzip_is_the_original(void **state)
     (void)state;
     fixture f;
     answer(&f, "response", response_request);
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, NULL, NULL));
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, "application/json",
-                                    "identity"));
+    assert_null(srv_variant_choose(&f.slot, &f.original, NULL, NULL));
+    assert_null(srv_variant_choose(&f.slot, &f.original, "application/json",
+                                   "identity"));
     /* A tie between CSV and JSON is JSON. */
-    assert_null(ftmd_variant_choose(&f.slot, &f.original,
-                                    "text/csv, application/json", NULL));
+    assert_null(srv_variant_choose(&f.slot, &f.original,
+                                   "text/csv, application/json", NULL));
     done(&f);
 }
 
@@ -123,9 +123,9 @@ static void no_csv_of_a_design_or_an_asset(void **state)
     (void)state;
     fixture f;
     answer(&f, "design", "{\"r\":0.1,\"fe\":1}");
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, "text/csv", NULL));
+    assert_null(srv_variant_choose(&f.slot, &f.original, "text/csv", NULL));
     f.original.endpoint = NULL; /* as an asset */
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, "text/csv", NULL));
+    assert_null(srv_variant_choose(&f.slot, &f.original, "text/csv", NULL));
     done(&f);
 }
 
@@ -135,21 +135,21 @@ static void short_bodies_stay_uncompressed(void **state)
     fixture f;
     answer(&f, "design", "{\"r\":0.1,\"fe\":1}"); /* about 260 bytes */
     assert_true(f.json.length < 1024);
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, NULL, "gzip"));
-    assert_null(ftmd_variant_choose(&f.slot, &f.original, NULL, "gzip"));
+    assert_null(srv_variant_choose(&f.slot, &f.original, NULL, "gzip"));
+    assert_null(srv_variant_choose(&f.slot, &f.original, NULL, "gzip"));
     done(&f);
 }
 
 typedef struct {
     fixture *f;
-    const ftmd_variant *got;
+    const srv_variant *got;
 } racer;
 
 static void *race(void *arg)
 {
     racer *r = arg;
-    r->got = ftmd_variant_choose(&r->f->slot, &r->f->original, "text/csv",
-                                 "gzip");
+    r->got = srv_variant_choose(&r->f->slot, &r->f->original, "text/csv",
+                                "gzip");
     return NULL;
 }
 

@@ -242,7 +242,8 @@ static void boundary_steady_state_sticks_and_slips(void **state)
     ftmd_system s = fig2_system(0.2);
     ftmd_sim_options opt;
     ftmd_sim_options_default(&opt);
-    ftmd_sample samples[5 * 64];
+    ftmd_sample samples[FTMD_SIM_DEFAULT_RECORD_PERIODS *
+                        FTMD_SIM_DEFAULT_SAMPLES_PER_PERIOD];
     ftmd_steady st;
     assert_int_equal(ftmd_simulate(&s, 0.8, &opt, samples, &st, NULL), FTMD_OK);
     assert_true(st.converged);
@@ -253,6 +254,50 @@ static void boundary_steady_state_sticks_and_slips(void **state)
             seen[samples[p * opt.samples_per_period + k].regime] = 1;
         assert_true(seen[FTMD_STICK] && seen[FTMD_SLIP]);
     }
+}
+
+/* The contact force of every sample, against the absorber's equation
+ * (Eq 5b) solved for it: F = r (y2'' - ωa² z - 2ξ2ωa z'), z = y1 - y2, by
+ * central differences of 2048 samples a period (error ~(ωΔτ)²/12 ≈ 1e-6
+ * of the amplitude), away from a switch (where F jumps); ±μ exactly while
+ * slipping, within μ while stuck, at the stick-slip point of the Fig. 2
+ * system (ω = 0.8, μ = 0.2). */
+static void samples_carry_the_contact_force(void **state)
+{
+    (void)state;
+    enum { SPP = 2048 };
+    ftmd_system s = fig2_system(0.2);
+    ftmd_sim_options opt;
+    ftmd_sim_options_default(&opt);
+    opt.record_periods = 1;
+    opt.samples_per_period = SPP;
+    static ftmd_sample x[SPP];
+    assert_int_equal(ftmd_simulate(&s, 0.8, &opt, x, NULL, NULL), FTMD_OK);
+    int checked = 0, stuck = 0;
+    for (int i = 1; i + 1 < SPP; i++) {
+        double f = x[i].friction_force;
+        if (x[i].regime == FTMD_SLIP) {
+            assert_abs(fabs(f), s.mu, 0);
+        } else {
+            assert_true(fabs(f) <= s.mu);
+            stuck++;
+        }
+        if (x[i - 1].regime != x[i + 1].regime ||
+            x[i - 1].friction_force * x[i + 1].friction_force < 0 ||
+            (x[i].regime == FTMD_SLIP) != (x[i + 1].regime == FTMD_SLIP))
+            continue;
+        double h = x[i + 1].t - x[i].t;
+        double a2 = (x[i + 1].y2 - 2 * x[i].y2 + x[i - 1].y2) / (h * h);
+        double z = x[i].y1 - x[i].y2;
+        double dz = ((x[i + 1].y1 - x[i + 1].y2) - (x[i - 1].y1 - x[i - 1].y2)) /
+                    (2 * h);
+        double eq = s.r * (a2 - s.omega_a * s.omega_a * z -
+                           2 * s.xi2 * s.omega_a * dz);
+        assert_abs(f, eq, 1e-4 * s.mu);
+        checked++;
+    }
+    assert_true(checked > SPP / 2);
+    assert_true(stuck > 0);
 }
 
 /* Energy over a steady period (Eq 5a times y1' plus r times Eq 5b times y2'):
@@ -352,11 +397,14 @@ static void defaults_are_documented(void **state)
     (void)state;
     ftmd_sim_options opt;
     ftmd_sim_options_default(&opt);
-    assert_int_equal(opt.max_periods, 400);
-    assert_int_equal(opt.record_periods, 5);
-    assert_int_equal(opt.samples_per_period, 64);
+    assert_int_equal(opt.max_periods, FTMD_SIM_DEFAULT_PERIODS);
+    assert_int_equal(opt.record_periods, FTMD_SIM_DEFAULT_RECORD_PERIODS);
+    assert_int_equal(opt.samples_per_period,
+                     FTMD_SIM_DEFAULT_SAMPLES_PER_PERIOD);
     assert_rel(opt.tolerance, 1e-6, 0);
-    assert_int_equal(ftmd_simulate_samples(&opt), 320);
+    assert_int_equal(ftmd_simulate_samples(&opt),
+                     FTMD_SIM_DEFAULT_RECORD_PERIODS *
+                         FTMD_SIM_DEFAULT_SAMPLES_PER_PERIOD);
 }
 
 /* ----------------------------------------------------------- refusals */
@@ -380,6 +428,9 @@ static void invalid_options_name_their_field(void **state)
     (void)state;
     ftmd_system s = fig2_system(0.1);
     ftmd_sim_options def, o;
+    /* the bounds of the core's range table, whatever they are */
+    const ftmd_range *spp = ftmd_range_of("samples_per_period");
+    unsigned spp_lo = (unsigned)spp->lo, spp_hi = (unsigned)spp->hi;
     ftmd_sim_options_default(&def);
     o = def, o.max_periods = 0;
     refuses(&s, 1, &o, 0, FTMD_EINVAL, "periods");
@@ -387,11 +438,12 @@ static void invalid_options_name_their_field(void **state)
     refuses(&s, 1, &o, 0, FTMD_EINVAL, "periods");
     o = def, o.record_periods = 0;
     refuses(&s, 1, &o, 1, FTMD_EINVAL, "record_periods");
-    o = def, o.record_periods = 11, o.samples_per_period = 10000;
+    o = def, o.samples_per_period = spp_hi;
+    o.record_periods = FTMD_SIM_MAX_SAMPLES / spp_hi + 1; /* too many */
     refuses(&s, 1, &o, 1, FTMD_EINVAL, "record_periods");
-    o = def, o.samples_per_period = 3;
+    o = def, o.samples_per_period = spp_lo - 1;
     refuses(&s, 1, &o, 1, FTMD_EINVAL, "samples_per_period");
-    o = def, o.samples_per_period = 10001;
+    o = def, o.samples_per_period = spp_hi + 1;
     refuses(&s, 1, &o, 1, FTMD_EINVAL, "samples_per_period");
     o = def, o.tolerance = 0;
     refuses(&s, 1, &o, 0, FTMD_EINVAL, "tolerance");
@@ -515,6 +567,7 @@ int main(void)
         cmocka_unit_test(sweep_fills_every_point),
         cmocka_unit_test(sweep_names_the_bad_frequency),
         cmocka_unit_test(compute_budget_is_enforced),
+        cmocka_unit_test(samples_carry_the_contact_force),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,8 +1,8 @@
-/* The viscous baseline (core/viscous.c) against the fixed-point theory of an
- * undamped primary (physics.md §6: every curve passes through two fixed
- * points, so no viscous absorber peaks below √(1 + 2/r), and Den Hartog's
- * tuning comes within 0.2 % of it) and a dense sweep of the linear closed
- * form written out here (Cramer's rule on the 2-DOF system). */
+/* The viscous baseline (core/design/viscous.c) against the fixed-point
+ * theory of an undamped primary (physics.md §6: every curve passes through
+ * two fixed points, so no viscous absorber peaks below √(1 + 2/r), and Den
+ * Hartog's tuning comes within 0.2 % of it) and a dense sweep of the linear
+ * closed form written out here (Cramer's rule on the 2-DOF system). */
 #include <complex.h>
 
 #include "support.h"
@@ -80,7 +80,7 @@ static void baseline_scales_with_the_force(void **state)
 static void smallest_viscous_absorber_meets_ya_and_no_smaller(void **state)
 {
     (void)state;
-    ftmd_viscous_inverse vi;
+    ftmd_viscous vi;
     assert_int_equal(ftmd_viscous_smallest(1, 5, 0.01, &vi, NULL), FTMD_OK);
     assert_true(vi.peak.y1 <= 5);
     assert_rel(dense_peak(vi.r, vi.omega_a, 0.01, vi.xi2), vi.peak.y1, 1e-6);
@@ -95,7 +95,7 @@ static void refusals_name_the_field(void **state)
 {
     (void)state;
     ftmd_viscous v;
-    ftmd_viscous_inverse vi;
+    ftmd_viscous vi;
     ftmd_error err = {0};
     assert_int_equal(ftmd_viscous_baseline(-1, 0, 1, &v, &err), FTMD_EINVAL);
     assert_string_equal(err.field, "r");

@@ -3,7 +3,7 @@
 // comes from the server's API itself, asked directly over HTTP by this
 // script (the page must plot and export what the API computes), from the
 // contract (docs/api.md: refusal pointers, SI conversions), from a closed
-// form (Den Hartog, k = m (2πf)²), or from an independent method (the
+// form (k = m (2πf)²), or from an independent method (the
 // time-domain simulation against the equivalent-damping stroke).  No check
 // waits on a clock: each waits for a DOM state or an event.
 // Usage: node page.mjs BASE_URL SCREENSHOT_DIR.  Prints "ok - " / "not ok - "
@@ -25,9 +25,12 @@ async function check(name, fn) {
 const expect = (cond, msg) => { if (!cond) throw new Error(msg); };
 const close = (a, b, rel) => Math.abs(a / b - 1) <= rel;
 
+// A hang guard, not a speed bound: an exact design on a loaded two-core
+// machine can take a minute, and no check may fail for being slow.
+const HANG_MS = 300000;
 async function api(endpoint, body) {
   const res = await fetch(`${base}/${endpoint}`, {
-    method: "POST", body: JSON.stringify(body), signal: AbortSignal.timeout(60000) });
+    method: "POST", body: JSON.stringify(body), signal: AbortSignal.timeout(HANG_MS) });
   return res.json();
 }
 
@@ -53,7 +56,7 @@ const browser = await chromium.launch({
 const requests = [], errors = [];
 async function newPage(width, height) {
   const context = await browser.newContext({ viewport: { width, height: height || 900 }, acceptDownloads: true });
-  context.setDefaultTimeout(60000);
+  context.setDefaultTimeout(HANG_MS);
   context.on("request", (r) => requests.push(r.url()));
   const page = await context.newPage();
   page.on("pageerror", (e) => errors.push(String(e)));
@@ -129,6 +132,13 @@ async function axeClean(p, what) {
 }
 const staleCards = (p) => p.$$eval(".card .stale:not([hidden])", (els) => els.map((e) => e.closest(".card").id));
 const rows = (p, sel) => p.$$eval(`${sel} tbody tr`, (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+// A table's rows as {column name: text}; a row of one message cell as {design, error}.
+const named = (p, sel) => p.$eval(sel, (t) => {
+  const head = [...t.tHead.rows[0].cells].map((c) => c.textContent);
+  return [...t.tBodies[0].rows].map((tr) => (tr.cells.length === 2 && tr.cells[1].colSpan > 1
+    ? { design: tr.cells[0].textContent, error: tr.cells[1].textContent }
+    : Object.fromEntries([...tr.cells].map((c, j) => [head[j], c.textContent]))));
+});
 async function fillSI(p, d) {
   const ids = { m1: "si-m1", f1: "si-f1", zeta1: "si-zeta1", force: "si-force", ratio: "si-ratio",
                 f2: "si-f2", zeta2: "si-zeta2", slip: "si-slip" };
@@ -241,8 +251,9 @@ await check("item 10: every plot has a table view with the plotted values", asyn
 });
 
 await check("item 7: the stroke |x2 − x1| agrees with the exact time-domain stroke (within 10 %)", async () => {
-  // ω = 1.0 is point 200 of 0.5..1.5 (401 points), slipping; the page derives
-  // the stroke from the equivalent solution, the simulation gives it directly.
+  // ω = 1.0 is point 200 of 0.5..1.5 (401 points), slipping; the page shows
+  // the equivalent solution's stroke as the API computes it, the simulation
+  // gives the exact one directly from its samples.
   await page.click("button.as-table[data-plot=response]");
   const head = await page.$$eval("#table-response thead th", (ths) => ths.map((t) => t.textContent));
   const col = head.findIndex((h) => h.startsWith("stroke"));
@@ -254,16 +265,15 @@ await check("item 7: the stroke |x2 − x1| agrees with the exact time-domain st
   await page.click("button.as-table[data-plot=response]");
 });
 
-await check("item 7: the time history's friction force is the slip force μ while slipping", async () => {
-  // Coulomb's law: |F| = μN during slip; the page derives F from the sampled
-  // motion, so away from a switch the estimate must sit at μ.
+await check("item 7: the time history's friction force is the API's, the slip force μ while slipping", async () => {
+  // Coulomb's law: |F| = μN during slip; the page plots the force the API
+  // answers for each sample.
   const force = await page.evaluate(() => Array.from(window.ftmdPlots.simforce.data[1]));
   const sim = await api("simulate", { system: FIG2, omega: Number(await page.inputValue("#sim-at")) });
-  const inner = force.map((f, i) => (i > 1 && i < force.length - 2 && ["slip"].includes(sim.regime[i]) &&
-    sim.regime[i - 2] === "slip" && sim.regime[i + 2] === "slip" ? Math.abs(f) : null)).filter((f) => f !== null);
-  inner.sort((a, b) => a - b);
-  const median = inner[inner.length >> 1];
-  expect(inner.length > 20 && close(median, FIG2.mu, 0.02), `${inner.length} slip samples, median |F| ${median}, μ ${FIG2.mu}`);
+  expect(force.length === sim.friction_force.length && force.every((f, i) => f === sim.friction_force[i]),
+         "the plotted force is not the API's friction_force");
+  const slipping = sim.regime.map((r, i) => (r === "slip" ? Math.abs(force[i]) : null)).filter((f) => f !== null);
+  expect(slipping.length > 20 && slipping.every((f) => f === FIG2.mu), `${slipping.length} slip samples, |F| ≠ μ ${FIG2.mu}`);
 });
 
 await check("changing μ and recomputing (Enter in the field) changes the curve to the API's", async () => {
@@ -391,22 +401,20 @@ const applied = { ...FIG2, omega_a: er.omega_a, mu: er.mu, xi2: er.xi2 };
 
 await check("item 4: a design runs every criterion; each row is the API's answer or says the server lacks it", async () => {
   await redraw(page, "designs", () => page.click("#run-design"));
-  const table = await rows(page, "#design-table");
-  const head = await page.$$eval("#design-table thead th", (ths) => ths.map((t) => t.textContent));
-  // columns: design, ωa, ξ2, μ, peak equivalent, peak exact, exact − equivalent, without FTMD, actions
-  expect(head[1] === "ωa" && head[4].includes("equivalent") && head[5].includes("exact"), head.join("|"));
+  const table = await named(page, "#design-table");
   for (const [name, d] of Object.entries(designs)) {
-    const row = table.find((r) => r[0] === name);
+    const row = table.find((r) => r.design === name);
     expect(row, `no row ${name}`);
     if (d.status) {
       expect(d.field === "/criterion" || d.field === "/xi2", `${name}: the API refused at ${d.field}: ${d.detail}`);
-      expect(/not offered by this server/.test(row[1]), `${name}: "${row[1]}"`);
+      expect(/not offered by this server/.test(row.error), `${name}: "${row.error}"`);
       continue;
     }
-    expect(row[1] === p5(d.omega_a) && row[3] === p5(d.mu) && row[4] === p5(d.peak.y1),
-           `row ${row.join("|")} vs API ωa ${d.omega_a} μ ${d.mu} peak ${d.peak.y1}`);
-    if (d.peak_exact) expect(row[5] === p5(d.peak_exact.y1), `${name}: exact ${row[5]}, API ${d.peak_exact.y1}`);
-    else expect(row[5] === "–", `${name}: an exact peak "${row[5]}" the API did not give`);
+    expect(row["ωa"] === p5(d.omega_a) && row["μ"] === p5(d.mu) && row["peak |Y1|, equivalent"] === p5(d.peak.y1),
+           `row ${JSON.stringify(row)} vs API ωa ${d.omega_a} μ ${d.mu} peak ${d.peak.y1}`);
+    const exact = row["peak |Y1|, exact"];
+    if (d.peak_exact) expect(exact === p5(d.peak_exact.y1), `${name}: exact ${exact}, API ${d.peak_exact.y1}`);
+    else expect(exact === "–", `${name}: an exact peak "${exact}" the API did not give`);
   }
   const colours = (await pixels(page, "designs", STICK)) * (await pixels(page, "designs", SLIP));
   expect(colours > 0, "the overlay does not show both designs");
@@ -415,17 +423,16 @@ await check("item 4: a design runs every criterion; each row is the API's answer
   await page.screenshot({ path: `${shots}/design-1440.png`, fullPage: true });
 });
 
-await check("item 4: the viscous baseline row is the API's, or Den Hartog's closed form with the API's μ = 0 peak", async () => {
-  const row = (await rows(page, "#design-table")).find((r) => r[0].startsWith("viscous baseline"));
+await check("item 4: the viscous baseline row is the API's", async () => {
+  const row = (await named(page, "#design-table")).find((r) => r.design.startsWith("viscous baseline"));
   expect(row, "no baseline row");
   const b = er.viscous_baseline;
-  // Den Hartog: ωa = 1/(1+r), ξ2 = √(3r / (8 (1+r)³)).
-  const omega_a = b ? b.omega_a : 1 / 1.1, xi2 = b ? b.xi2 : Math.sqrt(0.3 / (8 * 1.1 ** 3));
-  const peak = b ? b.peak.y1 : (await api("response", { system: { ...FIG2, omega_a, xi2, mu: 0 },
-                                                        omega: { from: 0.3, to: 2.5, points: 881 } })).peak.y1;
-  expect(row[1] === p5(omega_a) && row[2] === p5(xi2) && row[3] === "0" && row[4] === p5(peak),
-         `row ${row.join("|")} vs ωa ${omega_a}, ξ2 ${xi2}, peak ${peak}`);
-  expect(row[5] === row[4] && row[6] === "0 %", `a linear system's exact peak is its equivalent one: ${row.join("|")}`);
+  expect(b, "the API's answer has no viscous_baseline");
+  const omega_a = b.omega_a, xi2 = b.xi2, peak = b.peak.y1;
+  expect(row["ωa"] === p5(omega_a) && row["ξ2"] === p5(xi2) && row["μ"] === "0" && row["peak |Y1|, equivalent"] === p5(peak),
+         `row ${JSON.stringify(row)} vs ωa ${omega_a}, ξ2 ${xi2}, peak ${peak}`);
+  expect(row["peak |Y1|, exact"] === row["peak |Y1|, equivalent"] && row["exact − equivalent"] === "0 %",
+         `a linear system's exact peak is its equivalent one: ${JSON.stringify(row)}`);
 });
 
 await check("item 4: a long design shows a progress bar and can be cancelled", async () => {
@@ -461,9 +468,10 @@ await check("item 4: the server's event stream (progress, then result) drives th
   });
   await redraw(page, "designs", () => page.click("#run-design"));
   await page.unroute("**/design");
-  expect(/50 %, best peak so far 7/.test(await text(page, "#design-progress-text")), await text(page, "#design-progress-text"));
-  const row = (await rows(page, "#design-table")).find((r) => r[0] === "min-max");
-  expect(row[1] === p5(mm.omega_a), `row ${row.join("|")} vs API ${mm.omega_a}`);
+  expect(/50 %, best peak so far 7 \(\|Y1\|, in x_s = N\/k1\)/.test(await text(page, "#design-progress-text")),
+         await text(page, "#design-progress-text"));
+  const row = (await named(page, "#design-table")).find((r) => r.design === "min-max");
+  expect(row["ωa"] === p5(mm.omega_a), `row ${JSON.stringify(row)} vs API ${mm.omega_a}`);
 });
 
 await check("item 3: applying the equal-resonance design refreshes every card: no stale time history", async () => {
@@ -501,15 +509,16 @@ await check("item 5: pinned designs overlay with a legend and a comparison table
   await page.waitForFunction(() => document.querySelectorAll("#compare-table tbody tr").length === 1);
   await redraw(page, "compare", () => page.click("#design-table tbody tr:nth-child(2) button.pin"));
   await redraw(page, "compare", () => page.click("#design-table tbody tr:last-child button.pin"));
-  const table = await rows(page, "#compare-table");
+  const table = await named(page, "#compare-table");
   expect(table.length === 3, `${table.length} pinned`);
   const legend = await page.$$eval("#plot-compare .u-legend .u-series .u-label", (ls) => ls.map((l) => l.textContent));
   expect(legend.includes("current system") && legend.includes("min-max"), legend.join("|"));
   const mm = designs["min-max"];
   const answer = await api("response", { system: { ...FIG2, omega_a: mm.omega_a, mu: mm.mu, xi2: mm.xi2 }, omega: RANGE });
-  const row = table.find((r) => r[0] === "min-max");
-  // columns: design, r, ωa, ξ2, slip force, peak in range, exact peak, stroke
-  expect(row[2] === p5(mm.omega_a) && row[5] === p5(answer.peak.y1), `${row.join("|")} vs API peak ${answer.peak.y1}`);
+  const row = table.find((r) => r.design === "min-max");
+  expect(row["ωa"] === p5(mm.omega_a) && row["peak in range (equiv.)"] === p5(answer.peak.y1),
+         `${JSON.stringify(row)} vs API peak ${answer.peak.y1}`);
+  expect(row["exact peak (its design)"] === p5(mm.peak_exact.y1), `${JSON.stringify(row)} vs API exact ${mm.peak_exact.y1}`);
   const { body } = await downloadText(page, () => page.click("#compare-csv"));
   const csv = parseCsv(body.toString());
   expect(csv.cols.design.length === 3 && csv.comments.length >= 2, body.toString().slice(0, 200));
@@ -543,17 +552,18 @@ await check("every plot downloads as a PNG", async () => {
   }
 });
 
-await check("item 6: robustness against force level and detuning is the API's peak / fe, the design force marked", async () => {
-  const band = { from: 0.3, to: 2.5, points: 881 };
+await check("item 6: robustness against force level and detuning is the server's study, the design force marked", async () => {
+  // The page draws POST /robustness as it answers (its numbers are tested
+  // against /response sweeps in tests/unit/test_api_robustness.c).
   const [x, amp, mark] = await page.evaluate(() => window.ftmdPlots.robust.data.slice(0, 3).map((a) => Array.from(a)));
-  for (const [i, k] of [[0, 0.25], [8, 4]]) {
-    const a = await api("response", { system: { ...applied, fe: k }, omega: band });
-    expect(x[i] === k && Math.abs(amp[i] - a.peak.y1 / k) < 1e-12 * amp[i], `level ${k}: page ${amp[i]}, API ${a.peak.y1 / k}`);
-  }
+  const r = await api("robustness", { system: applied });
+  for (const i of [0, 4, 8])
+    expect(x[i] === r.force.fe[i] && amp[i] === r.force.amplification[i],
+           `level ${i}: page ${x[i]} ${amp[i]}, API ${r.force.fe[i]} ${r.force.amplification[i]}`);
+  expect(x[0] === 0.25 && x[8] === 4, `levels ${x[0]} .. ${x[8]}`);
   expect(mark.filter((m) => m != null).length === 1 && mark[4] === amp[4] && x[4] === 1, `design mark ${mark}`);
   const [dx, damp] = await page.evaluate(() => window.ftmdPlots.detune.data.slice(0, 2).map((a) => Array.from(a)));
-  const a = await api("response", { system: { ...applied, omega_a: er.omega_a * 1.1 }, omega: band });
-  expect(dx[8] === 10 && Math.abs(damp[8] - a.peak.y1) < 1e-12 * damp[8], `+10 %: page ${damp[8]}, API ${a.peak.y1}`);
+  expect(dx[8] === 10 && damp[8] === r.detuning.amplification[8], `+10 %: page ${damp[8]}, API ${r.detuning.amplification[8]}`);
   expect(/equivalent-damping peak/.test(await text(page, "#card-robust .hint")), "the method is not stated");
 });
 
@@ -593,12 +603,13 @@ await check("an inverse design shows the achieved peak next to the target, as th
   await page.fill("#inv-ya", "5");
   await redraw(page, "designs", () => page.click("#run-inverse"));
   const inv = await api("inverse-design", { fe: 1, xi1: 0.01, ya: 5, criterion: "equal-resonance" });
-  const row = (await rows(page, "#design-table"))[0];
-  // columns: design, r, ωa, ξ2, μ, peak equivalent, peak exact, difference, target, meets target
-  expect(row[1] === p5(inv.r) && row[5] === p5(inv.peak.y1) && row[8] === "5",
-         `row ${row.join("|")} vs API r ${inv.r} peak ${inv.peak.y1}`);
-  const meets = inv.meets_target === undefined ? "not checked (no exact peak)" : inv.meets_target ? "yes" : "NO";
-  expect(row[9] === meets, `meets target "${row[9]}", API ${inv.meets_target}`);
+  const row = (await named(page, "#design-table"))[0];
+  expect(row.r === p5(inv.r) && row["peak |Y1|, equivalent"] === p5(inv.peak.y1) && row["target ya"] === "5",
+         `row ${JSON.stringify(row)} vs API r ${inv.r} peak ${inv.peak.y1}`);
+  // The API's verdict and its margin (1 − peak/ya) in per cent, in words.
+  const tm = inv.target_margin, pct = `${Math.abs(tm * 100).toFixed(2)} %`;
+  const meets = inv.meets_target ? `yes: meets 5 in the exact motion with ${pct} margin` : `NO: exceeds 5 in the exact motion by ${pct}`;
+  expect(row["meets target (exact)"] === meets, `meets target "${row["meets target (exact)"]}", API ${inv.meets_target}, target_margin ${tm}`);
   expect(await pixels(page, "designs", [0xc9, 0x2a, 0x2a]) > 100, "no target line");
   await axeClean(page, "inverse design");
 });
@@ -649,15 +660,15 @@ await check("item 2: switching units converts the system and every card both way
   expect(close(siValue(t, "m"), fig2.peak.y1 * xs, 1e-4), `"${t}" vs ${fig2.peak.y1 * xs} m`);
   const head = await page.$$eval("#design-table thead th", (ths) => ths.map((h) => h.textContent));
   expect(head.includes("f2 (Hz)"), `design table not converted: ${head.join("|")}`);
-  const row = (await rows(page, "#design-table"))[0];
-  expect(close(siValue(row[1], "Hz"), er.omega_a * 2, 1e-4), `f2 ${row[1]} vs ${er.omega_a * 2} Hz`);
+  const row = (await named(page, "#design-table"))[0];
+  expect(close(siValue(row["f2 (Hz)"], "Hz"), er.omega_a * 2, 1e-4), `f2 ${row["f2 (Hz)"]} vs ${er.omega_a * 2} Hz`);
   expect((await staleCards(page)).length === 0, `out of date after the switch: ${(await staleCards(page)).join(", ")}`);
   expect(/Hz/.test(await text(page, "#sim-readout")), `time history not converted: ${await text(page, "#sim-readout")}`);
   await axeClean(page, "SI after the switch");
   await redraw(page, "response", () => page.check("#units-nd"));
   for (const [k, v] of Object.entries(FIG2))
     expect(Number(await page.inputValue(`#nd-${k}`)) === v, `back: nd-${k} = ${await page.inputValue(`#nd-${k}`)}`);
-  expect((await rows(page, "#design-table"))[0][1] === p5(er.omega_a), "design table not converted back");
+  expect((await named(page, "#design-table"))[0]["ωa"] === p5(er.omega_a), "design table not converted back");
   expect((await staleCards(page)).length === 0, "out of date after switching back");
 });
 
@@ -666,6 +677,7 @@ await check("item 2: switching units converts the system and every card both way
 const phys = physicalOf(DESIGNER);
 const designerRange = { from: 1.4, to: 2.6, points: 401 };
 await check("SI workflow: the structure in Hz and %, k and c derived as k = m (2π f)², c = 2 ζ m (2π f)", async () => {
+  await page.evaluate(() => localStorage.clear()); // a designer's first visit: no pins kept
   await open(page, "?units=si");
   await fillSI(page, DESIGNER);
   const d = await text(page, "#si-derived");
@@ -682,10 +694,13 @@ await check("SI workflow: the structure in Hz and %, k and c derived as k = m (2
 
 await check("SI: the response CSV holds the API's metres and hertz, with the SI parameters", async () => {
   const answer = await api("response", { physical: phys, frequency_hz: designerRange });
-  const { cols, comments } = parseCsv((await downloadText(page, () => page.click("#csv"))).body.toString());
-  sameAsApi(cols, answer);
-  for (const k of ["frequency_hz", "x1", "x2"])
-    answer[k].forEach((v, i) => expect(Number(cols[k][i]) === v, `${k}[${i}] = ${cols[k][i]}, API ${v}`));
+  const { cols, comments, head } = parseCsv((await downloadText(page, () => page.click("#csv"))).body.toString());
+  // Every column in SI units (issue 23): the API's SI members as answered.
+  for (const k of ["frequency_hz", "x1", "x2", "stroke_m", "friction_force_n", "mu_limit"])
+    answer[k].forEach((v, i) => expect((cols[k][i] === "" ? null : Number(cols[k][i])) === v, `${k}[${i}] = ${cols[k][i]}, API ${v}`));
+  expect(cols.regime.join() === answer.regime.join(), "regime column differs from the API's");
+  const unitless = head.filter((h) => h !== "regime" && !/ \((Hz|m|N|-)\)$/.test(h));
+  expect(unitless.length === 0 && !head.some((h) => /x_s|normal force|omega/.test(h)), `not SI: ${head.join(",")}`);
   expect(comments.some((c) => c.includes("m1=10000 kg") && c.includes("force=5000 N")), comments.join(" / "));
 });
 
@@ -694,11 +709,10 @@ await check("SI workflow: design, apply, exact check", async () => {
   await redraw(page, "designs", () => page.click("#run-design"));
   siEr = await api("design", { physical: { m1: phys.m1, k1: phys.k1, c1: phys.c1, m2: phys.m2, normal_force: 5000, force: 5000 },
                                criterion: "equal-resonance" });
-  const row = (await rows(page, "#design-table"))[0];
-  // columns: design, f2, ζ2, slip force, k2, c2, peak equivalent, ...
-  expect(close(siValue(row[1], "Hz"), siEr.omega_a * 2, 1e-4) && close(siValue(row[3], "N"), siEr.mu * 5000, 1e-4) &&
-         close(siValue(row[4], "N/m"), siEr.k2, 1e-4) && close(siValue(row[6], "m"), siEr.peak.x1, 1e-4),
-         `row ${row.join("|")} vs API f2 ${siEr.omega_a * 2} Hz, μN ${siEr.mu * 5000} N, peak ${siEr.peak.x1} m`);
+  const row = (await named(page, "#design-table"))[0];
+  expect(close(siValue(row["f2 (Hz)"], "Hz"), siEr.omega_a * 2, 1e-4) && close(siValue(row["slip force μN"], "N"), siEr.mu * 5000, 1e-4) &&
+         close(siValue(row.k2, "N/m"), siEr.k2, 1e-4) && close(siValue(row["peak x1, equivalent"], "m"), siEr.peak.x1, 1e-4),
+         `row ${JSON.stringify(row)} vs API f2 ${siEr.omega_a * 2} Hz, μN ${siEr.mu * 5000} N, peak ${siEr.peak.x1} m`);
   await redraw(page, "sim", () => page.click("#design-table tbody tr:first-child button.apply"));
   await idle(page);
   expect(close(Number(await page.inputValue("#si-f2")), siEr.omega_a * 2, 1e-5), "f2 not applied");
@@ -741,6 +755,31 @@ await check("item 7: the primary's acceleration on request, (2π f)² x1 of the 
   await redraw(page, "response", () => page.uncheck("#accel"));
 });
 
+await check("the page converts no unit itself: in SI every request is `physical`, in nondimensional units none is", async () => {
+  const p = await newPage(1440);
+  const sent = [];
+  p.on("request", (r) => { if (r.method() === "POST") sent.push(JSON.parse(r.postData())); });
+  const workflow = async (query) => {
+    sent.length = 0;
+    await open(p, query);
+    await redraw(p, "designs", () => p.click("#run-design"));
+    await redraw(p, "sim", () => p.click("#design-table tbody tr:first-child button.apply"));
+    await redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(2) button.pin"));
+    await redraw(p, "compare", () => p.click("#pin-current"));
+    await p.click("#exact-check");
+    await p.waitForFunction(() => /^Exact check \(/.test(document.getElementById("exact-readout").textContent));
+    await idle(p);
+    return sent;
+  };
+  const si = await workflow("?units=si");
+  const notPhysical = si.filter((b) => !b.physical || b.system || b.omega);
+  expect(si.length > 10 && notPhysical.length === 0, `${si.length} requests, not physical: ${JSON.stringify(notPhysical[0])}`);
+  const nd = await workflow("");
+  const physical = nd.filter((b) => b.physical || b.frequency_hz);
+  expect(nd.length > 10 && physical.length === 0, `${nd.length} requests, SI: ${JSON.stringify(physical[0])}`);
+  await p.context().close();
+});
+
 await check("item 8: Print report: inputs, chosen design, alternatives, method, version; A4 without clipping", async () => {
   await page.evaluate(() => { window.print = () => { document.body.dataset.printed = "yes"; }; });
   await page.click("#print");
@@ -753,6 +792,12 @@ await check("item 8: Print report: inputs, chosen design, alternatives, method, 
   // A4 portrait with 12 mm margins: 186 mm = 703 CSS px of content.
   await page.emulateMedia({ media: "print" });
   await page.setViewportSize({ width: 703, height: 1000 });
+  try { await printedA4(); } finally {
+    await page.emulateMedia({ media: "screen" });
+    await page.setViewportSize({ width: 1440, height: 900 });
+  }
+});
+async function printedA4() {
   await page.waitForFunction(() => document.documentElement.scrollWidth <= innerWidth);
   const hidden = await page.$$eval("aside, .tools, #print", (els) => els.every((e) => getComputedStyle(e).display === "none"));
   expect(hidden, "controls are printed");
@@ -764,9 +809,7 @@ await check("item 8: Print report: inputs, chosen design, alternatives, method, 
   const pdf = await page.pdf({ format: "A4", printBackground: true });
   writeFileSync(`${shots}/report.pdf`, pdf);
   expect(pdf.subarray(0, 4).toString() === "%PDF" && pdf.length > 20000, `${pdf.length} bytes`);
-  await page.emulateMedia({ media: "screen" });
-  await page.setViewportSize({ width: 1440, height: 900 });
-});
+}
 
 await check("item 2: distinct ticks with prefixes at µm amplitudes and over 3–10 Hz", async () => {
   // F0 = 5 N on the 10 t structure: amplitudes of tens of µm.
@@ -817,6 +860,230 @@ await check("SI: a non-number is refused next to its field, and an invalid mass 
   expect((await msg.textContent()).length > 0, "empty message");
   await page.fill("#si-m1", "10000");
   await redraw(page, "response", () => page.click("#compute"));
+});
+
+// ---- issue 23: a page a designer can decide and report from ------------
+
+// The machine foundation of issue 23: 12 t at 8 Hz, 1 % damping, 5 kN, x1 <= 0.5 mm.
+const FOUNDATION = { m1: 12000, f1: 8, zeta1: 1, force: 5000, ratio: 5, f2: 7.8, zeta2: 1, slip: 1000 };
+const FOUNDATION_URL = "?units=si&si-m1=12000&si-f1=8&si-ratio=5&si-m2=600&si-f2=7.8&si-from=5&si-to=11&inv-max=0.5";
+const foundation = (() => { const { m1, k1, c1, normal_force, force } = physicalOf(FOUNDATION);
+                            return { m1, k1, c1, normal_force, force, max_displacement: 0.0005 }; })();
+// The body of the page's next POST to ENDPOINT while ACTION runs.
+async function sentBody(p, endpoint, action) {
+  const [req] = await Promise.all([p.waitForRequest((r) => r.method() === "POST" && r.url().endsWith("/" + endpoint)), action()]);
+  return JSON.parse(req.postData());
+}
+
+await check("issue 23 item 1: a number is read only one way: \"45,000\" is a question, \"45 000\" and \"45000\" are 45 t", async () => {
+  const read = await page.evaluate(async () => {
+    const { readNumber } = await import("/format.js");
+    return Object.fromEntries(["45 000", "45000", "45,000.5", "45.000,5", "1,9", "0,250", "1,000,000", "45,000", "1,5e3"]
+      .map((t) => [t, readNumber(t)]));
+  });
+  const want = { "45 000": 45000, "45000": 45000, "45,000.5": 45000.5, "45.000,5": 45000.5, "1,9": 1.9, "0,250": 0.25,
+                 "1,000,000": 1e6, "1,5e3": 1500 };
+  for (const [t, v] of Object.entries(want)) expect(read[t].value === v, `"${t}" read as ${JSON.stringify(read[t])}, not ${v}`);
+  expect(read["45,000"].question && /45000/.test(read["45,000"].question) && /45\.000/.test(read["45,000"].question),
+         `"45,000": ${JSON.stringify(read["45,000"])}`);
+  // In the form: refused with the question, and nothing sent.
+  const posts = [];
+  const onRequest = (r) => { if (r.method() === "POST") posts.push(JSON.parse(r.postData())); };
+  page.on("request", onRequest);
+  await page.fill("#si-m1", "45,000");
+  await page.click("#compute");
+  const msg = await page.waitForSelector("#si-m1-error");
+  page.off("request", onRequest);
+  expect(/45000/.test(await msg.textContent()) && /45\.000/.test(await msg.textContent()), await msg.textContent());
+  expect(!posts.some((b) => b.physical && b.physical.m1 === 45), "45 kg was sent");
+  await axeClean(page, "an ambiguous mass");
+  for (const typed of ["45 000", "45000"]) {
+    await page.fill("#si-m1", typed);
+    const body = await sentBody(page, "response", () => page.click("#compute"));
+    expect(body.physical.m1 === 45000, `"${typed}" sent as m1 = ${body.physical.m1}`);
+    await idle(page);
+  }
+  // Far outside practice: a note beside the field, and the computation still runs.
+  expect(await page.$("#si-ratio-note") === null, "a note on a 5 % mass ratio");
+  await page.fill("#si-ratio", "60");
+  const note = await page.waitForSelector("#si-ratio-note");
+  expect(/50 %/.test(await note.textContent()), await note.textContent());
+  const body = await sentBody(page, "response", () => page.click("#compute"));
+  expect(close(body.physical.m2, 0.6 * 45000, 1e-9), `m2 sent ${body.physical.m2}`);
+  await idle(page);
+  await page.fill("#si-m1", "10000");
+  await page.fill("#si-ratio", "5");
+  await redraw(page, "response", () => page.click("#compute"));
+});
+
+await check("issue 23 item 6: a run's progress and Cancel stay in view wherever the page is scrolled; the status says what ran and what was cancelled", async () => {
+  await page.route("**/design", () => {}); // never answered
+  try {
+    await page.click("#run-design");
+    await page.waitForSelector("#cancel-design:not([hidden])");
+    expect(/^Design running: /.test(await text(page, "#status")), await text(page, "#status"));
+    for (const y of [0, 100000]) {
+      await page.evaluate((top) => { window.scrollTo(0, top); document.querySelector("aside").scrollTop = top; }, y);
+      for (const id of ["design-progress-bar", "cancel-design"]) {
+        const inView = await page.$eval(`#${id}`, (el) => { const b = el.getBoundingClientRect();
+          return b.top >= 0 && b.bottom <= innerHeight && b.left >= 0 && b.right <= innerWidth; });
+        expect(inView, `#${id} out of view at scroll ${y}`);
+      }
+    }
+  } finally {
+    await page.click("#cancel-design");
+    await page.unroute("**/design");
+  }
+  await page.waitForFunction(() => /^Design cancelled/.test(document.getElementById("status").textContent));
+  await idle(page);
+  // SI: the best peak so far in metres, x_s = N/k1 of the contract times the stream's best peak.
+  await page.route("**/design", async (route) => {
+    const answer = await api("design", JSON.parse(route.request().postData()));
+    const ev = (name, data) => `event: ${name}\ndata: ${JSON.stringify(data)}\n\n`;
+    await route.fulfill({ status: 200, contentType: "text/event-stream",
+                          body: ev("progress", { fraction: 0.5, best_peak: 7 }) + ev("result", answer) });
+  });
+  await redraw(page, "designs", () => page.click("#run-design"));
+  await page.unroute("**/design");
+  // (in x_s until the server's reading of the system, asked beside the run, has come)
+  await page.waitForFunction(() => / [µm]?m$/.test(document.getElementById("design-progress-text").textContent));
+  const progress = await text(page, "#design-progress-text");
+  expect(close(siValue(progress, "m"), 7 * phys.normal_force / phys.k1, 1e-4), `"${progress}" vs ${7 * phys.normal_force / phys.k1} m`);
+  expect(/^Design done \(SI\): equal resonance/.test(await text(page, "#status")), await text(page, "#status"));
+});
+
+await check("issue 23 items 2, 3: the machine foundation's inverse table shows its deciding columns unscrolled at 1440, 768 and 375 px, and no \"yes\" design is drawn above its target", async () => {
+  const api3 = {};
+  for (const [name, criterion] of [["equal resonance", "equal-resonance"], ["min-max", "minmax"], ["exact min-max", "exact-minmax"]])
+    api3[name] = await api("inverse-design", { physical: foundation, criterion, ...(criterion === "equal-resonance" ? {} : { xi2: 0 }) });
+  for (const width of [1440, 768, 375]) {
+    const p = await newPage(width, 900);
+    await open(p, FOUNDATION_URL);
+    await redraw(p, "designs", () => p.click("#run-inverse"));
+    const outside = await p.$eval("#card-designs .table-wrap", (wrap) => {
+      wrap.scrollLeft = 0;
+      const right = wrap.getBoundingClientRect().right;
+      return [...wrap.querySelectorAll("thead th")].slice(0, 4).filter((th) => th.getBoundingClientRect().right > right + 0.5)
+        .map((th) => th.textContent);
+    });
+    expect(outside.length === 0, `${width} px: off the right edge: ${outside.join(", ")}`);
+    const heads = await p.$$eval("#design-table thead th", (ths) => ths.slice(0, 4).map((t) => t.textContent));
+    expect(heads.join("|") === "design|actions|meets target (exact)|target x1", `${width} px: ${heads.join("|")}`);
+    const table = await named(p, "#design-table");
+    for (const [name, d] of Object.entries(api3)) {
+      const row = table.find((r) => r.design === name);
+      const pct = `${Math.abs(d.target_margin * 100).toFixed(2)} %`;
+      const verdict = d.meets_target ? `yes: meets 500 µm in the exact motion with ${pct} margin`
+                                     : `NO: exceeds 500 µm in the exact motion by ${pct}`;
+      expect(row["meets target (exact)"].startsWith(verdict), `${name}: "${row["meets target (exact)"]}", API ${d.meets_target} ${d.target_margin}`);
+      expect(close(siValue(row["peak x1, exact"], "m"), d.peak_exact.x1, 1e-4) && close(siValue(row.k2, "N/m"), d.k2, 1e-4) &&
+             close(siValue(row["slip force μN"], "N"), d.mu * foundation.normal_force, 1e-4),
+             `${name}: ${JSON.stringify(row)} vs API x1 ${d.peak_exact.x1}, k2 ${d.k2}, μN ${d.mu * foundation.normal_force}`);
+      expect(/^largest stroke/.test(Object.keys(row).find((k) => k.startsWith("largest stroke"))), "no stroke column");
+    }
+    if (width === 1440) {
+      const plotted = await p.evaluate(() => {
+        const u = window.ftmdPlots.designs;
+        return u.series.map((s, j) => [s.label, j ? Array.from(u.data[j]) : null]);
+      });
+      const target = plotted.find(([l]) => l === "target")[1][0];
+      expect(target === foundation.max_displacement, `target line at ${target}`);
+      for (const row of table.filter((r) => /^yes/.test(r["meets target (exact)"]))) {
+        const curve = plotted.find(([l]) => l === `${row.design} (exact)`);
+        expect(curve, `${row.design}: no exact curve (${plotted.map(([l]) => l).join(", ")})`);
+        const top = Math.max(...curve[1].filter((y) => y != null));
+        expect(top <= target * (1 + 1e-4), `${row.design}, a "yes" design, drawn up to ${top} m above its ${target} m target`);
+        const mark = plotted.find(([l]) => l === `${row.design}: exact peak`);
+        const d = api3[row.design];
+        if (d) expect(mark && mark[1].some((y) => y === d.peak_exact.x1), `${row.design}: the exact peak ${d.peak_exact.x1} m is not marked`);
+      }
+    }
+    await axeClean(p, `machine foundation at ${width} px`);
+    await noOverflow(p, `machine foundation at ${width} px`);
+    await (await p.$("#card-designs")).screenshot({ path: `${shots}/inverse-foundation-${width}.png` });
+    await p.context().close();
+  }
+});
+
+await check("issue 23 items 3, 4: a robust design states its worst case over the user's range (table, pins, Robustness card); pins come back from the link and from local storage", async () => {
+  const p = await newPage(1440, 900);
+  await open(p, "?units=si");
+  await p.check("#des-robust");
+  await p.fill("#des-range-from", "50");
+  await p.fill("#des-range-to", "150");
+  for (const id of ["des-c-er", "des-c-ex", "des-c-hy"]) await p.uncheck(`#${id}`);
+  const body = await sentBody(p, "design", () => p.click("#run-design"));
+  await p.waitForFunction(() => /^Optimum/.test(document.querySelector("#design-table caption").textContent));
+  await idle(p);
+  const d = await api("design", body);
+  const xs = phys.normal_force / phys.k1;   // x_s = N/k1 (docs/api.md)
+  const worstX1 = d.robustness.worst.amplification * d.robustness.worst.fe * xs, worstF = d.robustness.worst.fe * phys.normal_force;
+  const row = (await named(p, "#design-table")).find((r) => r.design === "min-max");
+  expect(close(siValue(row["worst x1 over the force range (exact)"], "m"), worstX1, 1e-4) &&
+         close(siValue(row["worst at force F0"], "N"), worstF, 1e-4), `${JSON.stringify(row)} vs worst ${worstX1} m at ${worstF} N`);
+  const collapses = /collapses to the viscous absorber/.test(row.verdict);
+  expect(collapses === (d.mu === 0) && /viscous absorber/.test(row.verdict), `verdict "${row.verdict}" for μ = ${d.mu}`);
+  // Applied: the Robustness card studies the user's 50–150 % (a spread of 1/0.5 = 2 each way).
+  const study = await sentBody(p, "robustness", () => p.click("#design-table tbody tr:first-child button.apply"));
+  await idle(p);
+  expect(study.force_spread === 2, `force_spread ${study.force_spread}`);
+  await p.waitForFunction(() => /force range/.test(document.getElementById("robust-readout").textContent));
+  const readout = await text(p, "#robust-readout");
+  expect(readout.includes("2.5 kN–7.5 kN"), readout);
+  await redraw(p, "compare", () => p.click("#design-table tbody tr:first-child button.pin"));
+  await redraw(p, "compare", () => p.click("#design-table tbody tr:last-child button.pin"));
+  const pinned = await named(p, "#compare-table");
+  const mmPin = pinned.find((r) => r.design === "min-max");
+  expect(close(siValue(mmPin["worst over its force range (exact)"], "m"), worstX1, 1e-4) && mmPin.k2 === row.k2 && mmPin.c2 === row.c2,
+         `${JSON.stringify(mmPin)} vs worst ${worstX1} m, k2 ${row.k2}, c2 ${row.c2}`);
+  // The link, then local storage, restore the pins.
+  const link = new URL(p.url()).search;
+  expect(/pins=/.test(link), link);
+  const again = await newPage(1440, 900);
+  await open(again, link);
+  await again.waitForFunction(() => document.querySelectorAll("#compare-table tbody tr").length === 2);
+  await idle(again);
+  const restored = await named(again, "#compare-table");
+  await again.context().close();
+  expect(JSON.stringify(restored) === JSON.stringify(pinned), `from the link: ${JSON.stringify(restored)} vs ${JSON.stringify(pinned)}`);
+  await open(p, "?units=si");
+  await p.waitForFunction(() => document.querySelectorAll("#compare-table tbody tr").length === 2);
+  await idle(p);
+  expect(JSON.stringify(await named(p, "#compare-table")) === JSON.stringify(pinned), "not restored from local storage");
+  await axeClean(p, "pins restored");
+  await p.context().close();
+});
+
+await check("issue 23 item 5: the printed report: project fields from the link, the recommendation, every plot's legend, the report on page 1", async () => {
+  const p = await newPage(1440, 900);
+  const who = { "rep-project": "Press hall B foundation", "rep-client": "Acme Presses", "rep-engineer": "J. Doe", "rep-date": "2026-12-19" };
+  await open(p, FOUNDATION_URL + "&" + new URLSearchParams(who));
+  await redraw(p, "designs", () => p.click("#run-inverse"));
+  const chosen = (await named(p, "#design-table")).find((r) => r.design === "exact min-max");
+  await redraw(p, "sim", () => p.click("#design-table tbody tr:nth-child(3) button.apply"));
+  await idle(p);
+  await redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(3) button.pin"));
+  await redraw(p, "compare", () => p.click("#design-table tbody tr:last-child button.pin"));
+  await p.evaluate(() => { window.print = () => { document.body.dataset.printed = "yes"; }; });
+  await p.click("#print-report");
+  await p.waitForSelector("body[data-printed=yes]");
+  const body = await text(p, "#report-body");
+  for (const v of Object.values(who)) expect(body.includes(v), `no "${v}" in the report`);
+  expect(body.includes(`Recommended: the exact min-max design. meets target (exact): ${chosen["meets target (exact)"]}`), body.slice(0, 400));
+  expect(body.includes("Against the viscous baseline"), "no comparison with the viscous baseline");
+  expect(await p.$eval("#report-body tr.chosen th", (th) => th.textContent) === "exact min-max (recommended)", "the chosen row is not marked");
+  await p.emulateMedia({ media: "print" });
+  await p.waitForFunction(() => Object.values(window.ftmdPlots).every((u) => u.width === 680));
+  const legends = await p.$$eval(".plot .u-legend", (ls) => ls.filter((l) => getComputedStyle(l).display === "none").length);
+  expect(legends === 0, `${legends} legends hidden in print`);
+  // The report starts the first page: nothing printed above it.
+  const top = await p.$eval("#report", (el) => el.getBoundingClientRect().top + scrollY);
+  expect(top < 20, `the report starts ${top} px down the first page`);
+  const pdf = await p.pdf({ format: "A4", printBackground: true });
+  writeFileSync(`${shots}/report-foundation.pdf`, pdf);
+  expect(pdf.subarray(0, 4).toString() === "%PDF", "not a PDF");
+  await p.emulateMedia({ media: "screen" });
+  await p.context().close();
 });
 
 // ---- item 1: no horizontal overflow, at three widths, after every action

@@ -6,8 +6,13 @@
     d["omega_a"], d["mu"], d["peak"]["y1"]
 
 Standard library only (Python >= 3.11); numpy arrays in answers when numpy
-is importable.  The fields are those of docs/api.md.
+is importable.  The fields are those of docs/api.md.  Studies (grids of
+requests, resumable, on Dask): ftmd_client.study.
 """
 from .client import ENDPOINTS, Client, FtmdError
 
-__all__ = ["Client", "FtmdError", "ENDPOINTS"]
+# The service's version (FTMD_VERSION_STRING in core/include/ftmd.h, which
+# tests/python/run.sh checks this against).
+__version__ = "0.1.0"
+
+__all__ = ["Client", "FtmdError", "ENDPOINTS", "__version__"]

@@ -9,46 +9,98 @@ from __future__ import annotations
 
 import gzip
 import http.client
+import itertools
 import json
 import os
 import shutil
 import subprocess
+import threading
+import time
 import urllib.parse
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Iterable, Iterator, Mapping
 
 try:  # numpy is optional: without it, answers keep plain lists.
     import numpy
 except ImportError:  # pragma: no cover - depends on the machine
     numpy = None
 
-ENDPOINTS = ("response", "limit-friction", "design", "inverse-design", "simulate")
+ENDPOINTS = ("response", "limit-friction", "design", "inverse-design", "simulate",
+             "robustness")
+
+# The HTTP server's limits (docs/api.md "Limits"): a body, and the lines of
+# one POST /batch.  Batches are cut to stay under both.
+HTTP_MAX_BODY = 1 << 20
+BATCH_MAX_LINES = 10000
 
 # The repository's build/ftmd, used when no binary is named and none is on
 # PATH, so that PYTHONPATH=clients/python works from a built checkout.
 _REPO_BINARY = Path(__file__).resolve().parents[3] / "build" / "ftmd"
 
+# The waits between retries go through this name, so that a test can see
+# them without waiting.
+_sleep = time.sleep
+
 
 class FtmdError(Exception):
-    """A refused request: the RFC 9457 problem the service answered.
+    """Every failure of a request: the RFC 9457 problem the service
+    answered, or one standing for a failed transport.
 
     ``type`` is the problem type ("/problems/invalid-field", ...), ``status``
     the HTTP status (the CLI gives the same), ``detail`` the explanation and
     ``field`` the JSON Pointer of the member at fault (None when no single
     member is).  ``problem`` is the whole problem object.  An HTTP answer
     that is not a problem (a proxy's error page, say) is reported with type
-    "about:blank", as RFC 9457 prescribes for a bare status.
+    "about:blank", as RFC 9457 prescribes for a bare status; a request that
+    got no answer at all (connection refused or lost, the CLI failing or
+    timed out) has type "about:blank", status None and the cause, if any,
+    as ``__cause__``.  ``retry_after`` is the seconds a 503 asked to wait
+    (its Retry-After header), else None.  ``retryable``: sending the request
+    (a pure computation) again may succeed, the server being busy or
+    draining (503) or the connection having failed; never for a 4xx.
     """
 
-    def __init__(self, problem: Mapping[str, Any]):
+    def __init__(self, problem: Mapping[str, Any], retry_after: float | None = None):
         self.problem = dict(problem)
         self.type = self.problem.get("type", "about:blank")
         self.title = self.problem.get("title", "")
         self.status = self.problem.get("status")
         self.detail = self.problem.get("detail", "")
         self.field = self.problem.get("field")
+        self.retry_after = retry_after
+        self.retryable = self.status == 503
         where = f" at {self.field}" if self.field else ""
         super().__init__(f"{self.status} {self.type}{where}: {self.detail}")
+
+    def __reduce__(self):
+        # Rebuilt from the problem, not the message, so that it crosses a
+        # process boundary (a Dask worker's error) as itself.
+        return self.__class__, (self.problem, self.retry_after), self.__dict__
+
+
+def _failure(detail: str, connection: bool = False) -> FtmdError:
+    """No answer: the transport failed (raise it from the cause); over a
+    connection, worth another try."""
+    e = FtmdError({"type": "about:blank", "title": "No answer",
+                   "status": None, "detail": detail})
+    e.retryable = connection
+    return e
+
+
+def _too_large(length: int, limit: int) -> dict:
+    """The problem the server answers for a body over its limit, made here
+    rather than sending a body the server would cut off."""
+    return {"type": "/problems/body-too-large", "title": "Body too large",
+            "status": 413,
+            "detail": f"{length} bytes; the server takes at most {limit}"}
+
+
+def _retry_after(value: str | None) -> float | None:
+    """Retry-After in seconds (its HTTP-date form is not used by ftmd)."""
+    try:
+        return max(0.0, float(value)) if value is not None else None
+    except ValueError:
+        return None
 
 
 def _drop_unset(fields: Mapping[str, Any]) -> dict:
@@ -91,12 +143,22 @@ class Client:
 
     ``arrays``: "numpy" for numpy arrays in answers, "list" for plain lists;
     the default is numpy when it is importable.  ``timeout`` (s) bounds each
-    HTTP exchange or CLI run.  Over HTTP one keep-alive connection is reused;
-    a Client is not meant to be shared between threads.
+    HTTP exchange or CLI run (in a batch, the wait for each answer line).
+    A 503 (the server busy or draining) or a failed connection is sent again
+    up to ``retries`` times, after the Retry-After the server gave, else
+    ``backoff`` seconds doubled at each try; a 4xx never is.  Batches over
+    HTTP are cut under ``max_body`` bytes and ``max_lines`` lines, the
+    server's limits.  Over HTTP one keep-alive connection is reused; a
+    Client is not meant to be shared between threads.  ``threads``: the
+    worker threads of each `ftmd batch` (default: every core), e.g. 1 for
+    one Dask worker a core.
     """
 
     def __init__(self, url: str | None = None, *, binary: str | None = None,
-                 arrays: str | None = None, timeout: float = 300.0):
+                 arrays: str | None = None, timeout: float = 300.0,
+                 retries: int = 5, backoff: float = 0.5,
+                 max_body: int = HTTP_MAX_BODY, max_lines: int = BATCH_MAX_LINES,
+                 threads: int | None = None):
         if arrays is None:
             arrays = "numpy" if numpy is not None else "list"
         if arrays not in ("numpy", "list"):
@@ -105,6 +167,11 @@ class Client:
             raise ValueError('arrays="numpy" needs numpy, which is not importable')
         self.arrays = arrays
         self.timeout = timeout
+        self.retries = retries
+        self.backoff = backoff
+        self.max_body = max_body
+        self.max_lines = max_lines
+        self.threads = threads
         self.url = url
         self._connection: http.client.HTTPConnection | None = None
         if url is None:
@@ -149,12 +216,13 @@ class Client:
 
     def inverse_design(self, *, fe=None, ya=None, xi1=None, criterion=None,
                        xi2=None, physical=None, fe_range=None,
-                       force_range=None, **fields) -> dict:
-        """The smallest absorber that keeps the primary's amplitude at ya."""
+                       force_range=None, margin=None, **fields) -> dict:
+        """The smallest absorber that keeps the primary's amplitude at ya
+        (below (1 - margin) ya, with a margin)."""
         return self.call("inverse-design", _drop_unset(dict(
             fe=fe, ya=ya, xi1=xi1, criterion=criterion, xi2=xi2,
             physical=physical, fe_range=fe_range, force_range=force_range,
-            **fields)))
+            margin=margin, **fields)))
 
     def simulate(self, *, system=None, physical=None, omega=None,
                  frequency_hz=None, periods=None, record_periods=None,
@@ -166,6 +234,17 @@ class Client:
             record_periods=record_periods,
             samples_per_period=samples_per_period, **fields)))
 
+    def robustness(self, *, system=None, physical=None, method=None,
+                   force_spread=None, detuning=None, levels=None,
+                   **fields) -> dict:
+        """The amplification peak/fe of an absorber at force levels
+        fe/force_spread .. fe*force_spread and tunings omega_a (1 +- detuning);
+        method "equivalent" (default) or "time-domain" (exact)."""
+        return self.call("robustness", _drop_unset(dict(
+            system=system, physical=physical, method=method,
+            force_spread=force_spread, detuning=detuning, levels=levels,
+            **fields)))
+
     # ------------------------------------------------------------- generic
     def call(self, endpoint: str, request: Mapping[str, Any]) -> dict:
         """Answers one request (a dict) for endpoint; raises FtmdError."""
@@ -175,9 +254,7 @@ class Client:
     def raw(self, endpoint: str, request: Mapping[str, Any] | bytes | str) -> bytes:
         """The answer's bytes, exactly as the service wrote them (the same
         from the CLI and the server); raises FtmdError on a problem."""
-        if endpoint not in ENDPOINTS:
-            raise ValueError(f"unknown endpoint {endpoint!r}; the endpoints are "
-                             + ", ".join(ENDPOINTS))
+        _check_endpoint(endpoint)
         if isinstance(request, str):
             body = request.encode()
         elif isinstance(request, bytes):
@@ -185,7 +262,7 @@ class Client:
         else:
             body = json.dumps(request, default=_encode, allow_nan=False).encode()
         if self.url is None:
-            return self._run_cli(endpoint, body)
+            return self._retrying(lambda: self._run_cli(endpoint, body))
         return self._post(endpoint, body)
 
     def csv(self, endpoint: str, request: Mapping[str, Any]) -> str:
@@ -195,26 +272,71 @@ class Client:
             raise ValueError(f"{endpoint!r} has no CSV form")
         body = json.dumps(request, default=_encode, allow_nan=False).encode()
         if self.url is None:
-            return self._run_cli(endpoint, body, ["--csv"]).decode()
-        data = self._post(endpoint, body, accept="text/csv")
-        return data.decode()
+            return self._retrying(
+                lambda: self._run_cli(endpoint, body, ["--csv"])).decode()
+        return self._post(endpoint, body, accept="text/csv").decode()
 
     def batch(self, requests: Iterable[tuple[str, Mapping[str, Any]]]) -> list:
         """Answers many requests at once: one (endpoint, request dict) pair
         each.  Returns, in the same order, each answer (as call() would) or,
         for a refused one, its FtmdError (not raised: the others still
-        count).  Without a URL, one `ftmd batch` process on every core;
-        with one, POST /batch, or one request after the other on the
-        keep-alive connection when the server has no /batch."""
-        pairs = list(requests)
-        for endpoint, _ in pairs:
-            if endpoint not in ENDPOINTS:
-                raise ValueError(f"unknown endpoint {endpoint!r}")
-        if self.url is None:
-            lines = self._run_batch(pairs)
-        else:
-            lines = self._post_batch(pairs)
-        return [self._batch_result(line) for line in lines]
+        count).  Through stream(): cut under the server's limits, busy
+        lines sent again."""
+        lines = [{"endpoint": e, "request": r} for e, r in requests]
+        results: list = [None] * len(lines)
+        for position, answer in self.stream(lines):
+            results[position] = self._batch_result(answer)
+        return results
+
+    def stream(self, lines: Iterable[Mapping[str, Any]]) -> Iterator[tuple[int, dict]]:
+        """Answers batch lines (dicts {"endpoint", "request"}, each with an
+        optional "id": docs/api.md "Batches"), yielding (position, answer
+        line) as each answer comes, the answer line the parsed {"status",
+        "body"} object of the contract.  Without a URL, `ftmd batch`
+        processes on every core; with one, POST /batch, in batches under the
+        server's limits (``max_body`` bytes, ``max_lines`` lines: a line over
+        ``max_body`` alone is answered 413 here, unsent), or one request
+        after the other on the keep-alive connection when the server has no
+        /batch.  A line answered 503 (the server busy), and the lines of an
+        exchange that failed, are sent again up to ``retries`` times, so
+        their answers come later than their position; after that a 503 line
+        is yielded as it is and a failed exchange raises FtmdError."""
+        lines = list(lines)
+        for line in lines:
+            _check_endpoint(line.get("endpoint"))
+        encoded = [json.dumps(line, default=_encode, allow_nan=False).encode() + b"\n"
+                   for line in lines]
+        pending = []
+        for position, line in enumerate(encoded):
+            if self.url is not None and len(line) > self.max_body:
+                yield position, {"status": 413,
+                                 "body": _too_large(len(line), self.max_body)}
+            else:
+                pending.append(position)
+        for tries in itertools.count():
+            busy, failure = {}, None
+            for chunk in self._chunks(pending, encoded):
+                done = 0
+                try:
+                    for answer in self._send_lines([encoded[p] for p in chunk]):
+                        position = chunk[done]
+                        done += 1
+                        if answer.get("status") == 503:
+                            busy[position] = answer
+                        else:
+                            yield position, answer
+                except FtmdError as e:
+                    if not e.retryable or tries == self.retries:
+                        raise
+                    failure = e
+                    busy.update((p, None) for p in chunk[done:])
+            if not busy:
+                return
+            if tries == self.retries:
+                yield from sorted(busy.items())
+                return
+            _sleep(self._wait(failure, tries))
+            pending = sorted(busy)
 
     def close(self) -> None:
         if self._connection is not None:
@@ -227,40 +349,130 @@ class Client:
     def __exit__(self, *exc) -> None:
         self.close()
 
+    # -------------------------------------------------------------- retries
+    def _wait(self, e: FtmdError | None, tries: int) -> float:
+        """The server's Retry-After when it gave one, else an exponential
+        backoff."""
+        if e is not None and e.retry_after is not None:
+            return e.retry_after
+        return self.backoff * 2 ** tries
+
+    def _retrying(self, attempt):
+        """attempt(), sent again after a wait while it fails retryably."""
+        for tries in itertools.count():
+            try:
+                return attempt()
+            except FtmdError as e:
+                if not e.retryable or tries == self.retries:
+                    raise
+                _sleep(self._wait(e, tries))
+
+    def _chunks(self, positions: list, encoded: list) -> Iterator[list]:
+        """Runs of positions whose lines fit in one batch."""
+        chunk, size = [], 0
+        for p in positions:
+            if chunk and (len(chunk) == self.max_lines
+                          or (self.url is not None
+                              and size + len(encoded[p]) > self.max_body)):
+                yield chunk
+                chunk, size = [], 0
+            chunk.append(p)
+            size += len(encoded[p])
+        if chunk:
+            yield chunk
+
     # ----------------------------------------------------------- transports
+    def _send_lines(self, lines: list) -> Iterator[dict]:
+        """The answer lines of one batch's lines, in order, as they come."""
+        if self.url is None:
+            yield from self._run_batch(lines)
+            return
+        try:
+            yield from self._post_batch(lines)
+        except FtmdError as e:
+            if e.status != 404:
+                raise
+            # A server without /batch: one request at a time.
+            for line in lines:
+                item = json.loads(line)
+                try:
+                    body = json.loads(self.raw(item["endpoint"], item["request"]))
+                    answer = {"status": 200, "body": body}
+                except FtmdError as refusal:
+                    answer = {"status": refusal.status, "body": refusal.problem}
+                yield ({"id": item["id"], **answer} if "id" in item else answer)
+
     def _run_cli(self, endpoint: str, body: bytes, options=()) -> bytes:
-        done = subprocess.run([self.binary, endpoint, *options], input=body,
-                              capture_output=True, timeout=self.timeout)
+        try:
+            done = subprocess.run([self.binary, endpoint, *options], input=body,
+                                  capture_output=True, timeout=self.timeout)
+        except (OSError, subprocess.TimeoutExpired) as e:
+            raise _failure(f"{self.binary} {endpoint}: {e}") from e
         if done.returncode == 0:
             return done.stdout
         if done.returncode == 1:  # refused: the problem is on stdout
             raise FtmdError(json.loads(done.stdout))
-        raise RuntimeError(f"{self.binary} {endpoint} exited {done.returncode}: "
-                           + done.stderr.decode(errors="replace").strip())
+        raise _failure(f"{self.binary} {endpoint} exited {done.returncode}: "
+                       + done.stderr.decode(errors="replace").strip())
 
-    def _run_batch(self, pairs) -> list:
-        done = subprocess.run([self.binary, "batch"], input=_ndjson(pairs),
-                              capture_output=True, timeout=self.timeout)
-        if done.returncode not in (0, 1):  # 1: some line was refused
-            raise RuntimeError(f"{self.binary} batch exited {done.returncode}: "
-                               + done.stderr.decode(errors="replace").strip())
-        return [json.loads(line) for line in done.stdout.splitlines()]
-
-    def _post_batch(self, pairs) -> list:
+    def _run_batch(self, lines: list) -> Iterator[dict]:
+        """`ftmd batch` over lines, its answers read as they are written;
+        ``timeout`` bounds the wait for each."""
         try:
-            data = self._post("batch", _ndjson(pairs), "application/x-ndjson")
-            return [json.loads(line) for line in data.splitlines()]
-        except FtmdError as e:
-            if e.status != 404:
-                raise
-        answers = []  # a server without /batch: one request at a time
-        for endpoint, request in pairs:
-            try:
-                answers.append({"status": 200, "body": json.loads(
-                    self.raw(endpoint, request))})
-            except FtmdError as e:
-                answers.append({"status": e.status, "body": e.problem})
-        return answers
+            threads = [] if self.threads is None else ["--threads", str(self.threads)]
+            process = subprocess.Popen([self.binary, "batch", *threads], stdin=subprocess.PIPE,
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        except OSError as e:
+            raise _failure(f"{self.binary} batch: {e}") from e
+        feeder = threading.Thread(target=_feed, args=(process.stdin, lines), daemon=True)
+        feeder.start()
+        answered = 0
+        try:
+            while answered < len(lines):
+                watchdog = threading.Timer(self.timeout, process.kill)
+                watchdog.start()
+                try:
+                    line = process.stdout.readline()
+                finally:
+                    watchdog.cancel()
+                if not line:
+                    break
+                answered += 1
+                yield json.loads(line)
+        finally:
+            if answered < len(lines):
+                process.kill()
+            feeder.join()
+            stderr = process.stderr.read().decode(errors="replace").strip()
+            process.wait()
+            process.stdout.close()
+            process.stderr.close()
+        if process.returncode not in (0, 1):  # 1: some line was refused
+            raise _failure(f"{self.binary} batch exited {process.returncode} after "
+                           f"{answered} of {len(lines)} lines: {stderr}")
+
+    def _post_batch(self, lines: list) -> Iterator[dict]:
+        """POST /batch, its answer lines read as the server streams them
+        (uncompressed, so that each comes as soon as it is written)."""
+        reply = self._request("batch", b"".join(lines), {
+            "Content-Type": "application/x-ndjson",
+            "Accept": "application/x-ndjson", "Accept-Encoding": "identity"})
+        if reply.status != 200:
+            raise self._refusal(reply, reply.read())
+        answered = 0
+        try:
+            for line in reply:
+                answered += 1
+                yield json.loads(line)
+        except (OSError, http.client.HTTPException) as e:
+            self.close()
+            raise _failure(f"{self.url}/batch: {e}", connection=True) from e
+        finally:
+            if reply.will_close or answered < len(lines):
+                self.close()
+        if answered < len(lines):
+            raise _failure(f"{self.url}/batch answered {answered} of {len(lines)} lines",
+                           connection=True)
 
     def _batch_result(self, line: Mapping[str, Any]):
         if line["status"] != 200:
@@ -275,50 +487,88 @@ class Client:
                                     timeout=self.timeout)
         return self._connection
 
-    def _exchange(self, path: str, body: bytes, kind: str,
-                  accept: str) -> http.client.HTTPResponse:
+    def _request(self, endpoint: str, body: bytes,
+                 headers: Mapping[str, str]) -> http.client.HTTPResponse:
+        """One POST and its reply's head; a failed transport is FtmdError
+        (from the OSError)."""
+        path = self._parts.path.rstrip("/") + "/" + endpoint
+        reused = self._connection is not None
+        try:
+            try:
+                return self._exchange(path, body, headers)
+            except (http.client.RemoteDisconnected, ConnectionResetError,
+                    BrokenPipeError):
+                if not reused:
+                    raise
+                # The server closed an idle keep-alive connection: the
+                # request (a pure computation) is safe to send again.
+                self.close()
+                return self._exchange(path, body, headers)
+        except (OSError, http.client.HTTPException) as e:
+            self.close()
+            raise _failure(f"POST {self.url}/{endpoint}: {e}", connection=True) from e
+
+    def _exchange(self, path: str, body: bytes,
+                  headers: Mapping[str, str]) -> http.client.HTTPResponse:
         connection = self._connect()
-        connection.request("POST", path, body=body, headers={
-            "Content-Type": kind,
-            "Accept": accept,
-            "Accept-Encoding": "gzip"})
+        try:
+            connection.request("POST", path, body=body, headers=dict(headers))
+        except (BrokenPipeError, ConnectionResetError):
+            # The server stopped reading; it may have said why (a 413)
+            # before closing.
+            return connection.getresponse()
         return connection.getresponse()
 
     def _post(self, endpoint: str, body: bytes,
               kind: str = "application/json", accept: str | None = None) -> bytes:
-        path = self._parts.path.rstrip("/") + "/" + endpoint
+        if len(body) > self.max_body:
+            raise FtmdError(_too_large(len(body), self.max_body))
         accept = accept or kind
+        headers = {"Content-Type": kind, "Accept": accept, "Accept-Encoding": "gzip"}
+        return self._retrying(lambda: self._post_once(endpoint, body, headers))
+
+    def _post_once(self, endpoint: str, body: bytes, headers: Mapping[str, str]) -> bytes:
+        reply = self._request(endpoint, body, headers)
         try:
-            reply = self._exchange(path, body, kind, accept)
-        except (http.client.RemoteDisconnected, ConnectionResetError,
-                BrokenPipeError):
-            # The server closed an idle keep-alive connection: the request
-            # (a pure computation) is safe to send again on a new one.
+            data = reply.read()
+        except (OSError, http.client.HTTPException) as e:
             self.close()
-            reply = self._exchange(path, body, kind, accept)
-        data = reply.read()
+            raise _failure(f"POST {self.url}/{endpoint}: {e}", connection=True) from e
         if reply.getheader("Content-Encoding", "").lower() == "gzip":
             data = gzip.decompress(data)
         if reply.will_close:
             self.close()
-        if reply.status == 200:
-            got = reply.getheader("Content-Type", "").split(";")[0].strip()
-            if got != accept.split(";")[0].strip():
-                # A server that answers another form than asked (one
-                # without CSV answers JSON): not what the caller can use.
-                raise RuntimeError(f"{self.url} answered {got!r}, not {accept!r}")
-            return data
-        kind = reply.getheader("Content-Type", "")
-        if kind.startswith("application/problem+json"):
-            raise FtmdError(json.loads(data))
-        raise FtmdError({"type": "about:blank", "title": reply.reason,
-                         "status": reply.status,
-                         "detail": data.decode(errors="replace")[:500]})
+        if reply.status != 200:
+            raise self._refusal(reply, data)
+        got = reply.getheader("Content-Type", "").split(";")[0].strip()
+        want = headers["Accept"].split(";")[0].strip()
+        if got != want:
+            # A server that answers another form than asked (one without
+            # CSV answers JSON): not what the caller can use.
+            raise _failure(f"{self.url} answered {got!r}, not {want!r}")
+        return data
+
+    def _refusal(self, reply: http.client.HTTPResponse, data: bytes) -> FtmdError:
+        wait = _retry_after(reply.getheader("Retry-After"))
+        if reply.getheader("Content-Type", "").startswith("application/problem+json"):
+            return FtmdError(json.loads(data), wait)
+        return FtmdError({"type": "about:blank", "title": reply.reason,
+                          "status": reply.status,
+                          "detail": data.decode(errors="replace")[:500]}, wait)
 
 
-def _ndjson(pairs) -> bytes:
-    """The lines of `ftmd batch` and POST /batch."""
-    return b"".join(
-        json.dumps({"endpoint": e, "request": r}, default=_encode,
-                   allow_nan=False).encode() + b"\n"
-        for e, r in pairs)
+def _check_endpoint(endpoint: Any) -> None:
+    if endpoint not in ENDPOINTS:
+        raise ValueError(f"unknown endpoint {endpoint!r}; the endpoints are "
+                         + ", ".join(ENDPOINTS))
+
+
+def _feed(pipe, lines: list) -> None:
+    """Writes lines to a child's stdin and closes it; a child that died
+    first leaves the rest unwritten (its exit status tells)."""
+    try:
+        for line in lines:
+            pipe.write(line)
+        pipe.close()
+    except BrokenPipeError:
+        pass

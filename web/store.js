@@ -1,0 +1,81 @@
+/* The page's state, in this one place, and its link to the server: every
+ * request the page sends is made here (through api.js).  Each card keeps
+ * the answer it shows with the inputs it was computed from (`values`, and
+ * their `model`), and the key of those inputs, so that it can say when the
+ * form no longer matches it.  No DOM. */
+import {post} from './api.js';
+import {conversion, r9} from './model.js';
+
+export const state = {
+    response: null,        /* {answer, model, values} of the last /response */
+    exact: null,           /* {answer, indices} of the last exact check */
+    sim: null,             /* {answer, model, values} */
+    atUser: false,         /* the time-history frequency was chosen by the user */
+    designs: null,         /* {kind, rows, entries, first, curves, model, values, reading} */
+    pins: [],              /* [{label, request, exact}]: plain data */
+    compare: null,         /* {answers, model, values, reading} */
+    robust: null,          /* {study, source, model, values} */
+    applied: null,         /* the name of the design applied last */
+    appliedDesign: null,   /* {system, robustness} of that design */
+    version: null,
+    fresh: {},             /* card name -> key of the inputs it shows */
+};
+
+/* ---- keys: what each card was computed from ---------------------------- */
+
+export const CARDS = ['response', 'mulim', 'sim', 'designs', 'compare', 'robust'];
+const roundAll = (o) => JSON.stringify(o, (k, v) => r9(v));
+const keys = {
+    response: (m) => roundAll({request: m.request, range: m.rangeRequest, method: m.method}),
+    sim: (m) => roundAll({request: m.request, at: m.atRequest}),
+    designs: (m) => (state.designs ? designKey(state.designs.kind, m) : null),
+    compare: (m) => roundAll({range: m.rangeRequest, pins: state.pins.map((p) => p.request)}),
+    robust: (m) => roundAll({request: m.request}),
+};
+keys.mulim = keys.response;
+const designKey = (kind, m) => roundAll({kind, runs: m.designs[kind].bodies});
+export const keyOf = (name, m) => keys[name](m);
+export function setFresh(name, m) { state.fresh[name] = keys[name](m); }
+export const isStale = (name, m) => state.fresh[name] != null && state.fresh[name] !== keys[name](m);
+
+/* The response card's answer when it was computed from the system of
+ * model M: the server's reading of that system, or null. */
+export function readingOf(m) {
+    const r = state.response;
+    return r && JSON.stringify(r.model.request) === JSON.stringify(m.request) ? r.answer : null;
+}
+
+/* ---- requests ---------------------------------------------------------- */
+
+export const response = (m) => post('response', Object.assign({}, m.request, m.rangeRequest, {method: m.method}));
+export const simulate = (m) => post('simulate', Object.assign({}, m.request, m.atRequest));
+/* The time-domain response at the chosen frequencies of an answer A. */
+export function exact(m, a, indices) {
+    const freqs = m.si ? {frequency_hz: indices.map((i) => a.frequency_hz[i])} : {omega: indices.map((i) => a.omega[i])};
+    return post('response', Object.assign({}, m.request, freqs, {method: 'time-domain'}));
+}
+export const design = (kind, body, opts) => post(kind === 'design' ? 'design' : 'inverse-design', body, opts);
+/* The responses of the systems REQUESTS over the model's range, by METHOD
+ * (equivalent unless given). */
+export const curves = (requests, m, method) => Promise.all(requests.map((r) => post('response',
+    Object.assign({}, r, m.rangeRequest, {method: method || 'equivalent'}))));
+/* The server's reading of the model's system: {answer, ids} (model.js, conversion). */
+export async function convert(m) {
+    const c = conversion(m);
+    return {answer: await post('response', c.request), ids: c.ids};
+}
+export const version = () => fetch('/openapi.json').then((r) => r.json()).then((o) => o.info.version);
+
+/* The server's robustness study (POST /robustness) of the system of
+ * SOURCE, an answer: SI when it was (its physical echo), else its system.
+ * The amplification peak x1 / (F0/k1) at 9 force levels fe/SPREAD ..
+ * SPREAD fe (4 unless given) and 9 detunings of ωa within ±10 %;
+ * unbounded (null) is Infinity. */
+export async function robustnessStudy(source, spread) {
+    const a = await post('robustness', Object.assign(source.physical ? {physical: source.physical} : {system: source.system},
+                                                     spread ? {force_spread: spread} : {}));
+    const unbounded = (x) => (x === null ? Infinity : x);
+    return {levels: a.force.fe, force: a.force.amplification.map(unbounded),
+            detunings: a.detuning.change, detune: a.detuning.amplification.map(unbounded),
+            design: (a.force.fe.length - 1) / 2}; /* the middle level is the system sent */
+}

@@ -1,0 +1,94 @@
+/* Refusals next to their field: the API's (a Problem's JSON Pointer
+ * `field` names the input) and the page's own. */
+import {parseNumber} from './format.js';
+import {$} from './view-cards.js';
+
+export function clearErrors(scope) {
+    for (const el of scope.querySelectorAll('.field-error')) el.remove();
+    for (const el of scope.querySelectorAll('[aria-invalid]')) {
+        el.removeAttribute('aria-invalid');
+        el.removeAttribute('aria-describedby');
+    }
+    for (const el of scope.querySelectorAll('p.error')) el.textContent = '';
+}
+/* The enabled input whose data-ptr lists the pointer, searched in the
+ * scopes in order; failing an exact match, the longest listed prefix
+ * (/omega/3 -> /omega). */
+export function inputFor(pointer, scopes) {
+    for (const scope of scopes) {
+        let best = null, bestLen = -1;
+        for (const el of scope.querySelectorAll('[data-ptr]')) {
+            if (el.disabled) continue;
+            for (const p of el.dataset.ptr.split(' ')) {
+                if (p === pointer) return el;
+                if (pointer.startsWith(p + '/') && p.length > bestLen) {
+                    best = el; bestLen = p.length;
+                }
+            }
+        }
+        if (best) return best;
+    }
+    return null;
+}
+export function markField(input, text) {
+    const id = input.id + '-error';
+    const old = document.getElementById(id);
+    if (old) { old.textContent += '; ' + text; return; }
+    const msg = document.createElement('span');
+    msg.className = 'field-error';
+    msg.id = id;
+    msg.setAttribute('role', 'alert');
+    msg.textContent = text;
+    input.setAttribute('aria-invalid', 'true');
+    input.setAttribute('aria-describedby', id);
+    input.closest('.field').appendChild(msg);
+}
+/* A time-domain request over the server's budget is a matter of the
+ * number of points: say how many would do. */
+function budgetAdvice(p) {
+    if (p.type !== '/problems/too-large' || $('method').value !== 'time-domain') return null;
+    if (!/^\/(omega|frequency_hz|periods)/.test(p.field || '')) return null;
+    const points = parseNumber($('points').value) || 0;
+    const steps = /needs ([0-9.e+]+) integration steps, over the limit of ([0-9.e+]+)/.exec(p.detail || '');
+    const most = /at most (\d+) frequencies/.exec(p.detail || '');
+    let fit = most ? Number(most[1]) : null;
+    if (steps) fit = Math.max(2, Math.floor(0.95 * points * Number(steps[2]) / Number(steps[1])));
+    return {input: $('points'), text: `too much computation for the time-domain method: use at most ${fit} points ` +
+            `(or the equivalent method)`};
+}
+/* ERR next to the input its pointer names in SCOPES, else in FALLBACK. */
+export function showError(err, scopes, fallback) {
+    if (err.name === 'AbortError') return;
+    const p = err.problem || {detail: String(err.message || err)};
+    const advice = budgetAdvice(p);
+    if (advice) { markField(advice.input, advice.text); return; }
+    const text = p.detail || p.title;
+    const input = p.field ? inputFor(p.field, scopes) : null;
+    if (!input) {
+        fallback.textContent = text + (p.field ? ' (' + p.field + ')' : '');
+        return;
+    }
+    markField(input, text);
+}
+/* The page's own refusals, [id, message]. */
+export function showLocalErrors(errors) {
+    for (const [id, text] of errors) markField($(id), text);
+}
+/* Plausibility notes ([id, text], model.js): beside their field, not
+ * refusals; those of a previous reading go. */
+export function showNotes(notes) {
+    for (const el of document.querySelectorAll('.field-note')) {
+        const input = $(el.id.replace(/-note$/, ''));
+        if (input.getAttribute('aria-describedby') === el.id) input.removeAttribute('aria-describedby');
+        el.remove();
+    }
+    for (const [id, text] of notes) {
+        const input = $(id);
+        const note = document.createElement('span');
+        note.className = 'field-note';
+        note.id = id + '-note';
+        note.textContent = 'Check: ' + text;
+        if (!input.hasAttribute('aria-describedby')) input.setAttribute('aria-describedby', note.id);
+        input.closest('.field').appendChild(note);
+    }
+}

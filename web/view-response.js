@@ -1,0 +1,91 @@
+/* The frequency response card (with its exact check and range guard) and
+ * the limit friction card, drawn from one /response answer. */
+import {eng} from './format.js';
+import {harmonic} from './derive.js';
+import {view} from './units.js';
+import {$} from './view-cards.js';
+import {COLORS, clickPicks, draw, showValue, splitByRegime} from './view-plots.js';
+
+/* RESPONSE {answer, model} and the EXACT check {answer, indices} (or
+ * null), in SI or not; a click on the plot calls ONPICK with the
+ * frequency under the cursor. */
+export function renderResponse(response, exact, si, onPick) {
+    if (!response) return;
+    const a = response.answer, v = view(si, a);
+    if (!v) return;
+    const x = v.of(a, 'omega'), y1 = v.of(a, 'y1');
+    const split = splitByRegime(y1, a.regime);
+    const L = v.lenName;
+    const series = [
+        {label: `${L(2)} absorber`, stroke: COLORS.y2, width: 1, unit: v.u.len},
+        {label: `${L(1)} without FTMD`, stroke: COLORS.none, dash: [2, 4], unit: v.u.len},
+        {label: `${L(1)} with FTMD, stick (solid)`, stroke: COLORS.stick, unit: v.u.len},
+        {label: `${L(1)} with FTMD, slip (dashed)`, stroke: COLORS.slip, dash: [8, 4], unit: v.u.len},
+        {label: 'stroke |x2 − x1|', stroke: COLORS.stroke, dash: [4, 2], width: 1.5, unit: v.u.len},
+        {label: 'friction force', stroke: COLORS.force, dash: [12, 3, 2, 3], width: 1.5, scale: 'F', unit: v.u.force},
+    ];
+    const data = [x, v.of(a, 'y2'), v.of(a, 'y1_uncontrolled'), split.stick, split.slip,
+                  v.of(a, 'stroke'), v.of(a, 'friction_force')];
+    const scales = [{key: 'F', label: 'friction force', unit: v.u.force}];
+    if ($('accel').checked) {
+        series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], width: 2, scale: 'A', unit: v.u.acc});
+        data.push(x.map((f, i) => harmonic(v.angular(f), y1[i])));
+        scales.push({key: 'A', label: 'acceleration', unit: v.u.acc});
+    }
+    if (exact) {
+        const pts = x.map(() => null), ex = v.of(exact.answer, 'y1');
+        exact.indices.forEach((idx, j) => { pts[idx] = ex[j]; });
+        series.push({label: `${L(1)} exact (time domain)`, stroke: COLORS.exact, width: 0, unit: v.u.len,
+                     paths: () => null, points: {show: true, size: 7, fill: COLORS.exact}});
+        data.push(pts);
+    }
+    /* The uncontrolled resonance is ~1/(2 ξ1) times higher: clip it
+     * above the curves with the absorber so that those stay readable. */
+    const top = Math.max(...[1, 3, 4, 5].flatMap((j) => data[j].filter((y) => y != null)));
+    draw('response', {label: v.xLabel, unit: v.u.freq}, series, data,
+         {amplitude: true, yLabel: 'amplitude', yUnit: v.u.len, scales, hooks: {ready: [clickPicks(onPick)]}, yMax: 1.15 * top});
+    const pk = a.peak;
+    $('peak').textContent = `Peak ${L(1)} = ${showValue(v.of(pk, 'y1'), v.u.len)} at ${v.freqName} = ` +
+        `${showValue(v.of(pk, 'omega'), v.u.freq)} (${a.method} method)` +
+        (v.si ? `; |Y1| = ${eng(pk.y1, '')}, ω = ${eng(pk.omega, '')}.` : '.') +
+        ` Largest stroke ${showValue(Math.max(...v.of(a, 'stroke')), v.u.len)}` +
+        (v.si ? `; slip force μN = ${showValue(v.force(a.system.mu), 'N')}.` : `; slip force μ = ${eng(a.system.mu, '')}.`);
+    renderExactReadout(response, exact, si);
+    rangeGuard(a, v);
+    renderMulim(a, v);
+}
+
+function renderExactReadout(response, exact, si) {
+    if (!exact || !response) { $('exact-readout').textContent = ''; return; }
+    const a = response.answer, ex = exact.answer, v = view(si, ex);
+    if (!v) return;
+    const diff = (ex.peak.y1 / a.peak.y1 - 1) * 100;
+    const bad = ex.converged.filter((c) => !c).length;
+    $('exact-readout').textContent = `Exact check (time domain, ${exact.indices.length} points): largest sampled ` +
+        `${v.lenName(1)} = ${showValue(v.of(ex.peak, 'y1'), v.u.len)} at ${v.freqName} = ` +
+        `${showValue(v.of(ex.peak, 'omega'), v.u.freq)}, ${diff >= 0 ? '+' : ''}${diff.toFixed(1)} % ` +
+        `against the ${a.method} peak` + (bad ? `; ${bad} points did not converge.` : '.');
+}
+
+/* Range guard: a sampled maximum on the first or last point means the
+ * true peak may lie outside the range. */
+function rangeGuard(a, v) {
+    let top = 0;
+    a.y1.forEach((y, i) => { if (y > a.y1[top]) top = i; });
+    const edge = top === 0 ? 'lower' : top === a.y1.length - 1 ? 'upper' : null;
+    $('range-guard').hidden = !edge;
+    if (!edge) return;
+    $('range-guard-text').textContent = `The highest point lies on the ${edge} edge of the range ` +
+        `(${v.freqName} = ${showValue(v.of(a, 'omega')[top], v.u.freq)}): the true peak may lie outside it, ` +
+        'so the peak shown is only a lower bound.';
+    $('widen').dataset.edge = edge;
+}
+
+function renderMulim(a, v) {
+    const lim = splitByRegime(a.mu_limit, a.regime);
+    draw('mulim', {label: v.xLabel, unit: v.u.freq}, [
+        {label: 'μ (chosen)', stroke: COLORS.mu, dash: [6, 4], unit: ''},
+        {label: 'μlim, stick (solid)', stroke: COLORS.stick, unit: ''},
+        {label: 'μlim, slip (dashed)', stroke: COLORS.slip, dash: [8, 4], unit: ''},
+    ], [v.of(a, 'omega'), a.omega.map(() => a.system.mu), lim.stick, lim.slip], {yLabel: 'μ'});
+}
