@@ -113,6 +113,19 @@ static void emit_indices(fapi_out *o, const ftmd_point *pt, size_t n)
     }
 }
 
+/* The primary's absolute acceleration, answered with a load member: with a
+ * base load y1 is relative to the ground, and comfort limits are on it. */
+static void emit_accelerations(fapi_out *o, const fapi_input *in,
+                               const ftmd_point *pt)
+{
+    fapi_out_numbers(o, o->root, "acceleration", &pt->acceleration, in->n,
+                     sizeof *pt, 1, FAPI_FINITE);
+    if (in->physical)
+        fapi_out_numbers(o, o->root, "acceleration_m_s2", &pt->acceleration,
+                         in->n, sizeof *pt, fapi_input_acceleration_unit(in),
+                         FAPI_FINITE);
+}
+
 static void emit(fapi_out *o, const fapi_input *in, const ftmd_point *pt,
                  const int *converged, const ftmd_peak *peak)
 {
@@ -137,6 +150,8 @@ static void emit(fapi_out *o, const fapi_input *in, const ftmd_point *pt,
         fapi_out_numbers(o, o->root, "friction_force_n", &pt->friction_force,
                          n, st, in->phys.normal_force, FAPI_FINITE);
     }
+    if (in->has_load)
+        emit_accelerations(o, in, pt);
     fapi_out_regimes(o, o->root, "regime", &pt->regime, n, st);
     fapi_out_numbers(o, o->root, "mu_limit", &pt->mu_limit, n, st, 1,
                      FAPI_NULL_IF_INFINITE);

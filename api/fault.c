@@ -30,6 +30,8 @@ static void core_pointer(const fapi_input *in, const char *name, char *dst,
         return;
     if (!strcmp(name, "omega") && in->freq_name) {
         fapi_pointer(dst, cap, "", in->freq_name);
+    } else if (!strcmp(name, "fe") && in->load_member) {
+        fapi_pointer(dst, cap, "/load", in->load_member);
     } else if (json_object_get(in->echo, name)) {
         fapi_pointer(dst, cap, "", name);
     } else if (child) {

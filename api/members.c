@@ -26,7 +26,7 @@
 /* ---- the system, nondimensional or SI */
 
 #define DOC_R "Mass ratio m2/m1."
-#define DOC_FE "Force ratio F0/N."
+#define DOC_FE "Force ratio F0/N; with the force load (the default) only."
 #define DOC_XI1 "Primary damping ratio."
 #define DOC_MU "Friction coefficient."
 #define DOC_M1 "Primary mass, kg."
@@ -34,7 +34,7 @@
 #define DOC_C1 "Primary damping, N s/m."
 #define DOC_M2 "Absorber mass, kg."
 #define DOC_NORMAL "Normal force on the contact, N."
-#define DOC_FORCE "Forcing amplitude F0, N."
+#define DOC_FORCE "Forcing amplitude F0, N; with the force load (the default) only."
 
 /* mu last: limit-friction may leave it out, so it is read apart. */
 const fapi_member fapi_members_system[] = {
@@ -42,7 +42,7 @@ const fapi_member fapi_members_system[] = {
     STORED(ftmd_system, omega_a, FAPI_REQUIRED, "Tuning ratio omega2/omega1."),
     STORED(ftmd_system, xi1, FAPI_DEFAULT, DOC_XI1),
     STORED(ftmd_system, xi2, FAPI_DEFAULT, "Absorber damping ratio."),
-    STORED(ftmd_system, fe, FAPI_REQUIRED, DOC_FE),
+    STORED(ftmd_system, fe, FAPI_OPTIONAL, DOC_FE),
     NUMBER("mu", FAPI_OPTIONAL, 0, DOC_MU),
     END};
 
@@ -54,8 +54,38 @@ const fapi_member fapi_members_physical[] = {
     STORED(ftmd_physical, k2, FAPI_REQUIRED, "Absorber stiffness, N/m."),
     STORED(ftmd_physical, c2, FAPI_DEFAULT, "Absorber damping, N s/m."),
     STORED(ftmd_physical, normal_force, FAPI_REQUIRED, DOC_NORMAL),
-    STORED(ftmd_physical, force, FAPI_REQUIRED, DOC_FORCE),
+    STORED(ftmd_physical, force, FAPI_OPTIONAL, DOC_FORCE),
     NUMBER("mu", FAPI_OPTIONAL, 0, DOC_MU),
+    END};
+
+/* ---- the load (load.c): the kind and one amplitude member for it */
+
+static const char *const load_kinds[] = {"force", "unbalance", "base", NULL};
+#define DOC_LOAD_KIND                                                         \
+    "force: F0 cos(Omega t) on the primary (system.fe / physical.force); "     \
+    "unbalance: a rotating unbalance, a force growing with Omega^2; base: "    \
+    "harmonic ground motion driving both masses (y1 is then relative to "     \
+    "the ground)."
+
+const fapi_member fapi_members_load[] = {
+    CHOICE("kind", load_kinds, DOC_LOAD_KIND),
+    NUMBER("fe1", FAPI_OPTIONAL, 0,
+           "unbalance: the force ratio at omega = 1 (fe = fe1 omega^2)."),
+    NUMBER("acceleration", FAPI_OPTIONAL, 0,
+           "base: the ground acceleration amplitude, m1 A / N."),
+    NUMBER("displacement", FAPI_OPTIONAL, 0,
+           "base: the ground displacement amplitude, D / x_s (an "
+           "acceleration growing with omega^2)."),
+    END};
+
+const fapi_member fapi_members_physical_load[] = {
+    CHOICE("kind", load_kinds, DOC_LOAD_KIND),
+    NUMBER("unbalance", FAPI_OPTIONAL, 0,
+           "unbalance: m_u e, kg m (F = m_u e Omega^2)."),
+    NUMBER("acceleration", FAPI_OPTIONAL, 0,
+           "base: the ground acceleration amplitude, m/s^2."),
+    NUMBER("displacement", FAPI_OPTIONAL, 0,
+           "base: the ground displacement amplitude, m."),
     END};
 
 /* ---- frequencies and force levels */
@@ -79,7 +109,10 @@ const fapi_member fapi_members_force_range[] = {
     OBJECT("system", FAPI_OPTIONAL, system,                                    \
            "The nondimensional system (give system or physical)."),            \
         OBJECT("physical", FAPI_OPTIONAL, physical,                            \
-               "The system in SI units (give system or physical).")
+               "The system in SI units (give system or physical)."),           \
+        OBJECT("load", FAPI_OPTIONAL, "Load",                                  \
+               "The harmonic load (default: the force system.fe); its "        \
+               "members are SI (PhysicalLoad) with physical.")
 #define FREQUENCY_MEMBERS                                                     \
     FREQUENCIES("omega", "Nondimensional frequencies omega/omega1 (give "      \
                          "omega or frequency_hz)."),                           \
@@ -226,6 +259,8 @@ const fapi_schema fapi_schemas[] = {
     {"PhysicalParameters", fapi_members_physical},
     {"FrequencyRange", fapi_members_frequency_range},
     {"ForceRange", fapi_members_force_range},
+    {"Load", fapi_members_load},
+    {"PhysicalLoad", fapi_members_physical_load},
     {"ResponseRequest", fapi_members_response},
     {"LimitFrictionRequest", fapi_members_limit},
     {"SimulateRequest", fapi_members_simulate},

@@ -14,6 +14,11 @@ static const ftmd_range api_ranges[] = {
     {"force_spread", 1, 1000, 0, 0, ""},
     {"detuning", 0, 0.5, 0, 0, ""},
     {"levels", 3, 101, 0, 0, ""},
+    /* the load's amplitudes; the core bounds the fe they make */
+    {"fe1", 0, INFINITY, 1, 1, ""},
+    {"acceleration", 0, INFINITY, 1, 1, ""},
+    {"displacement", 0, INFINITY, 1, 1, ""},
+    {"unbalance", 0, INFINITY, 1, 1, "kg m"},
 };
 
 const ftmd_range *fapi_range_of(const char *name)

@@ -13,12 +13,30 @@ int fapi_input_physical(fapi_input *in, const ftmd_physical *p,
                         fapi_fault *fault)
 {
     ftmd_error err;
+    ftmd_load load = in->sys.load;
     in->physical = 1;
     in->phys = *p;
     if (ftmd_physical_to_system(p, &in->sys, &err))
         return fapi_core_fault(in, &err, fault);
+    in->sys.load = load;
     in->omega1 = ftmd_physical_omega1(p);
     in->length = ftmd_physical_length(p);
+    return 0;
+}
+
+/* fe (in SI: force) is the force load's amplitude: required with it, and
+ * refused beside another load, which gives its own. */
+static int force_member(fapi_fields *f, const fapi_input *in, const char *name)
+{
+    int given = fapi_field_has(f, name);
+    double unused;
+    if (in->sys.load == FTMD_LOAD_FORCE)
+        return given ? 0 : fapi_field_number(f, name, &unused);
+    if (given)
+        return fapi_field_fail(f, name,
+                               "not with a load other than the force: "
+                               "load/%s gives the amplitude",
+                               in->load_member);
     return 0;
 }
 
@@ -35,17 +53,27 @@ int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu)
         return fapi_field_fail(top, "system",
                                "missing; give system (nondimensional) or "
                                "physical (SI units)");
+    in->physical = phys;
+    if (fapi_input_load(top, in))
+        return -1;
     if (phys) {
-        ftmd_physical p;
+        ftmd_physical p = {0};
         if (fapi_fields_child(top, "physical", fapi_members_physical, &f) ||
-            fapi_fields_numbers(&f, &p) || fapi_field_mu(&f, mu, &p.mu))
+            fapi_fields_numbers(&f, &p) || force_member(&f, in, "force") ||
+            fapi_field_mu(&f, mu, &p.mu))
             return -1;
         in->has_mu = fapi_field_has(&f, "mu");
+        p.force = fapi_load_force(in, &p);
         return fapi_input_physical(in, &p, top->fault);
     }
+    ftmd_load load = in->sys.load;
     if (fapi_fields_child(top, "system", fapi_members_system, &f) ||
-        fapi_fields_numbers(&f, &in->sys) || fapi_field_mu(&f, mu, &in->sys.mu))
+        fapi_fields_numbers(&f, &in->sys) || force_member(&f, in, "fe") ||
+        fapi_field_mu(&f, mu, &in->sys.mu))
         return -1;
+    in->sys.load = load;
+    if (load != FTMD_LOAD_FORCE)
+        in->sys.fe = in->load_amplitude;
     in->has_mu = fapi_field_has(&f, "mu");
     if (ftmd_system_validate(&in->sys, &err))
         return fapi_core_fault(in, &err, top->fault);

@@ -16,8 +16,11 @@
 typedef struct {
     json_t *echo; /* the normalized request (owned by the request) */
 
-    ftmd_system sys;
+    ftmd_system sys;     /* sys.load and sys.fe from the load (load.c) */
     int has_mu;          /* limit-friction: mu given */
+    int has_load;        /* the request has a load member */
+    const char *load_member; /* its amplitude member, NULL for the force */
+    double load_amplitude;   /* its value as given */
     int physical;        /* 1: given in SI units; then phys and the scales */
     ftmd_physical phys;  /* SI inputs (placeholders where a design has none) */
     double omega1;       /* ω1 = √(k1/m1), rad/s */
@@ -75,6 +78,16 @@ int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu);
 int fapi_input_frequencies(fapi_fields *top, fapi_input *in);
 /* Reads one frequency number, "omega" or "frequency_hz", into in->omega[0]. */
 int fapi_input_frequency(fapi_fields *top, fapi_input *in);
+/* ---- load.c: the load member */
+
+/* Reads "load" of top (absent: the force) into in->sys.load and the
+ * amplitude; in->physical must be set. */
+int fapi_input_load(fapi_fields *top, fapi_input *in);
+/* The force in N at ω1 an SI load stands for (p->force for the force). */
+double fapi_load_force(const fapi_input *in, const ftmd_physical *p);
+
+/* m/s² per unit of nondimensional acceleration, N/m1 (= ω1² x_s). */
+double fapi_input_acceleration_unit(const fapi_input *in);
 /* Hz per unit of nondimensional frequency, ω1/(2π). */
 double fapi_input_hz(const fapi_input *in);
 

@@ -15,6 +15,13 @@ void fapi_out_inputs(fapi_out *o, const fapi_input *in)
     if (in->physical)
         fapi_out_copy(o, o->root, "physical",
                       json_object_get(in->echo, "physical"));
+    if (in->has_load)
+        fapi_out_copy(o, o->root, "load", json_object_get(in->echo, "load"));
+}
+
+double fapi_input_acceleration_unit(const fapi_input *in)
+{
+    return in->phys.normal_force / in->phys.m1;
 }
 
 void fapi_out_frequencies(fapi_out *o, const fapi_input *in)

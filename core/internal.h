@@ -27,6 +27,25 @@ static inline double ftmdi_min2(double a, double b)
     return a < b ? a : b;
 }
 
+/* The load's drive of the absorber's equation per unit of the primary's
+ * (physics.md §7): 1 for a base load, which drives both masses by their
+ * inertia, else 0. */
+static inline double ftmdi_load_share(const ftmd_system *s)
+{
+    return s->load == FTMD_LOAD_BASE || s->load == FTMD_LOAD_BASE_DISPLACEMENT;
+}
+
+/* The equivalent-damping phasors Y1, Y2 of s at omega for any load (the
+ * larger slip root, else the stuck phasor; response.c), and the primary's
+ * absolute acceleration amplitude. */
+typedef struct {
+    double y1_re, y1_im, y2_re, y2_im;
+    double acceleration;
+} ftmdi_phasors;
+
+void ftmdi_equivalent_phasors(const ftmd_system *s, double omega,
+                              ftmdi_phasors *out);
+
 /* Fills *err (which may be NULL) and returns code, so that a refusal is one
  * statement: `return ftmdi_fail(err, FTMD_EINVAL, "mu", "must be >= 0");`. */
 ftmd_status ftmdi_fail(ftmd_error *err, ftmd_status code, const char *field,

@@ -119,7 +119,18 @@ ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err)
     ftmd_status st = FTMD_OK;
     for (size_t i = 0; i < SYSTEM_PARAMS && !st; i++)
         st = ftmdi_check_param(system_value(s, i), system_params[i], err);
+    if (!st && (unsigned)s->load > FTMD_LOAD_BASE_DISPLACEMENT)
+        return ftmdi_fail(err, FTMD_EINVAL, "load",
+                          "must be force, unbalance, base or base "
+                          "displacement");
     return st;
+}
+
+double ftmd_load_amplitude(const ftmd_system *s, double omega)
+{
+    int grows = s->load == FTMD_LOAD_UNBALANCE ||
+                s->load == FTMD_LOAD_BASE_DISPLACEMENT;
+    return grows ? s->fe * omega * omega : s->fe;
 }
 
 ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err)

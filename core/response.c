@@ -1,5 +1,6 @@
 /* Steady-state response by equivalent viscous damping (physics.md §2), the
  * limit friction coefficient and the resonances (§4). */
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -24,14 +25,32 @@ FTMD_INLINE double uncontrolled_modulus2(const ftmd_system *s, double omega)
     return modulus2(1 - omega * omega, 2 * s->xi1 * omega);
 }
 
+/* The stuck system is the SDOF of mass 1 + r driven by p (1 + r β), β the
+ * load's share (physics.md §7). */
 double ftmd_stuck_amplitude(const ftmd_system *s, double omega)
 {
-    return s->fe / sqrt(stuck_modulus2(s, omega));
+    double drive = ftmd_load_amplitude(s, omega) * (1 + s->r * ftmdi_load_share(s));
+    return drive / sqrt(stuck_modulus2(s, omega));
+}
+
+/* The stuck absorber's absolute acceleration amplitude |ω² Ys + β p|,
+ * = p |ω²(1 − β) + β(1 + 2iξ1ω)| / |stuck denominator|; the contact must
+ * transmit r times it (Eq 16). */
+static double stuck_acceleration(const ftmd_system *s, double omega)
+{
+    double w2 = omega * omega, beta = ftmdi_load_share(s);
+    if (beta == 0)
+        return w2 * ftmd_stuck_amplitude(s, omega);
+    double re = w2 * (1 - beta) + beta, im = 2 * beta * s->xi1 * omega;
+    return ftmd_load_amplitude(s, omega) *
+           sqrt(modulus2(re, im) / stuck_modulus2(s, omega));
 }
 
 double ftmd_mu_limit(const ftmd_system *s, double omega)
 {
-    return s->r * omega * omega * ftmd_stuck_amplitude(s, omega);
+    if (ftmdi_load_share(s) == 0) /* the paper's Eq 16, rounded as ever */
+        return s->r * omega * omega * ftmd_stuck_amplitude(s, omega);
+    return s->r * stuck_acceleration(s, omega);
 }
 
 double ftmd_friction_margin(const ftmd_system *s, double omega)
@@ -46,7 +65,16 @@ double ftmd_friction_force(const ftmd_system *s, double omega)
 
 double ftmd_uncontrolled_amplitude(const ftmd_system *s, double omega)
 {
-    return s->fe / sqrt(uncontrolled_modulus2(s, omega));
+    return ftmd_load_amplitude(s, omega) / sqrt(uncontrolled_modulus2(s, omega));
+}
+
+/* |F|, the drive of the relative motion: Z = F/(d0 + d1 ce) with
+ * F = p (1 + β P/ω²), P = 1 − ω² + 2iξ1ω (physics.md §7); fe for a force. */
+static double slip_drive(const ftmd_system *s, double omega)
+{
+    double w2 = omega * omega, beta = ftmdi_load_share(s);
+    double re = 1 + beta * (1 - w2) / w2, im = beta * 2 * s->xi1 * omega / w2;
+    return ftmd_load_amplitude(s, omega) * modulus(re, im);
 }
 
 /* The slipping system's denominator d0 + d1·ce at omega (physics.md §2),
@@ -135,7 +163,7 @@ static int undamped_slip_unbounded(const ftmd_system *s)
         slip_terms t;
         slip_terms_at(s, res.theta[i], &t);
         double friction = modulus(t.d1r, t.d1i) * t.k;
-        if (s->mu < res.mu_limit[i] && friction < s->fe)
+        if (s->mu < res.mu_limit[i] && friction < slip_drive(s, res.theta[i]))
             return 1;
     }
     return 0;
@@ -164,6 +192,7 @@ typedef struct {
     double z[RESPONSE_BLOCK];
     double y1[RESPONSE_BLOCK], y2[RESPONSE_BLOCK];
     double mu_limit[RESPONSE_BLOCK], y1_uncontrolled[RESPONSE_BLOCK];
+    double acceleration[RESPONSE_BLOCK];
     long long slip[RESPONSE_BLOCK], ambiguous[RESPONSE_BLOCK];
     long long unbounded[RESPONSE_BLOCK];
 } response_block;
@@ -215,9 +244,96 @@ static void response_block_at(const ftmd_system *s,
     }
 }
 
-static ftmd_status block_point(const response_block *b, size_t i, double mu,
-                               ftmd_point *out)
+/* The equivalent phasors for any load, in complex arithmetic: Z =
+ * F/(d0 + d1 ce) with F of slip_drive, then from the absorber's equation
+ * Y2 = −(D Z + β p)/ω², Y1 = Z + Y2; stuck, Y1 = Y2 = p (1 + rβ)/(1 −
+ * (1+r)ω² + 2iξ1ω) (physics.md §7). */
+typedef struct {
+    double complex y1, y2;
+    double z, mu_limit;
+    int slip, ambiguous;
+} load_phasors;
+
+static load_phasors load_phasors_at(const ftmd_system *s, double omega)
 {
+    double w2 = omega * omega, beta = ftmdi_load_share(s);
+    double load = ftmd_load_amplitude(s, omega);
+    slip_terms t;
+    slip_terms_at(s, omega, &t);
+    slip_quadratic q = slip_quadratic_of(&t, slip_drive(s, omega));
+    load_phasors ph = {.mu_limit = ftmd_mu_limit(s, omega)};
+    int amb;
+    ph.z = slip_root(&q, sqrt(q.disc), &amb);
+    int slips = s->mu < ph.mu_limit;
+    ph.ambiguous = slips & amb;
+    ph.slip = slips & (ph.z > 0);
+    if (!ph.slip) {
+        ph.y1 = ph.y2 = load * (1 + s->r * beta) /
+                        (1 - (1 + s->r) * w2 + 2 * I * s->xi1 * omega);
+        return ph;
+    }
+    double complex P = 1 - w2 + 2 * I * s->xi1 * omega;
+    double complex d0 = t.d0r + I * t.d0i, d1 = t.d1r + I * t.d1i;
+    double ce = t.k / ph.z;
+    double complex Z = load * (1 + beta * P / w2) / (d0 + d1 * ce);
+    double complex D = t.dr + I * (t.di + omega * ce / s->r);
+    ph.y2 = -(D * Z + beta * load) / w2;
+    ph.y1 = Z + ph.y2;
+    return ph;
+}
+
+/* |ω² Y1 + β p|: the primary's absolute acceleration amplitude. */
+static double phasor_acceleration(const ftmd_system *s, double omega,
+                                  double complex y1)
+{
+    return cabs(omega * omega * y1 +
+                ftmdi_load_share(s) * ftmd_load_amplitude(s, omega));
+}
+
+void ftmdi_equivalent_phasors(const ftmd_system *s, double omega,
+                              ftmdi_phasors *out)
+{
+    load_phasors ph = load_phasors_at(s, omega);
+    *out = (ftmdi_phasors){creal(ph.y1), cimag(ph.y1), creal(ph.y2),
+                           cimag(ph.y2),
+                           phasor_acceleration(s, omega, ph.y1)};
+}
+
+static void load_point_at(const ftmd_system *s, double omega,
+                          response_block *p, size_t i)
+{
+    load_phasors ph = load_phasors_at(s, omega);
+    p->w2[i] = omega * omega;
+    p->z[i] = ph.z;
+    p->mu_limit[i] = ph.mu_limit;
+    p->y1_uncontrolled[i] = ftmd_uncontrolled_amplitude(s, omega);
+    p->ambiguous[i] = ph.ambiguous;
+    p->slip[i] = ph.slip;
+    p->y1[i] = cabs(ph.y1);
+    p->y2[i] = cabs(ph.y2);
+    p->acceleration[i] = phasor_acceleration(s, omega, ph.y1);
+    p->unbounded[i] = !isfinite(ph.slip ? ph.z : p->y1[i]);
+}
+
+/* Fills b for the n points of omega; the vectorised kernel serves the
+ * paper's force load. */
+static void response_block_fill(const ftmd_system *s, const double *omega,
+                                size_t n, response_block *b)
+{
+    if (s->load != FTMD_LOAD_FORCE) {
+        for (size_t i = 0; i < n; i++)
+            load_point_at(s, omega[i], b, i);
+        return;
+    }
+    response_block_at(s, omega, n, b);
+}
+
+static ftmd_status block_point(const response_block *b, size_t i,
+                               const ftmd_system *s, ftmd_point *out)
+{
+    double mu = s->mu;
+    out->acceleration = s->load == FTMD_LOAD_FORCE ? b->w2[i] * b->y1[i]
+                                                   : b->acceleration[i];
     out->y1 = b->y1[i];
     out->y2 = b->y2[i];
     out->stroke = b->slip[i] ? b->z[i] : 0; /* |Z| = |Y1 - Y2| */
@@ -233,8 +349,8 @@ ftmd_status ftmd_response_equivalent_point(const ftmd_system *s, double omega,
                                            ftmd_point *out)
 {
     response_block b;
-    response_block_at(s, &omega, 1, &b);
-    return block_point(&b, 0, s->mu, out);
+    response_block_fill(s, &omega, 1, &b);
+    return block_point(&b, 0, s, out);
 }
 
 /* out[0..n-1] block by block; returns the index of the first unbounded point
@@ -245,9 +361,9 @@ static size_t response_sweep(const ftmd_system *s, const double *omega,
     response_block b;
     for (size_t i0 = 0; i0 < n; i0 += RESPONSE_BLOCK) {
         size_t m = n - i0 < RESPONSE_BLOCK ? n - i0 : RESPONSE_BLOCK;
-        response_block_at(s, omega + i0, m, &b);
+        response_block_fill(s, omega + i0, m, &b);
         for (size_t j = 0; j < m; j++)
-            if (block_point(&b, j, s->mu, &out[i0 + j]))
+            if (block_point(&b, j, s, &out[i0 + j]))
                 return i0 + j;
     }
     return n;

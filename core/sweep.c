@@ -30,17 +30,19 @@ static ftmd_status sweep_steady(const sweep_job *j, size_t i, ftmd_point *p,
             return code;
         *p = (ftmd_point){.y1 = st.y1, .y2 = st.y2, .regime = st.regime,
                           .stroke = st.stroke,
-                          .friction_force = st.friction_force};
+                          .friction_force = st.friction_force,
+                          .acceleration = st.acceleration};
         j->converged[i] = st.converged;
         return FTMD_OK;
     }
     ftmd_periodic st;
     if ((code = ftmd_omega_validate(j->omega[i], "omega", err)) ||
-        (code = ftmdi_periodic_solve(j->s, j->omega[i], NULL, &st, err)))
+        (code = ftmdi_periodic_solve(j->s, j->omega[i], NULL, 1, &st, err)))
         return code;
     *p = (ftmd_point){.y1 = st.y1, .y2 = st.y2, .regime = st.regime,
                       .stroke = st.stroke,
-                      .friction_force = st.friction_force};
+                      .friction_force = st.friction_force,
+                      .acceleration = st.acceleration};
     j->converged[i] = st.converged;
     return FTMD_OK;
 }

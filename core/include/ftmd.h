@@ -67,6 +67,20 @@ typedef struct {
 
 /* --------------------------------------------------------- the system */
 
+/* The harmonic load (docs/physics.md §7).  FORCE, the paper's: fe cos ωτ
+ * on the primary.  UNBALANCE: a rotating unbalance, fe ω² cos ωτ on the
+ * primary (fe the force ratio at ω = 1).  BASE: the ground accelerates by
+ * -fe cos ωτ and drives both masses by their inertia; y1, y2 are then
+ * relative to the ground and fe = m1 A_g / N.  BASE_DISPLACEMENT: the same
+ * with a ground displacement of fixed amplitude, an acceleration fe ω²
+ * (fe = m1 D ω1² / N). */
+typedef enum {
+    FTMD_LOAD_FORCE = 0,
+    FTMD_LOAD_UNBALANCE = 1,
+    FTMD_LOAD_BASE = 2,
+    FTMD_LOAD_BASE_DISPLACEMENT = 3
+} ftmd_load;
+
 /* Nondimensional parameters (physics.md §1). */
 typedef struct {
     double r;       /* mass ratio m2/m1, [1e-9, 1e6] */
@@ -74,8 +88,13 @@ typedef struct {
     double xi1;     /* primary damping ratio, [0, 1) */
     double xi2;     /* absorber damping ratio, [0, 1) */
     double mu;      /* friction coefficient, >= 0 */
-    double fe;      /* force ratio F0/N, > 0 */
+    double fe;      /* the load's amplitude (see ftmd_load), > 0 */
+    ftmd_load load; /* FTMD_LOAD_FORCE when zero-initialised */
 } ftmd_system;
+
+/* The load's amplitude at omega on the primary's equation (fe, or fe ω² for
+ * an unbalance); a base load drives the absorber's by the same amount. */
+double ftmd_load_amplitude(const ftmd_system *s, double omega);
 
 /* The same system in SI units. */
 typedef struct {
@@ -112,7 +131,8 @@ const ftmd_range *ftmd_range_of(const char *name);
 ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err);
 ftmd_status ftmd_physical_validate(const ftmd_physical *p, ftmd_error *err);
 
-/* SI -> nondimensional.  Validates p, then the resulting system. */
+/* SI -> nondimensional.  Validates p, then the resulting system; s->load is
+ * left as the caller set it (p->force is then the load's force at ω1). */
 ftmd_status ftmd_physical_to_system(const ftmd_physical *p, ftmd_system *s,
                                     ftmd_error *err);
 
@@ -144,6 +164,9 @@ typedef struct {
                       primary (0 while stuck) */
     double friction_force; /* amplitude of the contact force, in units of
                               N: ftmd_friction_force */
+    double acceleration;   /* amplitude of the primary's absolute
+                              acceleration (with a base load the ground's
+                              included), in units of N/m1 */
 } ftmd_point;
 
 /* Eq 14: amplitude with the absorber stuck to the primary. */
@@ -404,6 +427,8 @@ typedef struct {
     double stroke;    /* the same of y2 - y1 */
     double friction_force; /* largest |contact force| in the last period,
                               in units of N (<= μ) */
+    double acceleration;   /* largest |absolute acceleration of the primary|
+                              in the last period (ftmd_periodic's) */
     int converged;    /* 0 when max_periods passed before steadiness */
     unsigned periods; /* periods integrated before the recording */
     unsigned long stick_events, slip_events; /* transitions into each regime */
@@ -475,6 +500,9 @@ typedef struct {
                           (0: pure slip; 0 too when stuck throughout) */
     double stroke;     /* half the peak-to-peak of y2 - y1 (0: stuck) */
     double friction_force; /* contact force amplitude, ftmd_friction_force */
+    double acceleration;   /* max |absolute acceleration of the primary| over
+                              the period (ftmd_point.acceleration); it jumps
+                              at stick-slip events, so it is not ω² y1 */
 } ftmd_periodic;
 
 /* Periods one steady state may integrate, at most (Newton and transient). */

@@ -53,7 +53,7 @@ double ftmdi_peak_steady(peak_search *ps, double omega,
     ftmd_periodic p;
     if (ps->code)
         return NAN;
-    ps->code = ftmdi_periodic_solve(ps->s, omega, hint, &p, ps->err);
+    ps->code = ftmdi_periodic_solve(ps->s, omega, hint, 0, &p, ps->err);
     if (ps->code)
         return NAN;
     if (!p.converged && !edge_of_sticking(ps->s, omega, p.y1))

@@ -175,33 +175,14 @@ static double spectral_radius(const double j[4][4])
     return exp(logn);
 }
 
-/* Equivalent-damping phasors Y1, Y2 (physics.md §2) at omega, for a start:
- * the slip root |Z| of the quadratic, or the stuck phasor when it has none. */
+/* Equivalent-damping phasors at omega, for a start. */
 static void equivalent_phasors(const ftmd_system *s, double omega,
                                double complex *y1, double complex *y2)
 {
-    double w2 = omega * omega, r = s->r, wa = s->omega_a;
-    double complex p = 1 - w2 + 2 * I * s->xi1 * omega;
-    double complex d = wa * wa + 2 * I * s->xi2 * wa * omega;
-    if (s->mu > 0) {
-        /* The denominator P (1 - D/ω²) + r D is affine in the equivalent
-         * dashpot c = k/|Z|: den0 + c den1. */
-        double complex den0 = p * (1 - d / w2) + r * d;
-        double complex den1 = -I * p / (r * omega) + I * omega;
-        double k = 4 * s->mu / (FTMD_PI * omega);
-        double a = creal(den0 * conj(den0)), b = creal(den0 * conj(den1)) * k;
-        double c = creal(den1 * conj(den1)) * k * k - s->fe * s->fe;
-        double disc = b * b - a * c;
-        double z = disc >= 0 ? (-b + sqrt(disc)) / a : 0;
-        if (!(z > 0)) {
-            *y1 = *y2 = s->fe / (1 - (1 + r) * w2 + 2 * I * s->xi1 * omega);
-            return;
-        }
-        d += I * omega * (k / z) / r;
-    }
-    double complex zz = s->fe / (p * (1 - d / w2) + r * d);
-    *y2 = -d * zz / w2;
-    *y1 = zz + *y2;
+    ftmdi_phasors ph;
+    ftmdi_equivalent_phasors(s, omega, &ph);
+    *y1 = ph.y1_re + I * ph.y1_im;
+    *y2 = ph.y2_re + I * ph.y2_im;
 }
 
 static void phasor_state(double complex y1, double complex y2, double omega,
@@ -216,8 +197,9 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
                                 ftmdi_periodic_hint *hint, ftmd_periodic *out,
                                 ftmd_error *err)
 {
-    double complex y = s->fe / (1 - (1 + s->r) * omega * omega +
-                                2 * I * s->xi1 * omega);
+    ftmdi_phasors ph;
+    ftmdi_equivalent_phasors(s, omega, &ph);
+    double complex y = ph.y1_re + I * ph.y1_im;
     double amp = cabs(y);
     if (!isfinite(amp))
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
@@ -228,6 +210,7 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
     *out = (ftmd_periodic){.y1 = amp, .y2 = amp, .regime = FTMD_STICK,
                            .stroke = 0,
                            .friction_force = ftmd_friction_force(s, omega),
+                           .acceleration = ph.acceleration,
                            .converged = 1, .periodic = 1,
                            .multiplier = exp(-s->xi1 / (1 + s->r) * 2 *
                                              FTMD_PI / omega),
@@ -249,6 +232,7 @@ static void orbit_answer(const shooter *sh, int converged, int periodic,
     out->stops = o->slipped ? o->stops : 0;
     out->stroke = 0.5 * (o->hiz - o->loz);
     out->friction_force = o->force;
+    out->acceleration = o->acceleration;
     out->converged = converged;
     out->periodic = periodic;
     out->multiplier = rho;
@@ -305,8 +289,19 @@ static int transient(shooter *sh, double *x, ftmd_periodic *out)
     return hi - lo <= PER_AMP_SETTLED * hi ? 2 : 0;
 }
 
+/* The absolute acceleration of the answer's period, run again with its
+ * extremes tracked. */
+static double orbit_acceleration(shooter *sh)
+{
+    ftmdi_orbit o = {.dp = NULL};
+    memcpy(o.x, sh->orbit.from, sizeof o.x);
+    sh->md.track_acceleration = 1;
+    ftmdi_sim_period(&sh->md, &o);
+    return o.acceleration;
+}
+
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
-                                 ftmdi_periodic_hint *hint,
+                                 ftmdi_periodic_hint *hint, int acceleration,
                                  ftmd_periodic *out, ftmd_error *err)
 {
     if (s->mu > 0 && s->mu >= ftmd_mu_limit(s, omega))
@@ -319,7 +314,7 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
     double x[4], start[4];
     equivalent_phasors(s, omega, &y1, &y2);
     phasor_state(y1, y2, omega, start);
-    double amp = fmax(fmax(cabs(y1), cabs(y2)), 1e-6 * s->fe);
+    double amp = fmax(fmax(cabs(y1), cabs(y2)), 1e-6 * sh.md.fe);
     for (int i = 0; i < 4; i++)
         sh.scale[i] = i % 2 ? amp * omega : amp;
     int ok = 0;
@@ -342,6 +337,7 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
     if (!ok && !(isfinite(out->y1) && isfinite(out->y2)))
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the response diverged at omega = %g", omega);
+    out->acceleration = acceleration ? orbit_acceleration(&sh) : 0;
     if (hint) {
         memcpy(hint->x, x, sizeof x);
         hint->have = ok == 1;
@@ -358,7 +354,7 @@ ftmd_status ftmd_periodic_steady(const ftmd_system *s, double omega,
     if ((code = ftmd_system_validate(s, err)) ||
         (code = ftmd_omega_validate(omega, "omega", err)))
         return code;
-    return ftmdi_periodic_solve(s, omega, NULL, out, err);
+    return ftmdi_periodic_solve(s, omega, NULL, 1, out, err);
 }
 
 double ftmdi_periodic_cost(const ftmd_system *s, double omega)

@@ -36,6 +36,9 @@ enum { X_Y1, X_V1, X_Y2, X_V2, X_C, X_S, X_F, X_N };
 typedef struct {
     double m[4][X_N];
     double phi[4][X_N];
+    /* The primary's absolute acceleration y1'' - β p cos ωτ as a functional
+     * of the state, and its first two rates, in this regime. */
+    double acc[3][X_N];
     /* exp(A h)^(2^i) of the 4x4 dynamics A, i < SIM_POW_BITS, while 2^i <=
      * steps: a run of whole steps at once for the sensitivity.  Set by
      * ftmdi_sim_prepare (ftmdi_sens_prepare) alone. */
@@ -43,7 +46,12 @@ typedef struct {
 } ftmdi_sim_regime;
 
 typedef struct {
-    double r, mu, fe, omega;
+    double r, mu, omega;
+    double fe, beta; /* the load on the primary at omega, its share on the
+                        absorber (ftmdi_load_share) */
+    int track_acceleration; /* extremes of the absolute acceleration are
+                               tracked (a fifth of a step's cost): set for
+                               the periods an answer is read from */
     double h;            /* grid step */
     double cos_h, sin_h; /* phasor rotation per step */
     unsigned steps;      /* grid steps per period */
@@ -121,6 +129,7 @@ typedef struct {
     unsigned long stick_events, slip_events;
     double lo1, hi1, lo2, hi2; /* extremes of y1, y2 in the current period */
     double loz, hiz;           /* and of z = y1 - y2 */
+    double loa, hia;           /* and of the absolute acceleration */
     double force;              /* largest |contact force| in the period */
     int slipped;               /* slipped in the current period */
     double probe[2];           /* event function at x (see probe()) ... */
@@ -128,10 +137,10 @@ typedef struct {
     ftmdi_sim_sens *sens;      /* NULL, or propagated along the motion */
 } ftmdi_sim_state;
 
-/* Rest at phase 0.  At rest the contact must transmit g = r fe/(1+r) (the
- * whole system accelerates as one); it holds iff that is <= μ. */
-void ftmdi_sim_state_init(const ftmdi_sim_model *md, const ftmd_system *s,
-                          ftmdi_sim_state *st);
+/* Rest at phase 0.  At rest the contact must transmit r p (1 - β)/(1+r)
+ * (the whole system accelerates as one; nothing under a base load); it
+ * holds iff that is <= μ. */
+void ftmdi_sim_state_init(const ftmdi_sim_model *md, ftmdi_sim_state *st);
 
 /* One grid step of md->h.  The phasor lands exactly on the grid rotation. */
 void ftmdi_sim_step(const ftmdi_sim_model *md, ftmdi_sim_state *st);
@@ -154,8 +163,11 @@ ftmd_status ftmdi_sim_prepare(ftmdi_sim_model *md, const ftmd_system *s,
 /* A state at forcing phase 0 and what one period from it did. */
 typedef struct {
     double x[4]; /* y1, y1', y2, y2': in, the start; out, one period later */
+    double from[4];            /* out: the start */
     double lo1, hi1, lo2, hi2; /* out: extremes of y1 and y2 in the period */
     double loz, hiz;           /* out: and of y1 - y2 */
+    double acceleration;       /* out: largest |absolute acceleration|, when
+                                  the model tracks it */
     double force;              /* out: largest |contact force| */
     int slipped;               /* out: the contact slipped in the period */
     unsigned stops;            /* out: stick phases begun in the period */
@@ -188,9 +200,11 @@ typedef struct {
 } ftmdi_periodic_hint;
 
 /* ftmd_periodic_steady without validation (s and omega must be valid).
- * hint, if not NULL, is tried first and receives the solution found. */
+ * hint, if not NULL, is tried first and receives the solution found.
+ * out->acceleration is found (one more period) only with `acceleration`;
+ * it is 0 otherwise. */
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
-                                 ftmdi_periodic_hint *hint,
+                                 ftmdi_periodic_hint *hint, int acceleration,
                                  ftmd_periodic *out, ftmd_error *err);
 
 /* Worst-case integration steps of one steady state, for budgets. */

@@ -51,36 +51,51 @@ static void gen_exp(ftmdi_sim_regime *g, double omega, double h)
     ftmdi_expm(X_N, 4, &a[0][0], norm, &g->phi[0][0]);
 }
 
+/* The absolute acceleration y1'' - β X_C (the ground's is -β p cos ωτ) and
+ * its rates, for tracking its extremes like a displacement's. */
+static void regime_acceleration(ftmdi_sim_regime *g, double omega,
+                                double beta)
+{
+    memcpy(g->acc[0], g->m[X_V1], sizeof g->acc[0]);
+    g->acc[0][X_C] -= beta;
+    gen_rate(g->m, omega, g->acc[0], g->acc[1]);
+    gen_rate(g->m, omega, g->acc[1], g->acc[2]);
+}
+
 /* Generators from Eqs 5a/5b (slip) and the stuck SDOF of mass 1 + r, whose
- * absorber rides on the primary (y2' = y1', y2'' = y1''). */
+ * absorber rides on the primary (y2' = y1', y2'' = y1''); the load drives
+ * the absorber's equation by β times the primary's (physics.md §7). */
 static void model_generators(ftmdi_sim_model *md, const ftmd_system *s)
 {
-    double r = s->r, wa = s->omega_a, wa2 = wa * wa;
-    double c2 = 2 * s->xi2 * wa, m = 1 + r;
+    double r = s->r, wa = s->omega_a, wa2 = wa * wa, beta = md->beta;
+    double c2 = 2 * s->xi2 * wa, m = 1 + r, drive = (1 + r * beta) / m;
     double slip[4][X_N] = {
         {0, 1, 0, 0, 0, 0, 0},
         {-1 - r * wa2, -2 * s->xi1 - r * c2, r * wa2, r * c2, 1, 0, -1},
         {0, 0, 0, 1, 0, 0, 0},
-        {wa2, c2, -wa2, -c2, 0, 0, 1 / r},
+        {wa2, c2, -wa2, -c2, beta, 0, 1 / r},
     };
     double stick[4][X_N] = {
         {0, 1, 0, 0, 0, 0, 0},
-        {-1 / m, -2 * s->xi1 / m, 0, 0, 1 / m, 0, 0},
+        {-1 / m, -2 * s->xi1 / m, 0, 0, drive, 0, 0},
         {0, 1, 0, 0, 0, 0, 0},
-        {-1 / m, -2 * s->xi1 / m, 0, 0, 1 / m, 0, 0},
+        {-1 / m, -2 * s->xi1 / m, 0, 0, drive, 0, 0},
     };
     memcpy(md->slip.m, slip, sizeof slip);
     memcpy(md->stick.m, stick, sizeof stick);
 
     /* z' = y1' - y2'. */
     double dz[X_N] = {0, 1, 0, -1, 0, 0, 0};
-    /* Stuck contact force r (y1'' - ωa² z), y1'' = (fe cos - 2ξ1 y1' - y1)/m. */
-    double force[X_N] = {
-        -r / m - r * wa2, -2 * s->xi1 * r / m, r * wa2, 0, r / m, 0, 0};
+    /* Stuck contact force r (y1'' - ωa² z - β p cos), y1'' = ((1 + rβ) p cos
+     * - 2ξ1 y1' - y1)/m. */
+    double force[X_N] = {-r / m - r * wa2, -2 * s->xi1 * r / m, r * wa2, 0,
+                         r * drive - r * beta, 0, 0};
     memcpy(md->dz, dz, sizeof dz);
     memcpy(md->force, force, sizeof force);
     gen_rate(md->slip.m, md->omega, md->dz, md->dz_rate);
     gen_rate(md->stick.m, md->omega, md->force, md->force_rate);
+    regime_acceleration(&md->slip, md->omega, beta);
+    regime_acceleration(&md->stick, md->omega, beta);
 }
 
 /* Row-sum norm of the 4x4 dynamic blocks: the rate scale of the motion. */
@@ -123,7 +138,9 @@ void ftmdi_sim_model_init(ftmdi_sim_model *md, const ftmd_system *s,
 {
     md->r = s->r;
     md->mu = s->mu;
-    md->fe = s->fe;
+    md->fe = ftmd_load_amplitude(s, omega);
+    md->beta = ftmdi_load_share(s);
+    md->track_acceleration = 0;
     md->omega = omega;
     model_generators(md, s);
 }

@@ -68,6 +68,7 @@ static void start_sensitivity(const ftmdi_sim_model *md, ftmdi_sim_state *st,
 void ftmdi_sim_period(const ftmdi_sim_model *md, ftmdi_orbit *o)
 {
     ftmdi_sim_state st;
+    memcpy(o->from, o->x, sizeof o->from);
     state_from_orbit(md, o->x, &st);
     if (o->dp)
         start_sensitivity(md, &st, o->dp);
@@ -77,6 +78,8 @@ void ftmdi_sim_period(const ftmdi_sim_model *md, ftmdi_orbit *o)
     memcpy(o->x, st.x, 4 * sizeof *o->x);
     o->lo1 = st.lo1, o->hi1 = st.hi1, o->lo2 = st.lo2, o->hi2 = st.hi2;
     o->loz = st.loz, o->hiz = st.hiz, o->force = st.force;
+    o->acceleration =
+        md->track_acceleration ? ftmdi_max2(fabs(st.loa), fabs(st.hia)) : 0;
     o->slipped = st.slipped;
     o->stops = (unsigned)st.stick_events;
 }

@@ -118,11 +118,14 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     ftmdi_sim_model_set_steps(&md, steps);
 
     ftmdi_sim_state st;
-    ftmdi_sim_state_init(&md, s, &st);
+    ftmdi_sim_state_init(&md, &st);
     ftmd_steady out = {0};
     double prev = 0;
     unsigned calm = 0;
     while (out.periods < opt->max_periods && calm < SIM_CALM_PERIODS) {
+        /* Only a period that may be the last is read for the acceleration. */
+        md.track_acceleration = calm + 1 >= SIM_CALM_PERIODS ||
+                                out.periods + 1 >= opt->max_periods;
         ftmdi_sim_run_period(&md, &st, NULL, 1, 0, 0);
         double amp = 0.5 * (st.hi1 - st.lo1);
         if (!isfinite(amp) || !isfinite(st.hi2 - st.lo2))
@@ -139,6 +142,7 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     out.y2 = 0.5 * (st.hi2 - st.lo2);
     out.stroke = 0.5 * (st.hiz - st.loz);
     out.friction_force = st.force;
+    out.acceleration = ftmdi_max2(fabs(st.loa), fabs(st.hia));
     out.regime = st.slipped ? FTMD_SLIP : FTMD_STICK;
     if (samples)
         record(&md, &st, opt, out.periods, samples);

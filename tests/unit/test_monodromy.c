@@ -25,7 +25,7 @@ static orbit_case periodic_case(const ftmd_system *s, double omega)
     ftmdi_periodic_hint hint = {0};
     ftmd_periodic p;
     ftmd_error err = {0};
-    assert_int_equal(ftmdi_periodic_solve(s, omega, &hint, &p, &err), FTMD_OK);
+    assert_int_equal(ftmdi_periodic_solve(s, omega, &hint, 0, &p, &err), FTMD_OK);
     assert_int_equal(p.periodic, 1);
     assert_int_equal(hint.have, 1);
     assert_int_equal(ftmdi_sim_prepare(&c.md, s, omega, &err), FTMD_OK);
