@@ -24,6 +24,11 @@ int fapi_robustness_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         fapi_field_count(&top, "levels", &in->u.robust.levels))
         return -1;
     in->u.robust.exact = method == 1;
+    if (in->sys.load != FTMD_LOAD_FORCE)
+        return fapi_fault_set(fault, FAPI_PROBLEM_INVALID_FIELD, "/load/kind",
+                              "robustness studies the force load only: the "
+                              "peak over all frequencies of an unbalance or "
+                              "a base load is not certified yet");
     if (in->u.robust.levels % 2 == 0)
         return fapi_field_fail(&top, "levels",
                                "must be odd, so that the design itself is "

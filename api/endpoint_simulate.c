@@ -50,6 +50,13 @@ static void emit_steady(fapi_out *o, const fapi_input *in,
                         st->friction_force * in->phys.normal_force,
                         FAPI_FINITE);
     }
+    if (in->has_load) {
+        fapi_out_number(o, s, "acceleration", st->acceleration, FAPI_FINITE);
+        if (in->physical)
+            fapi_out_number(o, s, "acceleration_m_s2",
+                            st->acceleration * fapi_input_acceleration_unit(in),
+                            FAPI_FINITE);
+    }
     fapi_out_bool(o, s, "converged", st->converged);
     fapi_out_integer(o, s, "periods", st->periods);
     fapi_out_string(o, s, "regime", fapi_regime_name(st->regime));

@@ -41,7 +41,9 @@ static int load_form_of(fapi_fields *f, const load_form forms[2],
                    (forms[1].member && !strcmp(m, forms[1].member));
         if (!mine || *out)
             return fapi_field_fail(f, m, "not with kind \"%s\"%s", kind,
-                                   mine ? ": give one amplitude" : "");
+                                   mine        ? ": give one amplitude"
+                                   : forms[0].member ? ""
+                                   : ": the force is system.fe (physical.force)");
         *out = forms[1].member && !strcmp(m, forms[1].member) ? &forms[1]
                                                               : &forms[0];
     }
@@ -78,7 +80,8 @@ int fapi_input_load(fapi_fields *top, fapi_input *in)
     in->load_member = form->member;
     if (!form->member)
         return 0;
-    return fapi_field_number(&f, form->member, &in->load_amplitude);
+    return fapi_field_number(&f, form->member, &in->load_amplitude) ||
+           fapi_field_check(&f, form->member, in->load_amplitude);
 }
 
 /* The force in N a load given in SI stands for at ω = ω1 (m_u e ω1², m1 A,

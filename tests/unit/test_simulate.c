@@ -6,6 +6,7 @@
 #include <complex.h>
 #include <string.h>
 
+#include "reference_rk4.h"
 #include "support.h"
 
 #define PI 3.14159265358979323846
@@ -116,105 +117,6 @@ static void stick_agrees_with_equivalent_damping(void **state)
     }
 }
 
-/* ---------------------------------------- brute-force reference (RK4) */
-
-typedef struct {
-    ftmd_system s;
-    double w;
-} rk_problem;
-
-/* Eqs 5a/5b for mode = ±1 (slip direction); the stuck SDOF for mode = 0,
- * the absorber riding on the primary. */
-static void rk_rhs(const rk_problem *p, int mode, double t, const double *x,
-                   double *d)
-{
-    const ftmd_system *s = &p->s;
-    double f = s->fe * cos(p->w * t), wa2 = s->omega_a * s->omega_a;
-    d[0] = x[1];
-    d[2] = x[3];
-    if (mode == 0) {
-        d[1] = d[3] = (f - 2 * s->xi1 * x[1] - x[0]) / (1 + s->r);
-        return;
-    }
-    double z = x[0] - x[2], zd = x[1] - x[3];
-    d[1] = f - 2 * s->xi1 * x[1] - x[0] - 2 * s->xi2 * s->r * s->omega_a * zd -
-           s->r * wa2 * z - s->mu * mode;
-    d[3] = 2 * s->xi2 * s->omega_a * zd + wa2 * z + s->mu / s->r * mode;
-}
-
-static void rk_step(const rk_problem *p, int mode, double t, double *x,
-                    double h)
-{
-    double k[4][4], y[4];
-    const double c[4] = {0, 0.5, 0.5, 1};
-    for (int j = 0; j < 4; j++) {
-        for (int i = 0; i < 4; i++)
-            y[i] = x[i] + (j ? c[j] * h * k[j - 1][i] : 0);
-        rk_rhs(p, mode, t + c[j] * h, y, k[j]);
-    }
-    for (int i = 0; i < 4; i++)
-        x[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
-}
-
-/* Force the stuck contact transmits: r (y1'' − ωa² z) (physics.md §1). */
-static double rk_stuck_force(const rk_problem *p, double t, const double *x)
-{
-    const ftmd_system *s = &p->s;
-    double a = (s->fe * cos(p->w * t) - 2 * s->xi1 * x[1] - x[0]) / (1 + s->r);
-    return s->r * (a - s->omega_a * s->omega_a * (x[0] - x[2]));
-}
-
-/* Positive while the mode lasts. */
-static double rk_event(const rk_problem *p, int mode, double t, const double *x)
-{
-    return mode ? mode * (x[1] - x[3]) : p->s.mu - fabs(rk_stuck_force(p, t, x));
-}
-
-/* Half peak-to-peak of y1 over period number `periods` (from rest), on a grid
- * of n RK4 steps per period; events located by bisection on the step. */
-static double rk_amplitude(const rk_problem *p, unsigned periods, int n)
-{
-    double period = 2 * PI / p->w, h = period / n, x[4] = {0};
-    int mode = p->s.r * p->s.fe / (1 + p->s.r) <= p->s.mu ? 0 : 1;
-    double lo = 0, hi = 0;
-    for (unsigned k = 0; k < periods; k++) {
-        lo = hi = x[0];
-        for (int j = 0; j < n; j++) {
-            double t = k * period + j * h, left = h;
-            for (int guard = 0; left > 0 && guard < 8; guard++) {
-                double x0[4], a = 0, b = left;
-                memcpy(x0, x, sizeof x0);
-                rk_step(p, mode, t, x, left);
-                if (rk_event(p, mode, t + left, x) > 0)
-                    break;
-                for (int it = 0; it < 60; it++) {
-                    double m = 0.5 * (a + b), y[4];
-                    memcpy(y, x0, sizeof y);
-                    rk_step(p, mode, t, y, m);
-                    if (rk_event(p, mode, t + m, y) > 0)
-                        a = m;
-                    else
-                        b = m;
-                }
-                memcpy(x, x0, sizeof x0);
-                rk_step(p, mode, t, x, b);
-                t += b;
-                left -= b;
-                double g = rk_stuck_force(p, t, x);
-                if (mode) {
-                    x[1] = x[3] = (x[1] + p->s.r * x[3]) / (1 + p->s.r);
-                    mode = fabs(g) <= p->s.mu ? 0 : (g > 0 ? 1 : -1);
-                } else {
-                    mode = g > 0 ? 1 : -1;
-                }
-            }
-            lo = fmin(lo, x[0]);
-            hi = fmax(hi, x[0]);
-        }
-    }
-    return 0.5 * (hi - lo);
-}
-
 /* Near the stick-slip boundary (Fig. 2 system, μ = 0.2, ω = 0.8, where
  * μ_lim = 0.216) the motion stops and restarts every half cycle.  Against
  * the RK4 reference after the same 60 periods: its grid of 2000 steps per
@@ -230,7 +132,7 @@ static void boundary_motion_matches_rk4_reference(void **state)
     ftmd_steady st = simulate(&p.s, p.w, &opt);
     assert_int_equal(st.periods, 60);
     assert_int_equal(st.converged, 0);
-    assert_rel(st.y1, rk_amplitude(&p, 60, 2000), 1e-5);
+    assert_rel(st.y1, rk_run(&p, 60, 2000).y1, 1e-5);
     assert_true(st.stick_events > 20 && st.slip_events > 20);
 }
 
