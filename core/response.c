@@ -244,10 +244,10 @@ static void response_block_at(const ftmd_system *s,
     }
 }
 
-/* The equivalent phasors for any load, in complex arithmetic: Z =
- * F/(d0 + d1 ce) with F of slip_drive, then from the absorber's equation
- * Y2 = −(D Z + β p)/ω², Y1 = Z + Y2; stuck, Y1 = Y2 = p (1 + rβ)/(1 −
- * (1+r)ω² + 2iξ1ω) (physics.md §7). */
+/* The equivalent phasors for any load, in complex arithmetic: Z = F/(P (1 −
+ * D/ω²) + r D) with the drive F = p (1 + β P/ω²), then from the absorber's
+ * equation Y2 = −(D Z + β p)/ω², Y1 = Z + Y2; stuck, Y1 = Y2 = p (1 + rβ)/
+ * (1 − (1+r)ω² + 2iξ1ω) (physics.md §7). */
 typedef struct {
     double complex y1, y2;
     double z, mu_limit;
@@ -256,29 +256,34 @@ typedef struct {
 
 static load_phasors load_phasors_at(const ftmd_system *s, double omega)
 {
-    double w2 = omega * omega, beta = ftmdi_load_share(s);
-    double load = ftmd_load_amplitude(s, omega);
-    slip_terms t;
-    slip_terms_at(s, omega, &t);
-    slip_quadratic q = slip_quadratic_of(&t, slip_drive(s, omega));
+    double w2 = omega * omega, r = s->r, wa = s->omega_a;
+    double beta = ftmdi_load_share(s), load = ftmd_load_amplitude(s, omega);
+    double complex p = 1 - w2 + 2 * I * s->xi1 * omega;
+    double complex d = wa * wa + 2 * I * s->xi2 * wa * omega;
+    double complex f = load * (1 + beta * p / w2);
     load_phasors ph = {.mu_limit = ftmd_mu_limit(s, omega)};
-    int amb;
-    ph.z = slip_root(&q, sqrt(q.disc), &amb);
-    int slips = s->mu < ph.mu_limit;
-    ph.ambiguous = slips & amb;
-    ph.slip = slips & (ph.z > 0);
+    /* The denominator P (1 - D/ω²) + r D is affine in the equivalent
+     * dashpot c = k/|Z|: den0 + c den1; |Z| solves the quadratic in its
+     * half-b form. */
+    double complex den0 = p * (1 - d / w2) + r * d;
+    double complex den1 = -I * p / (r * omega) + I * omega;
+    double k = 4 * s->mu / (FTMD_PI * omega);
+    double a = creal(den0 * conj(den0)), b = creal(den0 * conj(den1)) * k;
+    double c = creal(den1 * conj(den1)) * k * k -
+               (creal(f) * creal(f) + cimag(f) * cimag(f));
+    double disc = b * b - a * c;
+    ph.z = disc >= 0 ? (-b + sqrt(disc)) / a : 0;
+    ph.ambiguous = b < 0 && disc >= 0 && c > 0;
+    ph.slip = s->mu < ph.mu_limit && ph.z > 0;
     if (!ph.slip) {
-        ph.y1 = ph.y2 = load * (1 + s->r * beta) /
-                        (1 - (1 + s->r) * w2 + 2 * I * s->xi1 * omega);
+        ph.ambiguous = 0;
+        ph.y1 = ph.y2 = load * (1 + r * beta) / (1 - (1 + r) * w2 + 2 * I * s->xi1 * omega);
         return ph;
     }
-    double complex P = 1 - w2 + 2 * I * s->xi1 * omega;
-    double complex d0 = t.d0r + I * t.d0i, d1 = t.d1r + I * t.d1i;
-    double ce = t.k / ph.z;
-    double complex Z = load * (1 + beta * P / w2) / (d0 + d1 * ce);
-    double complex D = t.dr + I * (t.di + omega * ce / s->r);
-    ph.y2 = -(D * Z + beta * load) / w2;
-    ph.y1 = Z + ph.y2;
+    d += I * omega * (k / ph.z) / r;
+    double complex zz = f / (p * (1 - d / w2) + r * d);
+    ph.y2 = -(d * zz + beta * load) / w2;
+    ph.y1 = zz + ph.y2;
     return ph;
 }
 

@@ -197,9 +197,9 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
                                 ftmdi_periodic_hint *hint, ftmd_periodic *out,
                                 ftmd_error *err)
 {
-    ftmdi_phasors ph;
-    ftmdi_equivalent_phasors(s, omega, &ph);
-    double complex y = ph.y1_re + I * ph.y1_im;
+    double p = ftmd_load_amplitude(s, omega), beta = ftmdi_load_share(s);
+    double complex y = p * (1 + s->r * beta) / (1 - (1 + s->r) * omega * omega +
+                                                2 * I * s->xi1 * omega);
     double amp = cabs(y);
     if (!isfinite(amp))
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
@@ -210,7 +210,7 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
     *out = (ftmd_periodic){.y1 = amp, .y2 = amp, .regime = FTMD_STICK,
                            .stroke = 0,
                            .friction_force = ftmd_friction_force(s, omega),
-                           .acceleration = ph.acceleration,
+                           .acceleration = cabs(omega * omega * y + beta * p),
                            .converged = 1, .periodic = 1,
                            .multiplier = exp(-s->xi1 / (1 + s->r) * 2 *
                                              FTMD_PI / omega),

@@ -89,7 +89,7 @@ static void model_generators(ftmdi_sim_model *md, const ftmd_system *s)
     /* Stuck contact force r (y1'' - ωa² z - β p cos), y1'' = ((1 + rβ) p cos
      * - 2ξ1 y1' - y1)/m. */
     double force[X_N] = {-r / m - r * wa2, -2 * s->xi1 * r / m, r * wa2, 0,
-                         r * drive - r * beta, 0, 0};
+                         (r + r * r * beta) / m - r * beta, 0, 0};
     memcpy(md->dz, dz, sizeof dz);
     memcpy(md->force, force, sizeof force);
     gen_rate(md->slip.m, md->omega, md->dz, md->dz_rate);
