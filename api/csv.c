@@ -24,6 +24,8 @@ static const struct {
     {"force", "N"},       {"stroke", "N/k1"},  {"stroke_m", "m"},
     {"friction_force", "-"}, /* a ratio to the normal force, as μ */
     {"friction_force_n", "N"},
+    {"acceleration", "N/m1"}, /* the absolute acceleration, in ω1² x_s */
+    {"acceleration_m_s2", "m/s^2"},
 };
 
 /* Members that are arrays as long as the points but are not per point. */
@@ -48,7 +50,8 @@ static const char *unit_of(const char *name)
 
 static void put_name(FILE *out, const char *path, const char *leaf)
 {
-    const char *unit = unit_of(leaf);
+    /* The load's members are echoed as given: SI or not by the request. */
+    const char *unit = strncmp(path, "load.", 5) ? unit_of(leaf) : NULL;
     fputs(path, out);
     if (unit)
         fprintf(out, " [%s]", unit);
