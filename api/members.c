@@ -110,9 +110,9 @@ const fapi_member fapi_members_force_range[] = {
            "The nondimensional system (give system or physical)."),            \
         OBJECT("physical", FAPI_OPTIONAL, physical,                            \
                "The system in SI units (give system or physical)."),           \
-        OBJECT("load", FAPI_OPTIONAL, "Load",                                  \
-               "The harmonic load (default: the force system.fe); its "        \
-               "members are SI (PhysicalLoad) with physical.")
+        OBJECT("load", FAPI_OPTIONAL, "AnyLoad",                               \
+               "The harmonic load (default: the force system.fe); Load with "  \
+               "system, PhysicalLoad (SI) with physical.")
 #define FREQUENCY_MEMBERS                                                     \
     FREQUENCIES("omega", "Nondimensional frequencies omega/omega1 (give "      \
                          "omega or frequency_hz)."),                           \

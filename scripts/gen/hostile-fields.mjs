@@ -143,7 +143,9 @@ const kindOf = (s) => {
   if (s.$ref?.endsWith("/Frequencies")) return "frequencies";
   const r = resolve(s);
   if (r.type === "string") return "string";
-  if (r.type === "object" || r.properties) return "object";
+  // an object of one of several schemas (AnyLoad: Load or PhysicalLoad)
+  if (r.type === "object" || r.properties || r.oneOf?.every((alt) => resolve(alt).type === "object"))
+    return "object";
   return "number";
 };
 
