@@ -67,6 +67,51 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
     return 0;
 }
 
+int fapi_designs_read_band(fapi_fields *top, const fapi_input *in,
+                           ftmd_design_options *opt)
+{
+    const char *name = in->physical ? "frequency_band" : "omega_band";
+    if (!fapi_field_has(top, name))
+        return 0;
+    fapi_fields f;
+    fapi_band b;
+    if (fapi_fields_child(top, name, fapi_members_band, &f) ||
+        fapi_fields_numbers(&f, &b))
+        return -1;
+    double hz = in->physical ? fapi_input_hz(in) : 1;
+    const char *unit = in->physical ? " Hz for this system" : "";
+    const char *ends[2] = {"from", "to"};
+    double given[2] = {b.from, b.to};
+    for (int i = 0; i < 2; i++)
+        if (!(given[i] / hz >= FTMD_OMEGA_MIN && given[i] / hz <= FTMD_OMEGA_MAX))
+            return fapi_field_fail(&f, ends[i],
+                                   "must be a frequency in [%.6g, %.6g]%s, "
+                                   "not %g",
+                                   FTMD_OMEGA_MIN * hz, FTMD_OMEGA_MAX * hz,
+                                   unit, given[i]);
+    if (!(b.from < b.to))
+        return fapi_field_fail(&f, "to",
+                               "must be greater than from (%g), not %g",
+                               b.from, b.to);
+    opt->omega_lo = b.from / hz, opt->omega_hi = b.to / hz;
+    return 0;
+}
+
+int fapi_designs_read_load(fapi_fields *top, fapi_input *in,
+                           ftmd_design_options *opt)
+{
+    in->physical = fapi_field_has(top, "physical");
+    if (fapi_input_load(top, in))
+        return -1;
+    opt->load = in->sys.load;
+    if (opt->load != FTMD_LOAD_FORCE &&
+        fapi_field_has(top, in->physical ? "force_range" : "fe_range"))
+        return fapi_field_fail(top, in->physical ? "force_range" : "fe_range",
+                               "with the force load only (a range of load "
+                               "amplitudes is not offered yet)");
+    return 0;
+}
+
 /* Opens the top level with the members of its form: SI when it has
  * "physical", else nondimensional. */
 int fapi_designs_open_top(fapi_fields *top, json_t *root, fapi_input *in,
@@ -150,6 +195,13 @@ static void emit_robustness(fapi_out *o, json_t *obj,
     fapi_out_bool(o, r, "converged", rb->converged);
 }
 
+/* The echo of the request's band, NULL without one. */
+static json_t *band_of(const fapi_input *in)
+{
+    return json_object_get(in->echo,
+                           in->physical ? "frequency_band" : "omega_band");
+}
+
 /* One design's members into obj: (r,) omega_a, mu, xi2, for an SI request
  * (m2,) k2 and c2, the achieved peak, the exact peak, robustness and (with
  * r: an inverse design) meets_target. */
@@ -170,6 +222,8 @@ static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
     }
     fapi_out_peak(o, obj, "peak", &d->peak, in);
     emit_peak_exact(o, obj, &d->peak_exact, in);
+    if (band_of(in))
+        fapi_out_peak(o, obj, "peak_outside_band", &d->peak_outside_band, in);
     if (d->robustness.n)
         emit_robustness(o, obj, &d->robustness);
     if (with_r)
@@ -222,4 +276,9 @@ void fapi_designs_emit_head(fapi_out *o, const fapi_input *in, ftmd_criterion c)
     if (in->physical)
         fapi_out_copy(o, o->root, "physical",
                       json_object_get(in->echo, "physical"));
+    if (in->has_load)
+        fapi_out_copy(o, o->root, "load", json_object_get(in->echo, "load"));
+    if (band_of(in))
+        fapi_out_copy(o, o->root, in->physical ? "frequency_band" : "omega_band",
+                      band_of(in));
 }

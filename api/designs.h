@@ -14,6 +14,11 @@ typedef struct {
     double from, to;
 } fapi_force_range;
 
+/* omega_band or frequency_band as read, before conversion. */
+typedef struct {
+    double from, to;
+} fapi_band;
+
 /* The SI inputs of an inverse design; m2, k2 and c2 are the unknowns.  p
  * comes first so that it reads like a physical system. */
 typedef struct {
@@ -31,6 +36,17 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
 int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
                             ftmd_criterion c, double fe,
                             ftmd_design_options *opt);
+
+/* load (in->physical set from top's form): the kind into opt->load and
+ * in->sys.load, the amplitude into in (load.c); a force range is refused
+ * beside another load. */
+int fapi_designs_read_load(fapi_fields *top, fapi_input *in,
+                           ftmd_design_options *opt);
+
+/* omega_band {from, to}, or frequency_band in Hz for an SI request, into
+ * opt->omega_lo, omega_hi; in->omega1 must be set for SI. */
+int fapi_designs_read_band(fapi_fields *top, const fapi_input *in,
+                           ftmd_design_options *opt);
 
 /* Opens the top level with the members of its form: si when it has
  * "physical", else flat. */

@@ -8,24 +8,31 @@ int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
     ftmd_design_request *q = &in->u.design;
     fapi_fields top, f;
     if (fapi_designs_open_top(&top, root, in, fapi_members_design,
-                              fapi_members_design_si, fault))
+                              fapi_members_design_si, fault) ||
+        fapi_designs_read_load(&top, in, &q->options))
         return -1;
-    if (fapi_field_has(&top, "physical")) {
+    if (in->physical) {
         ftmd_physical p = {0};
         if (fapi_fields_child(&top, "physical", fapi_members_design_physical,
                               &f) ||
-            fapi_fields_numbers(&f, &p))
+            fapi_fields_numbers(&f, &p) ||
+            fapi_input_force_member(&f, in, "force"))
             return -1;
         p.k2 = p.k1 * p.m2 / p.m1; /* ωa = 1 stands in for the unknown */
+        p.force = fapi_load_force(in, &p);
         if (fapi_input_physical(in, &p, fault))
             return -1;
         q->r = in->sys.r, q->fe = in->sys.fe, q->xi1 = in->sys.xi1;
-    } else if (fapi_fields_numbers(&top, q)) {
+    } else if (fapi_fields_numbers(&top, q) ||
+               fapi_input_force_member(&top, in, "fe")) {
         return -1;
+    } else if (in->load_member) {
+        q->fe = in->load_amplitude;
     }
     if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
                                     &q->options) ||
-        fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options))
+        fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options) ||
+        fapi_designs_read_band(&top, in, &q->options))
         return -1;
     fapi_designs_system(in, q->r, q->fe, q->xi1, q->xi2);
     ftmd_error err;

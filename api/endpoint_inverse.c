@@ -11,14 +11,17 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
     /* margin in both forms, and the flat form's numbers */
     if (fapi_designs_open_top(&top, root, in, fapi_members_inverse,
                               fapi_members_inverse_si, fault) ||
+        fapi_designs_read_load(&top, in, &q->options) ||
         fapi_fields_numbers(&top, q))
         return -1;
-    if (fapi_field_has(&top, "physical")) {
+    if (in->physical) {
         fapi_inverse_si si = {{0}, 0};
         if (fapi_fields_child(&top, "physical", fapi_members_inverse_physical,
                               &f) ||
-            fapi_fields_numbers(&f, &si))
+            fapi_fields_numbers(&f, &si) ||
+            fapi_input_force_member(&f, in, "force"))
             return -1;
+        si.p.force = fapi_load_force(in, &si.p);
         /* the api's own member: the core sees ya */
         if (fapi_field_check(&f, "max_displacement", si.max_displacement))
             return -1;
@@ -28,10 +31,15 @@ int fapi_inverse_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         in->u.inverse.max_displacement = si.max_displacement;
         q->fe = in->sys.fe, q->xi1 = in->sys.xi1;
         q->ya = si.max_displacement / in->length;
+    } else if (fapi_input_force_member(&top, in, "fe")) {
+        return -1;
+    } else if (in->load_member) {
+        q->fe = in->load_amplitude;
     }
     if (fapi_designs_read_criterion(&top, &q->criterion, &q->xi2,
                                     &q->options) ||
-        fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options))
+        fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options) ||
+        fapi_designs_read_band(&top, in, &q->options))
         return -1;
     fapi_designs_system(in, 1, q->fe, q->xi1, q->xi2);
     ftmd_error err;

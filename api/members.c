@@ -98,6 +98,11 @@ const fapi_member fapi_members_frequency_range[] = {
      .doc = "How many, evenly spaced, ends included."},
     END};
 
+const fapi_member fapi_members_band[] = {
+    STORED(fapi_band, from, FAPI_REQUIRED, "The lowest frequency."),
+    STORED(fapi_band, to, FAPI_REQUIRED, "The highest frequency, > from."),
+    END};
+
 const fapi_member fapi_members_force_range[] = {
     STORED(fapi_force_range, from, FAPI_REQUIRED, "The lowest level, > 0."),
     STORED(fapi_force_range, to, FAPI_REQUIRED, "The highest level."),
@@ -193,19 +198,38 @@ const fapi_member fapi_members_simulate[] = {
      .doc = "Keep the certified exact peak <= (1 - margin) ya: a safety "      \
             "margin on the target, 0 <= margin < 1."}
 
+#define DOC_DESIGN_LOAD                                                       \
+    "The harmonic load the design is for (default: the force fe); minmax "     \
+    "and exact-minmax only; an unbalance or a ground displacement needs "      \
+    "the band."
+#define DOC_OMEGA_BAND                                                        \
+    "The operating band {from, to} (nondimensional): the peaks are taken "     \
+    "over it alone; minmax and exact-minmax only."
+#define DOC_FREQUENCY_BAND                                                    \
+    "The operating band {from, to} in Hz: the peaks are taken over it "        \
+    "alone; minmax and exact-minmax only."
+#define LOAD_MEMBERS                                                          \
+    OBJECT("load", FAPI_OPTIONAL, "Load", DOC_DESIGN_LOAD),                    \
+        OBJECT("omega_band", FAPI_OPTIONAL, "Band", DOC_OMEGA_BAND)
+#define LOAD_MEMBERS_SI                                                       \
+    OBJECT("load", FAPI_OPTIONAL, "PhysicalLoad", DOC_DESIGN_LOAD),            \
+        OBJECT("frequency_band", FAPI_OPTIONAL, "Band", DOC_FREQUENCY_BAND)
+
 const fapi_member fapi_members_design[] = {
     STORED(ftmd_design_request, r, FAPI_REQUIRED, DOC_R),
-    STORED(ftmd_design_request, fe, FAPI_REQUIRED, DOC_FE),
+    STORED(ftmd_design_request, fe, FAPI_OPTIONAL, DOC_FE),
     STORED(ftmd_design_request, xi1, FAPI_DEFAULT, DOC_XI1),
     CRITERION_MEMBERS,
     OBJECT("fe_range", FAPI_OPTIONAL, "ForceRange", DOC_FE_RANGE),
+    LOAD_MEMBERS,
     END};
 
 /* A design's SI form: the structure (schema) under physical, the criterion,
  * the force range in N. */
 #define SI_FORM(schema, doc)                                                  \
     OBJECT("physical", FAPI_REQUIRED, schema, doc), CRITERION_MEMBERS,         \
-        OBJECT("force_range", FAPI_OPTIONAL, "ForceRange", DOC_FORCE_RANGE)
+        OBJECT("force_range", FAPI_OPTIONAL, "ForceRange", DOC_FORCE_RANGE),   \
+        LOAD_MEMBERS_SI
 
 const fapi_member fapi_members_design_si[] = {
     SI_FORM("DesignPhysical", "The structure and the contact in SI units; k2 "
@@ -220,7 +244,7 @@ const fapi_member fapi_members_design_si[] = {
         STORED(ftmd_physical, c1, FAPI_DEFAULT, DOC_C1)
 #define CONTACT_SI                                                            \
     STORED(ftmd_physical, normal_force, FAPI_REQUIRED, DOC_NORMAL),            \
-        STORED(ftmd_physical, force, FAPI_REQUIRED, DOC_FORCE)
+        STORED(ftmd_physical, force, FAPI_OPTIONAL, DOC_FORCE)
 _Static_assert(offsetof(fapi_inverse_si, p) == 0,
                "fapi_inverse_si must begin with its ftmd_physical");
 
@@ -231,13 +255,14 @@ const fapi_member fapi_members_design_physical[] = {
 
 const fapi_member fapi_members_inverse[] = {
     MARGIN_MEMBER,
-    STORED(ftmd_inverse_request, fe, FAPI_REQUIRED, DOC_FE),
+    STORED(ftmd_inverse_request, fe, FAPI_OPTIONAL, DOC_FE),
     STORED(ftmd_inverse_request, ya, FAPI_REQUIRED,
            "Allowed peak amplitude of the primary (nondimensional); undamped "
            "it must exceed 2 fe."),
     STORED(ftmd_inverse_request, xi1, FAPI_DEFAULT, DOC_XI1),
     CRITERION_MEMBERS,
     OBJECT("fe_range", FAPI_OPTIONAL, "ForceRange", DOC_FE_RANGE),
+    LOAD_MEMBERS,
     END};
 
 const fapi_member fapi_members_inverse_si[] = {
@@ -259,6 +284,7 @@ const fapi_schema fapi_schemas[] = {
     {"PhysicalParameters", fapi_members_physical},
     {"FrequencyRange", fapi_members_frequency_range},
     {"ForceRange", fapi_members_force_range},
+    {"Band", fapi_members_band},
     {"Load", fapi_members_load},
     {"PhysicalLoad", fapi_members_physical_load},
     {"ResponseRequest", fapi_members_response},

@@ -60,7 +60,7 @@ extern const fapi_member fapi_members_system[], fapi_members_physical[],
     fapi_members_design[], fapi_members_design_si[],
     fapi_members_design_physical[], fapi_members_inverse[],
     fapi_members_inverse_si[], fapi_members_inverse_physical[],
-    fapi_members_robustness[], fapi_members_load[],
+    fapi_members_robustness[], fapi_members_load[], fapi_members_band[],
     fapi_members_physical_load[];
 
 #endif

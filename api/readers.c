@@ -26,7 +26,8 @@ int fapi_input_physical(fapi_input *in, const ftmd_physical *p,
 
 /* fe (in SI: force) is the force load's amplitude: required with it, and
  * refused beside another load, which gives its own. */
-static int force_member(fapi_fields *f, const fapi_input *in, const char *name)
+int fapi_input_force_member(fapi_fields *f, const fapi_input *in,
+                            const char *name)
 {
     int given = fapi_field_has(f, name);
     double unused;
@@ -59,7 +60,7 @@ int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu)
     if (phys) {
         ftmd_physical p = {0};
         if (fapi_fields_child(top, "physical", fapi_members_physical, &f) ||
-            fapi_fields_numbers(&f, &p) || force_member(&f, in, "force") ||
+            fapi_fields_numbers(&f, &p) || fapi_input_force_member(&f, in, "force") ||
             fapi_field_mu(&f, mu, &p.mu))
             return -1;
         in->has_mu = fapi_field_has(&f, "mu");
@@ -68,7 +69,7 @@ int fapi_input_system(fapi_fields *top, fapi_input *in, fapi_presence mu)
     }
     ftmd_load load = in->sys.load;
     if (fapi_fields_child(top, "system", fapi_members_system, &f) ||
-        fapi_fields_numbers(&f, &in->sys) || force_member(&f, in, "fe") ||
+        fapi_fields_numbers(&f, &in->sys) || fapi_input_force_member(&f, in, "fe") ||
         fapi_field_mu(&f, mu, &in->sys.mu))
         return -1;
     in->sys.load = load;

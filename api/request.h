@@ -83,6 +83,10 @@ int fapi_input_frequency(fapi_fields *top, fapi_input *in);
 /* Reads "load" of top (absent: the force) into in->sys.load and the
  * amplitude; in->physical must be set. */
 int fapi_input_load(fapi_fields *top, fapi_input *in);
+/* name (fe, or force in SI) of f: required with the force load, refused
+ * beside another (readers.c). */
+int fapi_input_force_member(fapi_fields *f, const fapi_input *in,
+                            const char *name);
 /* The force in N at ω1 an SI load stands for (p->force for the force). */
 double fapi_load_force(const fapi_input *in, const ftmd_physical *p);
 

@@ -68,6 +68,10 @@ ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
                                    const ftmd_design_options *opt,
                                    ftmd_error *err);
 
+/* FTMD_EINVAL naming "omega_band" unless lo = hi = 0 (all frequencies) or
+ * FTMD_OMEGA_MIN <= lo < hi <= FTMD_OMEGA_MAX (params.c). */
+ftmd_status ftmdi_band_validate(double lo, double hi, ftmd_error *err);
+
 /* Whether x lies in r (and is finite). */
 int ftmdi_in_range(double x, const ftmd_range *r);
 

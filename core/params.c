@@ -123,7 +123,18 @@ ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err)
         return ftmdi_fail(err, FTMD_EINVAL, "load",
                           "must be force, unbalance, base or base "
                           "displacement");
-    return st;
+    return st ? st : ftmdi_band_validate(s->omega_lo, s->omega_hi, err);
+}
+
+ftmd_status ftmdi_band_validate(double lo, double hi, ftmd_error *err)
+{
+    if (lo == 0 && hi == 0)
+        return FTMD_OK;
+    if (!(lo >= FTMD_OMEGA_MIN && lo < hi && hi <= FTMD_OMEGA_MAX))
+        return ftmdi_fail(err, FTMD_EINVAL, "omega_band",
+                          "must satisfy %g <= from < to <= %g, not [%g, %g]",
+                          FTMD_OMEGA_MIN, FTMD_OMEGA_MAX, lo, hi);
+    return FTMD_OK;
 }
 
 double ftmd_load_amplitude(const ftmd_system *s, double omega)
@@ -259,6 +270,38 @@ ftmd_status ftmdi_design_inputs_validate(ftmd_criterion c, double r, double xi1,
     return ftmd_system_validate(&s, err);
 }
 
+/* Equal resonance is the paper's criterion for its force over all
+ * frequencies; a load whose amplitude grows with ω² has a response that
+ * tends to a constant at high frequency, so its peak is certified over an
+ * operating band only. */
+static ftmd_status design_load_validate(ftmd_criterion c,
+                                        const ftmd_design_options *opt,
+                                        ftmd_error *err)
+{
+    int banded = opt->omega_hi > 0, growing = opt->load == FTMD_LOAD_UNBALANCE ||
+                                              opt->load == FTMD_LOAD_BASE_DISPLACEMENT;
+    if ((unsigned)opt->load > FTMD_LOAD_BASE_DISPLACEMENT)
+        return ftmdi_fail(err, FTMD_EINVAL, "load",
+                          "must be force, unbalance, base or base "
+                          "displacement");
+    ftmd_status st = ftmdi_band_validate(opt->omega_lo, opt->omega_hi, err);
+    if (st)
+        return st;
+    if (c == FTMD_EQUAL_RESONANCE && (banded || opt->load != FTMD_LOAD_FORCE))
+        return ftmdi_fail(err, FTMD_EINVAL, banded ? "omega_band" : "load",
+                          "equal-resonance is the paper's criterion for a "
+                          "force over all frequencies; use criterion minmax "
+                          "or exact-minmax with a load or a band");
+    if (growing && !banded)
+        return ftmdi_fail(err, FTMD_EINVAL, "omega_band",
+                          "a load that grows with the frequency squared (an "
+                          "unbalance, a ground displacement) needs the "
+                          "operating band: its response tends to a constant "
+                          "at high frequency, so no peak over all "
+                          "frequencies is certified");
+    return FTMD_OK;
+}
+
 ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
                                    const ftmd_design_options *opt,
                                    ftmd_error *err)
@@ -268,8 +311,9 @@ ftmd_status ftmdi_options_validate(ftmd_criterion c, double fe,
         return ftmdi_fail(err, FTMD_EINVAL, "xi2",
                          "xi2 \"optimize\" needs criterion minmax or "
                          "exact-minmax");
-    if (opt->fe_lo == 0 && opt->fe_hi == 0)
-        return FTMD_OK;
+    ftmd_status st = design_load_validate(c, opt, err);
+    if (st || (opt->fe_lo == 0 && opt->fe_hi == 0))
+        return st;
     if (!minmax)
         return ftmdi_fail(err, FTMD_EINVAL, "fe_range",
                          "a force range needs criterion minmax or "

@@ -160,8 +160,11 @@ static int undamped_slip_unbounded(const ftmd_system *s)
     ftmd_resonances res;
     ftmd_resonances_compute(s, &res);
     for (int i = 0; i < 2; i++) {
+        double w = res.theta[i];
+        if (s->omega_hi > 0 && !(w >= s->omega_lo && w <= s->omega_hi))
+            continue; /* outside the band asked */
         slip_terms t;
-        slip_terms_at(s, res.theta[i], &t);
+        slip_terms_at(s, w, &t);
         double friction = modulus(t.d1r, t.d1i) * t.k;
         if (s->mu < res.mu_limit[i] && friction < slip_drive(s, res.theta[i]))
             return 1;
@@ -450,13 +453,20 @@ void ftmd_resonances_compute(const ftmd_system *s, ftmd_resonances *out)
 }
 
 /* The sweep ftmd_peak_global refines: logarithmic outside the band where
- * the resonances lie, dense and linear inside it.  Spacing inside is below
+ * the resonances lie, dense and linear inside it (with the system's band,
+ * that band evenly).  Spacing inside is below
  * any peak width that matters (a peak between two samples makes one of them a
  * local maximum, whose bracket then contains it). */
 enum { PEAK_OUTER = 40, PEAK_INNER = 320, PEAK_GRID = 2 * PEAK_OUTER + PEAK_INNER };
 
 static size_t peak_grid(const ftmd_system *s, double *w)
 {
+    if (s->omega_hi > 0) { /* the band alone, evenly */
+        for (int i = 0; i < PEAK_GRID; i++)
+            w[i] = s->omega_lo + (s->omega_hi - s->omega_lo) * i / (PEAK_GRID - 1);
+        w[PEAK_GRID - 1] = s->omega_hi;
+        return PEAK_GRID;
+    }
     ftmd_resonances res;
     ftmd_resonances_compute(s, &res);
     double lo = 0.5 * fmin(res.theta[0], res.theta_stuck);

@@ -20,8 +20,9 @@ static ftmd_status design_candidates(const ftmd_design_request *req,
                                      ftmd_error *err)
 {
     ftmd_status st;
-    ftmd_system s = {.r = req->r, .xi1 = req->xi1, .xi2 = req->xi2,
-                     .fe = req->fe};
+    ftmd_system s = ftmdi_loaded((ftmd_system){.r = req->r, .xi1 = req->xi1,
+                                                .xi2 = req->xi2, .fe = req->fe},
+                                 &req->options);
     if (ftmdi_needs_search(req->criterion, &req->options)) {
         ftmdi_problem p = {.r = s.r, .xi1 = s.xi1, .fe = s.fe,
                            .xi2 = req->options.optimize_xi2 ? 0 : s.xi2,
@@ -69,7 +70,9 @@ ftmd_status ftmd_design_optimum(const ftmd_design_request *req,
     if (st)
         return st;
     ftmd_design_result res = {0};
-    res.y1_uncontrolled_peak = ftmdi_uncontrolled_peak(req->fe, req->xi1);
+    ftmd_system alone = ftmdi_loaded(
+        (ftmd_system){.xi1 = req->xi1, .fe = req->fe}, &req->options);
+    res.y1_uncontrolled_peak = ftmdi_uncontrolled_peak(&alone);
     if ((st = design_candidates(req, &res, err)) ||
         (st = ftmdi_design_finish(req, &res, err)))
         return st;

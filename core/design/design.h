@@ -20,9 +20,31 @@
 size_t ftmdi_equal_resonance_tunings(double r, double xi1, double fe,
                                      ftmd_design *d, size_t max);
 
-/* Peak over ω of the primary alone, fe/|1 − ω² + 2iξ1ω| (INFINITY at
- * ξ1 = 0). */
-double ftmdi_uncontrolled_peak(double fe, double xi1);
+/* Peak over ω of the primary alone under the load of s (fe/|1 − ω² +
+ * 2iξ1ω| for the force), over s's band if it has one (INFINITY at ξ1 = 0
+ * when the band holds ω = 1); s->r and the absorber are ignored. */
+double ftmdi_uncontrolled_peak(const ftmd_system *s);
+
+/* s with the load and the band of the design options opt: every system a
+ * design evaluates carries them. */
+static inline ftmd_system ftmdi_loaded(ftmd_system s,
+                                       const ftmd_design_options *opt)
+{
+    s.load = opt->load;
+    s.omega_lo = opt->omega_lo;
+    s.omega_hi = opt->omega_hi;
+    return s;
+}
+
+/* The best viscous absorber (ftmd_viscous_baseline) and the smallest one
+ * keeping the peak <= ya (ftmd_viscous_smallest) under the load and over
+ * the band of opt; inputs validated by the caller (viscous.c). */
+ftmd_status ftmdi_viscous_baseline(double r, double xi1, double fe,
+                                   const ftmd_design_options *opt,
+                                   ftmd_viscous *out, ftmd_error *err);
+ftmd_status ftmdi_viscous_smallest(double fe, double ya, double xi1,
+                                   const ftmd_design_options *opt,
+                                   ftmd_viscous *out, ftmd_error *err);
 
 /* Min-max design at s->r, xi1, xi2, fe (s->omega_a and s->mu are ignored):
  * minimises the equivalent-damping peak of |Y1| over (ωa, μ), starting from

@@ -85,12 +85,25 @@ size_t ftmdi_equal_resonance_tunings(double r, double xi1, double fe,
     return n;
 }
 
-double ftmdi_uncontrolled_peak(double fe, double xi1)
+double ftmdi_uncontrolled_peak(const ftmd_system *s)
 {
+    double fe = s->fe, xi1 = s->xi1;
+    int grows = s->load == FTMD_LOAD_UNBALANCE ||
+                s->load == FTMD_LOAD_BASE_DISPLACEMENT;
+    if (s->omega_hi > 0) {
+        /* One resonance: the largest over the band is at the unconstrained
+         * maximum (below) brought into the band. */
+        double top = 2 * xi1 * xi1 < 1 ? sqrt(1 - 2 * xi1 * xi1)
+                                       : (grows ? INFINITY : 0);
+        double w = grows ? 1 / top : top;
+        w = fmin(fmax(w, s->omega_lo), s->omega_hi);
+        return ftmd_uncontrolled_amplitude(s, w);
+    }
     if (xi1 == 0)
         return INFINITY;
-    /* The maximum at ω² = 1 − 2ξ1² exists only below ξ1 = 1/√2; above, the
-     * amplitude falls from its static value fe. */
+    /* The maximum at ω² = 1 − 2ξ1² (of fe ω²/|P|: at ω² = 1/(1 − 2ξ1²),
+     * the same value) exists only below ξ1 = 1/√2; above, the amplitude
+     * falls from its static value fe (rises to it at high frequency). */
     if (2 * xi1 * xi1 >= 1)
         return fe;
     return fe / (2 * xi1 * sqrt(1 - xi1 * xi1));

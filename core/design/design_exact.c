@@ -69,8 +69,10 @@ static ftmd_status level_amplification(const ftmdi_problem *p,
                                        double *amp, int *converged,
                                        ftmd_error *err)
 {
-    ftmd_system s = {.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
-                     .xi2 = d->xi2, .mu = d->mu / f, .fe = 1};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
+                      .xi2 = d->xi2, .mu = d->mu / f, .fe = 1},
+        &p->opt);
     if (!p->exact) {
         ftmd_peak pk;
         *amp = ftmd_peak_global(&s, &pk) ? INFINITY : pk.y1;
@@ -161,8 +163,10 @@ ftmd_status ftmdi_search_budget(const ftmdi_problem *p, ftmd_error *err)
     double f[FTMD_ROBUST_LEVELS], lo, hi;
     size_t levels = ftmdi_force_levels(p, f);
     ftmd_design d = ftmdi_equal_resonance_undamped(p->r, 1);
-    ftmd_system s = {.r = p->r, .omega_a = d.omega_a, .xi1 = p->xi1,
-                     .xi2 = p->xi2, .mu = d.mu, .fe = 1};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = d.omega_a, .xi1 = p->xi1,
+                      .xi2 = p->xi2, .mu = d.mu, .fe = 1},
+        &p->opt);
     ftmdi_peak_band(&s, &lo, &hi);
     double evals = p->opt.optimize_xi2 ? EXACT_MAXEVAL_3D : EXACT_MAXEVAL_2D;
     double steps = ftmd_simulate_steps(&s, lo);
@@ -331,7 +335,9 @@ ftmd_status ftmdi_search_from(const ftmdi_problem *p, ftmdi_progress *pr,
 static ftmd_status equivalent_start(const ftmdi_problem *p, ftmd_design *d,
                                     int *evaluations, ftmd_error *err)
 {
-    ftmd_system s = {.r = p->r, .xi1 = p->xi1, .xi2 = p->xi2, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .xi1 = p->xi1, .xi2 = p->xi2, .fe = p->fe},
+        &p->opt);
     ftmd_design start[2];
     size_t n = 1;
     start[0] = ftmdi_equal_resonance_undamped(p->r, p->fe);
@@ -353,7 +359,8 @@ ftmd_status ftmdi_search_design(const ftmdi_problem *p, ftmdi_progress *pr,
         /* μ = 0 is a candidate: a hybrid is never worse than the viscous
          * baseline. */
         ftmd_viscous v;
-        if ((st = ftmd_viscous_baseline(p->r, p->xi1, p->fe, &v, err)))
+        if ((st = ftmdi_viscous_baseline(p->r, p->xi1, p->fe, &p->opt, &v,
+                                         err)))
             return st;
         start[n++] = (ftmd_design){.omega_a = v.omega_a, .mu = 0,
                                    .xi2 = v.xi2};
@@ -372,7 +379,8 @@ ftmd_status ftmdi_search_design(const ftmdi_problem *p, ftmdi_progress *pr,
     if ((st = ftmdi_search_from(p, pr, mid, hi, start, n, out, evaluations,
                                 err)))
         return st;
-    ftmd_system s = {.r = p->r, .xi1 = p->xi1, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .xi1 = p->xi1, .fe = p->fe}, &p->opt);
     ftmdi_design_peak(&s, out);
     return FTMD_OK;
 }

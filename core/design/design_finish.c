@@ -94,11 +94,40 @@ static ftmd_status robustness(const ftmdi_problem *p, const ftmd_design *d,
     return refine_worst(p, d, rb->fe[lo], rb->fe[hi], rb, err);
 }
 
+/* The exact peak of s over the frequencies the peak search would take
+ * without s's band, less that band: the larger of the pieces below and
+ * above it (each certified as a band of its own). */
+static ftmd_status outside_band(ftmd_system s, ftmd_peak *out)
+{
+    double band[2] = {s.omega_lo, s.omega_hi}, lo, hi;
+    s.omega_lo = s.omega_hi = 0;
+    ftmdi_peak_band(&s, &lo, &hi);
+    const double piece[2][2] = {{lo, band[0]}, {band[1], hi}};
+    *out = (ftmd_peak){0, 0};
+    for (int i = 0; i < 2; i++) {
+        if (!(piece[i][1] > piece[i][0] * (1 + 1e-9)))
+            continue;
+        s.omega_lo = piece[i][0], s.omega_hi = piece[i][1];
+        ftmd_peak_exact pk;
+        ftmd_status st = ftmdi_peak_exact(&s, NULL, FTMDI_PEAK_HUMPS, &pk,
+                                          NULL, NULL);
+        if (st == FTMD_EUNBOUNDED)
+            pk.y1 = INFINITY;
+        else if (st)
+            return st;
+        if (pk.y1 > out->y1)
+            *out = (ftmd_peak){pk.omega, pk.y1};
+    }
+    return FTMD_OK;
+}
+
 ftmd_status ftmdi_design_check(const ftmdi_problem *p, ftmd_design *d,
                                ftmd_error *err)
 {
-    ftmd_system s = {.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
-                     .xi2 = d->xi2, .mu = d->mu, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
+                      .xi2 = d->xi2, .mu = d->mu, .fe = p->fe},
+        &p->opt);
     ftmd_status st = ftmdi_peak_exact(&s, NULL,
                                       FTMDI_PEAK_HUMPS | FTMDI_PEAK_DENSE,
                                       &d->peak_exact, NULL, NULL);
@@ -107,6 +136,10 @@ ftmd_status ftmdi_design_check(const ftmdi_problem *p, ftmd_design *d,
                                           .y1 = INFINITY, .converged = 1};
     else if (st)
         return ftmdi_fail(err, st, "", "the exact peak of a design failed");
+    if (s.omega_hi > 0 && (st = outside_band(s, &d->peak_outside_band)))
+        return ftmdi_fail(err, st, "",
+                          "the exact peak outside the band of a design "
+                          "failed");
     return robustness(p, d, &d->robustness, err);
 }
 
@@ -128,8 +161,8 @@ ftmd_status ftmdi_design_finish(const ftmd_design_request *req,
         if ((st = ftmdi_design_check(&p, &out->design[i], err)))
             return st;
     }
-    return ftmd_viscous_baseline(req->r, req->xi1, req->fe,
-                                 &out->viscous_baseline, err);
+    return ftmdi_viscous_baseline(req->r, req->xi1, req->fe, &req->options,
+                                  &out->viscous_baseline, err);
 }
 
 const char *ftmd_certificate_text(ftmd_certificate c)
@@ -182,8 +215,8 @@ ftmd_status ftmdi_inverse_finish(const ftmd_inverse_request *req,
     /* The viscous absorber's peak scales with the force: the range's top
      * decides. */
     double fe = req->options.fe_hi > 0 ? req->options.fe_hi : req->fe;
-    st = ftmd_viscous_smallest(fe, (1 - req->margin) * req->ya, req->xi1,
-                               &out->viscous_baseline, NULL);
+    st = ftmdi_viscous_smallest(fe, (1 - req->margin) * req->ya, req->xi1,
+                                &req->options, &out->viscous_baseline, NULL);
     out->has_viscous_baseline = st == FTMD_OK;
     return st == FTMD_OK || st == FTMD_ENOSOLUTION
                ? FTMD_OK

@@ -15,6 +15,7 @@
 
 typedef struct {
     double fe, ya, xi1, xi2;
+    ftmd_design_options opt; /* the load and the band */
 } inverse_problem;
 
 /* Refusals common to every criterion: the amplitude tends to fe as ω → 0
@@ -22,13 +23,18 @@ typedef struct {
  * stays within ya. */
 static ftmd_status check_reachable(const inverse_problem *p, ftmd_error *err)
 {
-    double y0 = ftmdi_uncontrolled_peak(p->fe, p->xi1);
+    ftmd_system alone =
+        ftmdi_loaded((ftmd_system){.xi1 = p->xi1, .fe = p->fe}, &p->opt);
+    double y0 = ftmdi_uncontrolled_peak(&alone);
     if (p->ya >= y0)
         return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                           "no absorber is needed: ya = %g is at or above the "
                           "peak of the primary alone (%g)",
                           p->ya, y0);
-    if (p->ya <= p->fe)
+    /* The static deflection bounds the paper's force over all frequencies
+     * only. */
+    int static_bound = p->opt.load == FTMD_LOAD_FORCE && !(p->opt.omega_hi > 0);
+    if (static_bound && p->ya <= p->fe)
         return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                           "ya = %g must exceed fe = %g, the static deflection, "
                           "which no absorber reduces",
@@ -40,7 +46,8 @@ static ftmd_status check_reachable(const inverse_problem *p, ftmd_error *err)
 static void add_design(const inverse_problem *p, double r, ftmd_design d,
                        ftmd_inverse_result *out)
 {
-    ftmd_system s = {.r = r, .xi1 = p->xi1, .fe = p->fe};
+    ftmd_system s =
+        ftmdi_loaded((ftmd_system){.r = r, .xi1 = p->xi1, .fe = p->fe}, &p->opt);
     ftmdi_design_peak(&s, &d);
     d.r = r;
     out->design[out->n++] = d;
@@ -128,7 +135,9 @@ static ftmd_status minmax_at(const inverse_problem *p, double r,
                              ftmd_design *d, int *evaluations,
                              ftmd_error *err)
 {
-    ftmd_system s = {.r = r, .xi1 = p->xi1, .xi2 = p->xi2, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = r, .xi1 = p->xi1, .xi2 = p->xi2, .fe = p->fe},
+        &p->opt);
     ftmd_design warm = *start;
     warm.omega_a *= sqrt((1 + r_from) / (1 + r));
     warm.mu *= sqrt(r * (1 + r_from) / (r_from * (1 + r)));
@@ -177,7 +186,7 @@ static ftmd_status inverse_minmax(const inverse_problem *p,
 static inverse_problem problem_of(const ftmd_inverse_request *req)
 {
     return (inverse_problem){.fe = req->fe, .ya = req->ya, .xi1 = req->xi1,
-                             .xi2 = req->xi2};
+                             .xi2 = req->xi2, .opt = req->options};
 }
 
 ftmd_status ftmdi_inverse_reachable(const ftmd_inverse_request *req,

@@ -57,7 +57,8 @@ static ftmd_status design_at(inverse_state *is, double r, const trial *from,
         return st;
     if (!conv)
         out->value = INFINITY;
-    ftmd_system s = {.r = r, .xi1 = is->p.xi1, .fe = is->p.fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = r, .xi1 = is->p.xi1, .fe = is->p.fe}, &is->p.opt);
     ftmdi_design_peak(&s, &out->d);
     return FTMD_OK;
 }
@@ -84,6 +85,9 @@ static ftmd_status start_ratio(const ftmd_inverse_request *req, double *r,
     ftmd_inverse_request q = {.fe = req->fe, .ya = req->ya, .xi1 = req->xi1,
                               .xi2 = req->options.optimize_xi2 ? 0 : req->xi2,
                               .criterion = FTMD_MINMAX};
+    q.options.load = req->options.load;
+    q.options.omega_lo = req->options.omega_lo;
+    q.options.omega_hi = req->options.omega_hi;
     if (req->options.fe_hi > 0)
         q.fe = req->options.fe_hi;
     ftmd_inverse_result res = {0};

@@ -16,13 +16,16 @@
 
 typedef struct {
     double r, xi1, fe;
+    const ftmd_design_options *opt; /* the load and the band */
 } viscous_problem;
 
 static double viscous_peak(const viscous_problem *p, double omega_a,
                            double xi2)
 {
-    ftmd_system s = {.r = p->r, .omega_a = omega_a, .xi1 = p->xi1,
-                     .xi2 = xi2, .mu = 0, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = omega_a, .xi1 = p->xi1,
+                      .xi2 = xi2, .mu = 0, .fe = p->fe},
+        p->opt);
     ftmd_peak pk;
     return ftmd_peak_global(&s, &pk) ? HUGE_VAL : pk.y1;
 }
@@ -77,8 +80,10 @@ static ftmd_status viscous_at(const viscous_problem *p, ftmd_viscous *out,
     double x[2], f = HUGE_VAL;
     if (viscous_optimize(p, x, &f))
         return ftmdi_fail(err, FTMD_ENOMEM, "", "out of memory (NLopt)");
-    ftmd_system s = {.r = p->r, .omega_a = x[0], .xi1 = p->xi1, .xi2 = x[1],
-                     .mu = 0, .fe = p->fe};
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = x[0], .xi1 = p->xi1, .xi2 = x[1],
+                      .mu = 0, .fe = p->fe},
+        p->opt);
     out->r = p->r;
     out->omega_a = x[0];
     out->xi2 = x[1];
@@ -88,26 +93,41 @@ static ftmd_status viscous_at(const viscous_problem *p, ftmd_viscous *out,
     return FTMD_OK;
 }
 
-ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
-                                  ftmd_viscous *out, ftmd_error *err)
+ftmd_status ftmdi_viscous_baseline(double r, double xi1, double fe,
+                                   const ftmd_design_options *opt,
+                                   ftmd_viscous *out, ftmd_error *err)
 {
-    ftmd_status st = ftmdi_design_inputs_validate(FTMD_MINMAX, r, xi1, 0, fe,
-                                                 err);
-    if (st)
-        return st;
-    viscous_problem p = {r, xi1, fe};
+    viscous_problem p = {r, xi1, fe, opt};
     return viscous_at(&p, out, err);
 }
 
-/* Bisection in log r: the best viscous peak falls as r grows. */
+ftmd_status ftmd_viscous_baseline(double r, double xi1, double fe,
+                                  ftmd_viscous *out, ftmd_error *err)
+{
+    static const ftmd_design_options force = {0};
+    ftmd_status st = ftmdi_design_inputs_validate(FTMD_MINMAX, r, xi1, 0, fe,
+                                                 err);
+    return st ? st : ftmdi_viscous_baseline(r, xi1, fe, &force, out, err);
+}
+
 ftmd_status ftmd_viscous_smallest(double fe, double ya, double xi1,
                                  ftmd_viscous *out, ftmd_error *err)
 {
+    static const ftmd_design_options force = {0};
     ftmd_status st = ftmdi_design_inputs_validate(FTMD_MINMAX, 1, xi1, 0, fe,
                                                  err);
     if (st || (st = ftmdi_check_range(ya, 0, 1, FTMD_MAX_RATIO, 0, "ya", err)))
         return st;
-    viscous_problem p = {VISCOUS_R_MAX, xi1, fe};
+    return ftmdi_viscous_smallest(fe, ya, xi1, &force, out, err);
+}
+
+/* Bisection in log r: the best viscous peak falls as r grows. */
+ftmd_status ftmdi_viscous_smallest(double fe, double ya, double xi1,
+                                   const ftmd_design_options *opt,
+                                   ftmd_viscous *out, ftmd_error *err)
+{
+    ftmd_status st;
+    viscous_problem p = {VISCOUS_R_MAX, xi1, fe, opt};
     ftmd_viscous hi_v, v;
     if ((st = viscous_at(&p, &hi_v, err)))
         return st;

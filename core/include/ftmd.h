@@ -90,6 +90,10 @@ typedef struct {
     double mu;      /* friction coefficient, >= 0 */
     double fe;      /* the load's amplitude (see ftmd_load), > 0 */
     ftmd_load load; /* FTMD_LOAD_FORCE when zero-initialised */
+    /* The band the peaks (ftmd_peak_global, the exact peak) are taken
+     * over: [omega_lo, omega_hi] within [FTMD_OMEGA_MIN, FTMD_OMEGA_MAX],
+     * or 0, 0 (zero-initialised): all frequencies. */
+    double omega_lo, omega_hi;
 } ftmd_system;
 
 /* The load's amplitude at omega on the primary's equation (fe, or fe ω² for
@@ -310,6 +314,12 @@ typedef struct {
                             the peak <= ya at every force in it */
     unsigned threads;   /* threads the exact designs may use (0, 1: one) */
     ftmd_progress progress; /* exact and ranged designs report to it */
+    /* The load the design is for (zero: the force, fe its amplitude) and
+     * the operating band its peaks are taken over (0, 0: all frequencies;
+     * an unbalance or a ground displacement needs one); minmax and
+     * exact-minmax only, as ftmd_system's. */
+    ftmd_load load;
+    double omega_lo, omega_hi;
 } ftmd_design_options;
 
 typedef struct {
@@ -336,7 +346,11 @@ const char *ftmd_certificate_text(ftmd_certificate c);
 typedef struct {
     double r, omega_a, mu, xi2;
     ftmd_peak peak;             /* equivalent-damping peak of this design */
-    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe */
+    ftmd_peak_exact peak_exact; /* the exact peak, at the request's fe (in
+                                   the operating band, with one) */
+    ftmd_peak peak_outside_band; /* with a band, for information: the exact
+                                    peak outside it, where the resonances
+                                    lie (y1 = 0: nothing there) */
     ftmd_robustness robustness; /* n = 0 without a force range */
     /* Inverse designs only (0 otherwise): */
     int meets_target; /* 1: the certified exact peak, raised by its

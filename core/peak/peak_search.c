@@ -450,6 +450,11 @@ void ftmdi_peak_certified(peak_search *ps, const ftmdi_peak_seeds *seeds,
 
 void ftmdi_peak_band(const ftmd_system *s, double *lo, double *hi)
 {
+    if (s->omega_hi > 0) {
+        *lo = s->omega_lo;
+        *hi = s->omega_hi;
+        return;
+    }
     ftmd_resonances res;
     ftmd_resonances_compute(s, &res);
     *lo = fmax(PEAK_BAND_LO * fmin(res.theta[0], res.theta_stuck),
