@@ -62,16 +62,19 @@ void fapi_design_run(const fapi_input *in, const fapi_context *ctx, fapi_out *o)
 }
 
 /* Steps a period at the lowest frequency of the band the answer's exact
- * peak searches (half the lower resonance), where a period needs the most;
- * the tuning is Den Hartog's, near every design's. */
+ * peak searches (half the lower resonance, or the operating band's
+ * bottom), where a period needs the most; the tuning is Den Hartog's, near
+ * every design's. */
 static double peak_steps_per_period(const ftmd_design_request *q)
 {
     ftmd_system s = {.r = q->r, .omega_a = 1 / (1 + q->r), .xi1 = q->xi1,
                      .xi2 = q->xi2, .mu = 0, .fe = 1};
     ftmd_resonances res;
     ftmd_resonances_compute(&s, &res);
-    unsigned steps = ftmd_simulate_steps(&s, fmax(res.theta[0] / 2,
-                                                  FTMD_OMEGA_MIN));
+    double lo = q->options.omega_hi > 0
+                    ? q->options.omega_lo
+                    : fmax(res.theta[0] / 2, FTMD_OMEGA_MIN);
+    unsigned steps = ftmd_simulate_steps(&s, lo);
     return steps ? steps : INFINITY;
 }
 

@@ -10,7 +10,8 @@ static const char *si_alias(const char *name)
 {
     static const char *const alias[][2] = {
         {"r", "m2"},   {"omega_a", "k2"}, {"xi1", "c1"},
-        {"xi2", "c2"}, {"fe", "force"},   {"ya", "max_displacement"}};
+        {"xi2", "c2"}, {"fe", "force"},   {"ya", "max_displacement"},
+        {"omega_band", "frequency_band"}};
     for (size_t i = 0; i < sizeof alias / sizeof alias[0]; i++)
         if (!strcmp(name, alias[i][0]))
             return alias[i][1];
@@ -32,8 +33,11 @@ static void core_pointer(const fapi_input *in, const char *name, char *dst,
         fapi_pointer(dst, cap, "", in->freq_name);
     } else if (!strcmp(name, "fe") && in->load_member) {
         fapi_pointer(dst, cap, "/load", in->load_member);
-    } else if (json_object_get(in->echo, name)) {
-        fapi_pointer(dst, cap, "", name);
+    } else if (!strcmp(name, "omega_band") || !strcmp(name, "load")) {
+        /* members of the request even when absent: the one to give */
+        fapi_pointer(dst, cap, "", in->physical ? si_alias(name) : name);
+    } else if (json_object_get(in->echo, in->physical ? si_alias(name) : name)) {
+        fapi_pointer(dst, cap, "", in->physical ? si_alias(name) : name);
     } else if (child) {
         const char *member = in->physical ? si_alias(name) : name;
         char base[32];

@@ -290,15 +290,13 @@ static ftmd_status design_load_validate(ftmd_criterion c,
     if (c == FTMD_EQUAL_RESONANCE && (banded || opt->load != FTMD_LOAD_FORCE))
         return ftmdi_fail(err, FTMD_EINVAL, banded ? "omega_band" : "load",
                           "equal-resonance is the paper's criterion for a "
-                          "force over all frequencies; use criterion minmax "
-                          "or exact-minmax with a load or a band");
+                          "force over all frequencies: use minmax or "
+                          "exact-minmax");
     if (growing && !banded)
         return ftmdi_fail(err, FTMD_EINVAL, "omega_band",
-                          "a load that grows with the frequency squared (an "
-                          "unbalance, a ground displacement) needs the "
+                          "an unbalance or a ground displacement needs the "
                           "operating band: its response tends to a constant "
-                          "at high frequency, so no peak over all "
-                          "frequencies is certified");
+                          "at high frequency");
     return FTMD_OK;
 }
 

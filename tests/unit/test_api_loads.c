@@ -180,8 +180,92 @@ static void load_refusals_name_their_member(void **state)
          "/load/fe1"},
         {"robustness", "{" SYS "},\"load\":{\"kind\":\"base\",\"acceleration\":1}}",
          "/load/kind"},
-        {"design", "{\"r\":0.1,\"fe\":1,\"load\":{\"kind\":\"force\"}}",
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
+        json_decref(refused(cases[i].endpoint, cases[i].body, 422,
+                            "invalid-field", cases[i].field));
+}
+
+/* A design's SI form is its nondimensional form converted by hand: the
+ * unbalance's fe1 = m_u e ω1²/N and the band's ω = 2π f/ω1 give the same
+ * absorber; the echo carries the load and the band. */
+static void si_design_is_the_nondimensional_one_converted(void **state)
+{
+    (void)state;
+    double w1 = omega1(), pi = 3.14159265358979323846;
+    json_t *a = call("design",
+                     "{\"physical\":{\"m1\":12000,\"k1\":30319424.72,"
+                     "\"c1\":24127.43,\"m2\":600,\"normal_force\":5000},"
+                     "\"criterion\":\"minmax\",\"load\":{\"kind\":"
+                     "\"unbalance\",\"unbalance\":0.5},\"frequency_band\":"
+                     "{\"from\":7.2,\"to\":8.8}}",
+                     200);
+    char body[512];
+    snprintf(body, sizeof body,
+             "{\"r\":0.05,\"xi1\":%.17g,\"criterion\":\"minmax\","
+             "\"load\":{\"kind\":\"unbalance\",\"fe1\":%.17g},"
+             "\"omega_band\":{\"from\":%.17g,\"to\":%.17g}}",
+             24127.43 / (2 * M1 * w1), 0.5 * w1 * w1 / N, 2 * pi * 7.2 / w1,
+             2 * pi * 8.8 / w1);
+    json_t *b = call("design", body, 200);
+    assert_rel(num(a, "omega_a"), num(b, "omega_a"), 1e-9);
+    assert_rel(num(a, "mu"), num(b, "mu"), 1e-9);
+    assert_rel(num(a, "peak_exact.y1"), num(b, "peak_exact.y1"), 1e-9);
+    assert_rel(num(a, "peak_outside_band.y1"), num(b, "peak_outside_band.y1"),
+               1e-9);
+    assert_string_equal(str(a, "load.kind"), "unbalance");
+    assert_rel(num(a, "frequency_band.to"), 8.8, 0);
+    /* the in-band peak lies in the band */
+    assert_true(num(a, "peak_exact.frequency_hz") >= 7.2 &&
+                num(a, "peak_exact.frequency_hz") <= 8.8);
+    json_decref(a);
+    json_decref(b);
+}
+
+#define FOUNDATION_SI                                                         \
+    "\"physical\":{\"m1\":12000,\"k1\":30319424.72,\"c1\":24127.43,"       \
+    "\"m2\":600,\"normal_force\":5000}"
+static void design_refusals_name_their_member(void **state)
+{
+    (void)state;
+    struct {
+        const char *endpoint, *body, *field;
+    } cases[] = {
+        {"design",
+         "{" FOUNDATION_SI ",\"criterion\":\"minmax\",\"load\":{\"kind\":"
+         "\"unbalance\",\"unbalance\":0.5}}",
+         "/frequency_band"},
+        {"design",
+         "{\"r\":0.05,\"criterion\":\"minmax\",\"load\":{\"kind\":"
+         "\"unbalance\",\"fe1\":0.1}}",
+         "/omega_band"},
+        {"design",
+         "{\"r\":0.05,\"load\":{\"kind\":\"base\",\"acceleration\":1}}",
          "/load"},
+        {"design",
+         "{\"r\":0.05,\"fe\":1,\"criterion\":\"minmax\",\"load\":{\"kind\":"
+         "\"base\",\"acceleration\":1}}",
+         "/fe"},
+        {"design",
+         "{\"r\":0.05,\"criterion\":\"minmax\",\"load\":{\"kind\":\"base\","
+         "\"acceleration\":1},\"fe_range\":{\"from\":0.5,\"to\":2}}",
+         "/fe_range"},
+        {"design",
+         "{\"r\":0.05,\"fe\":1,\"criterion\":\"minmax\",\"omega_band\":"
+         "{\"from\":1.2,\"to\":1.1}}",
+         "/omega_band/to"},
+        {"design",
+         "{\"r\":0.05,\"fe\":1,\"omega_band\":{\"from\":0.9,\"to\":1.1}}",
+         "/omega_band"},
+        {"design",
+         "{" FOUNDATION_SI ",\"criterion\":\"minmax\",\"load\":{\"kind\":"
+         "\"base\",\"acceleration\":1},\"frequency_band\":{\"from\":1e-4,"
+         "\"to\":8}}",
+         "/frequency_band/from"},
+        {"inverse-design",
+         "{\"ya\":2,\"criterion\":\"minmax\",\"load\":{\"kind\":"
+         "\"unbalance\",\"fe1\":0.1}}",
+         "/omega_band"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
         json_decref(refused(cases[i].endpoint, cases[i].body, 422,
@@ -195,6 +279,8 @@ int main(void)
         cmocka_unit_test(base_displacement_is_acceleration_growing_with_omega_squared),
         cmocka_unit_test(acceleration_answered_only_with_a_load),
         cmocka_unit_test(load_refusals_name_their_member),
+        cmocka_unit_test(si_design_is_the_nondimensional_one_converted),
+        cmocka_unit_test(design_refusals_name_their_member),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
