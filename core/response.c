@@ -342,6 +342,7 @@ static ftmd_status block_point(const response_block *b, size_t i,
     double mu = s->mu;
     out->acceleration = s->load == FTMD_LOAD_FORCE ? b->w2[i] * b->y1[i]
                                                    : b->acceleration[i];
+    out->velocity = sqrt(b->w2[i]) * b->y1[i];
     out->y1 = b->y1[i];
     out->y2 = b->y2[i];
     out->stroke = b->slip[i] ? b->z[i] : 0; /* |Z| = |Y1 - Y2| */

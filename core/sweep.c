@@ -31,6 +31,7 @@ static ftmd_status sweep_steady(const sweep_job *j, size_t i, ftmd_point *p,
         *p = (ftmd_point){.y1 = st.y1, .y2 = st.y2, .regime = st.regime,
                           .stroke = st.stroke,
                           .friction_force = st.friction_force,
+                          .velocity = st.velocity,
                           .acceleration = st.acceleration};
         j->converged[i] = st.converged;
         return FTMD_OK;
@@ -42,6 +43,7 @@ static ftmd_status sweep_steady(const sweep_job *j, size_t i, ftmd_point *p,
     *p = (ftmd_point){.y1 = st.y1, .y2 = st.y2, .regime = st.regime,
                       .stroke = st.stroke,
                       .friction_force = st.friction_force,
+                      .velocity = st.velocity,
                       .acceleration = st.acceleration};
     j->converged[i] = st.converged;
     return FTMD_OK;

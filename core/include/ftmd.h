@@ -168,6 +168,9 @@ typedef struct {
                       primary (0 while stuck) */
     double friction_force; /* amplitude of the contact force, in units of
                               N: ftmd_friction_force */
+    double velocity;       /* amplitude of the primary's velocity (relative
+                              to the ground with a base load), ω y1 here,
+                              in units of ω1 x_s */
     double acceleration;   /* amplitude of the primary's absolute
                               acceleration (with a base load the ground's
                               included), in units of N/m1 */
@@ -441,6 +444,7 @@ typedef struct {
     double stroke;    /* the same of y2 - y1 */
     double friction_force; /* largest |contact force| in the last period,
                               in units of N (<= μ) */
+    double velocity;       /* largest |y1'| in the last period */
     double acceleration;   /* largest |absolute acceleration of the primary|
                               in the last period (ftmd_periodic's) */
     int converged;    /* 0 when max_periods passed before steadiness */
@@ -514,6 +518,7 @@ typedef struct {
                           (0: pure slip; 0 too when stuck throughout) */
     double stroke;     /* half the peak-to-peak of y2 - y1 (0: stuck) */
     double friction_force; /* contact force amplitude, ftmd_friction_force */
+    double velocity;       /* max |y1'| over the period */
     double acceleration;   /* max |absolute acceleration of the primary| over
                               the period (ftmd_point.acceleration); it jumps
                               at stick-slip events, so it is not ω² y1 */

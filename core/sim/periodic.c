@@ -210,6 +210,7 @@ static ftmd_status stuck_answer(const ftmd_system *s, double omega,
     *out = (ftmd_periodic){.y1 = amp, .y2 = amp, .regime = FTMD_STICK,
                            .stroke = 0,
                            .friction_force = ftmd_friction_force(s, omega),
+                           .velocity = omega * amp,
                            .acceleration = cabs(omega * omega * y + beta * p),
                            .converged = 1, .periodic = 1,
                            .multiplier = exp(-s->xi1 / (1 + s->r) * 2 *
@@ -289,19 +290,20 @@ static int transient(shooter *sh, double *x, ftmd_periodic *out)
     return hi - lo <= PER_AMP_SETTLED * hi ? 2 : 0;
 }
 
-/* The absolute acceleration of the answer's period, run again with its
- * extremes tracked. */
-static double orbit_acceleration(shooter *sh)
+/* The velocity and acceleration of the answer's period, run again with
+ * their extremes tracked. */
+static void orbit_rates(shooter *sh, ftmd_periodic *out)
 {
     ftmdi_orbit o = {.dp = NULL};
     memcpy(o.x, sh->orbit.from, sizeof o.x);
-    sh->md.track_acceleration = 1;
+    sh->md.track_rates = 1;
     ftmdi_sim_period(&sh->md, &o);
-    return o.acceleration;
+    out->velocity = o.velocity;
+    out->acceleration = o.acceleration;
 }
 
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
-                                 ftmdi_periodic_hint *hint, int acceleration,
+                                 ftmdi_periodic_hint *hint, int rates,
                                  ftmd_periodic *out, ftmd_error *err)
 {
     if (s->mu > 0 && s->mu >= ftmd_mu_limit(s, omega))
@@ -337,7 +339,9 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
     if (!ok && !(isfinite(out->y1) && isfinite(out->y2)))
         return ftmdi_fail(err, FTMD_EUNBOUNDED, "omega",
                          "the response diverged at omega = %g", omega);
-    out->acceleration = acceleration ? orbit_acceleration(&sh) : 0;
+    out->velocity = out->acceleration = 0;
+    if (rates)
+        orbit_rates(&sh, out);
     if (hint) {
         memcpy(hint->x, x, sizeof x);
         hint->have = ok == 1;

@@ -25,6 +25,9 @@
 /* Components of the augmented state. */
 enum { X_Y1, X_V1, X_Y2, X_V2, X_C, X_S, X_F, X_N };
 
+/* The rates of the primary's motion whose extremes are tracked on demand. */
+enum { SIM_VELOCITY, SIM_ACCELERATION, SIM_RATES };
+
 #define SIM_MIN_STEPS 64u    /* grid steps per forcing period, at least */
 #define SIM_MAX_STEPS 65536u /* ... and at most (else FTMD_ELIMIT) */
 #define SIM_STEP_NORM 0.5    /* |A| h on the grid */
@@ -36,9 +39,10 @@ enum { X_Y1, X_V1, X_Y2, X_V2, X_C, X_S, X_F, X_N };
 typedef struct {
     double m[4][X_N];
     double phi[4][X_N];
-    /* The primary's absolute acceleration y1'' - β p cos ωτ as a functional
-     * of the state, and its first two rates, in this regime. */
-    double acc[3][X_N];
+    /* The primary's velocity y1' and absolute acceleration y1'' - β p cos ωτ
+     * as functionals of the state, each with its first two rates, in this
+     * regime. */
+    double rates[SIM_RATES][3][X_N];
     /* exp(A h)^(2^i) of the 4x4 dynamics A, i < SIM_POW_BITS, while 2^i <=
      * steps: a run of whole steps at once for the sensitivity.  Set by
      * ftmdi_sim_prepare (ftmdi_sens_prepare) alone. */
@@ -49,9 +53,9 @@ typedef struct {
     double r, mu, omega;
     double fe, beta; /* the load on the primary at omega, its share on the
                         absorber (ftmdi_load_share) */
-    int track_acceleration; /* extremes of the absolute acceleration are
-                               tracked (a fifth of a step's cost): set for
-                               the periods an answer is read from */
+    int track_rates; /* extremes of the velocity and the absolute
+                        acceleration are tracked (a fifth of a step's cost):
+                        set for the periods an answer is read from */
     double h;            /* grid step */
     double cos_h, sin_h; /* phasor rotation per step */
     unsigned steps;      /* grid steps per period */
@@ -129,7 +133,7 @@ typedef struct {
     unsigned long stick_events, slip_events;
     double lo1, hi1, lo2, hi2; /* extremes of y1, y2 in the current period */
     double loz, hiz;           /* and of z = y1 - y2 */
-    double loa, hia;           /* and of the absolute acceleration */
+    double lor[SIM_RATES], hir[SIM_RATES]; /* and of the rates, tracked */
     double force;              /* largest |contact force| in the period */
     int slipped;               /* slipped in the current period */
     double probe[2];           /* event function at x (see probe()) ... */
@@ -166,8 +170,9 @@ typedef struct {
     double from[4];            /* out: the start */
     double lo1, hi1, lo2, hi2; /* out: extremes of y1 and y2 in the period */
     double loz, hiz;           /* out: and of y1 - y2 */
-    double acceleration;       /* out: largest |absolute acceleration|, when
-                                  the model tracks it */
+    double velocity, acceleration; /* out: largest |y1'| and |absolute
+                                      acceleration|, when the model tracks
+                                      them (else 0) */
     double force;              /* out: largest |contact force| */
     int slipped;               /* out: the contact slipped in the period */
     unsigned stops;            /* out: stick phases begun in the period */
@@ -201,10 +206,10 @@ typedef struct {
 
 /* ftmd_periodic_steady without validation (s and omega must be valid).
  * hint, if not NULL, is tried first and receives the solution found.
- * out->acceleration is found (one more period) only with `acceleration`;
- * it is 0 otherwise. */
+ * out->velocity and acceleration are found (one more period) only with
+ * `rates`; they are 0 otherwise. */
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
-                                 ftmdi_periodic_hint *hint, int acceleration,
+                                 ftmdi_periodic_hint *hint, int rates,
                                  ftmd_periodic *out, ftmd_error *err);
 
 /* Worst-case integration steps of one steady state, for budgets. */

@@ -51,15 +51,20 @@ static void gen_exp(ftmdi_sim_regime *g, double omega, double h)
     ftmdi_expm(X_N, 4, &a[0][0], norm, &g->phi[0][0]);
 }
 
-/* The absolute acceleration y1'' - β X_C (the ground's is -β p cos ωτ) and
- * its rates, for tracking its extremes like a displacement's. */
-static void regime_acceleration(ftmdi_sim_regime *g, double omega,
-                                double beta)
+/* The velocity y1' and the absolute acceleration y1'' - β X_C (the
+ * ground's is -β p cos ωτ), each with its rates, for tracking their extremes
+ * like a displacement's. */
+static void regime_rates(ftmdi_sim_regime *g, double omega, double beta)
 {
-    memcpy(g->acc[0], g->m[X_V1], sizeof g->acc[0]);
-    g->acc[0][X_C] -= beta;
-    gen_rate(g->m, omega, g->acc[0], g->acc[1]);
-    gen_rate(g->m, omega, g->acc[1], g->acc[2]);
+    double (*v)[X_N] = g->rates[SIM_VELOCITY];
+    double (*a)[X_N] = g->rates[SIM_ACCELERATION];
+    memset(v[0], 0, sizeof v[0]);
+    v[0][X_V1] = 1;
+    memcpy(a[0], g->m[X_V1], sizeof a[0]);
+    a[0][X_C] -= beta;
+    for (int k = 0; k < SIM_RATES; k++)
+        for (int d = 1; d < 3; d++)
+            gen_rate(g->m, omega, g->rates[k][d - 1], g->rates[k][d]);
 }
 
 /* Generators from Eqs 5a/5b (slip) and the stuck SDOF of mass 1 + r, whose
@@ -94,8 +99,8 @@ static void model_generators(ftmdi_sim_model *md, const ftmd_system *s)
     memcpy(md->force, force, sizeof force);
     gen_rate(md->slip.m, md->omega, md->dz, md->dz_rate);
     gen_rate(md->stick.m, md->omega, md->force, md->force_rate);
-    regime_acceleration(&md->slip, md->omega, beta);
-    regime_acceleration(&md->stick, md->omega, beta);
+    regime_rates(&md->slip, md->omega, beta);
+    regime_rates(&md->stick, md->omega, beta);
 }
 
 /* Row-sum norm of the 4x4 dynamic blocks: the rate scale of the motion. */
@@ -140,7 +145,7 @@ void ftmdi_sim_model_init(ftmdi_sim_model *md, const ftmd_system *s,
     md->mu = s->mu;
     md->fe = ftmd_load_amplitude(s, omega);
     md->beta = ftmdi_load_share(s);
-    md->track_acceleration = 0;
+    md->track_rates = 0;
     md->omega = omega;
     model_generators(md, s);
 }

@@ -78,8 +78,11 @@ void ftmdi_sim_period(const ftmdi_sim_model *md, ftmdi_orbit *o)
     memcpy(o->x, st.x, 4 * sizeof *o->x);
     o->lo1 = st.lo1, o->hi1 = st.hi1, o->lo2 = st.lo2, o->hi2 = st.hi2;
     o->loz = st.loz, o->hiz = st.hiz, o->force = st.force;
-    o->acceleration =
-        md->track_acceleration ? ftmdi_max2(fabs(st.loa), fabs(st.hia)) : 0;
+    double rate[SIM_RATES] = {0};
+    for (int k = 0; md->track_rates && k < SIM_RATES; k++)
+        rate[k] = ftmdi_max2(fabs(st.lor[k]), fabs(st.hir[k]));
+    o->velocity = rate[SIM_VELOCITY];
+    o->acceleration = rate[SIM_ACCELERATION];
     o->slipped = st.slipped;
     o->stops = (unsigned)st.stick_events;
 }

@@ -211,20 +211,20 @@ static void track_relative(const ftmdi_sim_regime *g, const double *xa,
     *hi = ftmdi_max2(*hi, z);
 }
 
-/* Extends lo/hi to the absolute acceleration over the segment xa -> xb,
- * both ends: it jumps where the regime changes. */
-static void track_acceleration(const ftmdi_sim_regime *g, const double *xa,
-                               const double *xb, double dt, double *lo,
-                               double *hi)
+/* Extends lo/hi to rate functional f (value, rate, rate of rate) over the
+ * segment xa -> xb, both ends: the acceleration jumps where the regime
+ * changes. */
+static void track_rate(const double f[3][X_N], const double *xa,
+                       const double *xb, double dt, double *lo, double *hi)
 {
-    double a0 = ftmdi_dot7(g->acc[0], xa), a1 = ftmdi_dot7(g->acc[0], xb);
+    double a0 = ftmdi_dot7(f[0], xa), a1 = ftmdi_dot7(f[0], xb);
     *lo = ftmdi_min2(*lo, ftmdi_min2(a0, a1));
     *hi = ftmdi_max2(*hi, ftmdi_max2(a0, a1));
-    double v0 = ftmdi_dot7(g->acc[1], xa), v1 = ftmdi_dot7(g->acc[1], xb);
+    double v0 = ftmdi_dot7(f[1], xa), v1 = ftmdi_dot7(f[1], xb);
     if (!((v0 < 0 && v1 > 0) || (v0 > 0 && v1 < 0)))
         return;
-    double a = segment_extreme(a0, v0, ftmdi_dot7(g->acc[2], xa), a1, v1,
-                               ftmdi_dot7(g->acc[2], xb), dt);
+    double a = segment_extreme(a0, v0, ftmdi_dot7(f[2], xa), a1, v1,
+                               ftmdi_dot7(f[2], xb), dt);
     *lo = ftmdi_min2(*lo, a);
     *hi = ftmdi_max2(*hi, a);
 }
@@ -233,8 +233,8 @@ static void track(const ftmdi_sim_model *md, ftmdi_sim_state *st,
                   const ftmdi_sim_regime *g, const double *xa,
                   const double *xb, double dt)
 {
-    if (md->track_acceleration)
-        track_acceleration(g, xa, xb, dt, &st->loa, &st->hia);
+    for (int k = 0; md->track_rates && k < SIM_RATES; k++)
+        track_rate(g->rates[k], xa, xb, dt, &st->lor[k], &st->hir[k]);
     track_extreme(g, xa, xb, dt, X_Y1, &st->lo1, &st->hi1);
     track_extreme(g, xa, xb, dt, X_Y2, &st->lo2, &st->hi2);
     track_relative(g, xa, xb, dt, &st->loz, &st->hiz);
@@ -413,7 +413,9 @@ void ftmdi_sim_run_period(const ftmdi_sim_model *md, ftmdi_sim_state *st,
     st->lo1 = st->hi1 = st->x[X_Y1];
     st->lo2 = st->hi2 = st->x[X_Y2];
     st->loz = st->hiz = st->x[X_Y1] - st->x[X_Y2];
-    st->loa = st->hia = ftmdi_dot7(regime_of(md, st)->acc[0], st->x);
+    for (int k = 0; k < SIM_RATES; k++)
+        st->lor[k] = st->hir[k] =
+            ftmdi_dot7(regime_of(md, st)->rates[k][0], st->x);
     st->force = st->regime == FTMD_SLIP ? md->mu : 0;
     st->slipped = st->regime == FTMD_SLIP;
     for (unsigned j = 0; j < md->steps; j++) {

@@ -124,8 +124,8 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     unsigned calm = 0;
     while (out.periods < opt->max_periods && calm < SIM_CALM_PERIODS) {
         /* Only a period that may be the last is read for the acceleration. */
-        md.track_acceleration = calm + 1 >= SIM_CALM_PERIODS ||
-                                out.periods + 1 >= opt->max_periods;
+        md.track_rates = calm + 1 >= SIM_CALM_PERIODS ||
+                         out.periods + 1 >= opt->max_periods;
         ftmdi_sim_run_period(&md, &st, NULL, 1, 0, 0);
         double amp = 0.5 * (st.hi1 - st.lo1);
         if (!isfinite(amp) || !isfinite(st.hi2 - st.lo2))
@@ -142,7 +142,10 @@ ftmd_status ftmd_simulate(const ftmd_system *s, double omega,
     out.y2 = 0.5 * (st.hi2 - st.lo2);
     out.stroke = 0.5 * (st.hiz - st.loz);
     out.friction_force = st.force;
-    out.acceleration = ftmdi_max2(fabs(st.loa), fabs(st.hia));
+    out.velocity = ftmdi_max2(fabs(st.lor[SIM_VELOCITY]),
+                              fabs(st.hir[SIM_VELOCITY]));
+    out.acceleration = ftmdi_max2(fabs(st.lor[SIM_ACCELERATION]),
+                                  fabs(st.hir[SIM_ACCELERATION]));
     out.regime = st.slipped ? FTMD_SLIP : FTMD_STICK;
     if (samples)
         record(&md, &st, opt, out.periods, samples);
