@@ -4,6 +4,8 @@
 const char *const fapi_designs_criteria[] = {"equal-resonance", "minmax",
                                              "exact-minmax", NULL};
 const char *const fapi_designs_xi2_choices[] = {"optimize", NULL};
+const char *const fapi_designs_quantities[] = {"displacement", "velocity",
+                                               "acceleration", NULL};
 
 /* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27
  * fixes it otherwise), a number or "optimize" (a third design variable). */
@@ -12,6 +14,9 @@ int fapi_designs_read_criterion(fapi_fields *top, ftmd_criterion *c,
 {
     int i;
     *xi2 = 0;
+    if (fapi_field_choice(top, "quantity", &i))
+        return -1;
+    opt->quantity = (ftmd_quantity)i;
     if (fapi_field_choice(top, "criterion", &i))
         return -1;
     *c = (ftmd_criterion)i;
@@ -273,6 +278,9 @@ void fapi_designs_options(const fapi_context *ctx, ftmd_design_options *opt)
 void fapi_designs_emit_head(fapi_out *o, const fapi_input *in, ftmd_criterion c)
 {
     fapi_out_string(o, o->root, "criterion", fapi_designs_criteria[c]);
+    if (in->quantity != FTMD_DISPLACEMENT || json_object_get(in->echo, "quantity"))
+        fapi_out_string(o, o->root, "quantity",
+                        fapi_designs_quantities[in->quantity]);
     if (in->physical)
         fapi_out_copy(o, o->root, "physical",
                       json_object_get(in->echo, "physical"));

@@ -8,6 +8,8 @@
 /* The criterion names, indexed by ftmd_criterion; xi2's string choice. */
 extern const char *const fapi_designs_criteria[];
 extern const char *const fapi_designs_xi2_choices[];
+/* The quantity names, indexed by ftmd_quantity. */
+extern const char *const fapi_designs_quantities[];
 
 /* fe_range or force_range as read, before conversion. */
 typedef struct {
@@ -23,7 +25,7 @@ typedef struct {
  * comes first so that it reads like a physical system. */
 typedef struct {
     ftmd_physical p;
-    double max_displacement;
+    double max_displacement, max_velocity, max_acceleration; /* one given */
 } fapi_inverse_si;
 
 /* criterion and xi2; ξ2 is an input of the min-max criteria only (Eq 27

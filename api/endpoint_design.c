@@ -34,6 +34,7 @@ int fapi_design_parse(json_t *root, fapi_input *in, fapi_fault *fault)
         fapi_designs_read_range(&top, in, q->criterion, q->fe, &q->options) ||
         fapi_designs_read_band(&top, in, &q->options))
         return -1;
+    in->quantity = q->options.quantity;
     fapi_designs_system(in, q->r, q->fe, q->xi1, q->xi2);
     ftmd_error err;
     return ftmd_design_request_validate(q, &err)

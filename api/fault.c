@@ -33,7 +33,12 @@ static void core_pointer(const fapi_input *in, const char *name, char *dst,
         fapi_pointer(dst, cap, "", in->freq_name);
     } else if (!strcmp(name, "fe") && in->load_member) {
         fapi_pointer(dst, cap, "/load", in->load_member);
-    } else if (!strcmp(name, "omega_band") || !strcmp(name, "load")) {
+    } else if (!strcmp(name, "ya") && in->physical) {
+        static const char *const target[] = {
+            "max_displacement", "max_velocity", "max_acceleration"};
+        fapi_pointer(dst, cap, "/physical", target[in->quantity]);
+    } else if (!strcmp(name, "omega_band") || !strcmp(name, "load") ||
+               !strcmp(name, "quantity")) {
         /* members of the request even when absent: the one to give */
         fapi_pointer(dst, cap, "", in->physical ? si_alias(name) : name);
     } else if (json_object_get(in->echo, in->physical ? si_alias(name) : name)) {

@@ -224,6 +224,8 @@ int fapi_field_choice(fapi_fields *f, const char *name, int *out)
             return fapi_field_fail(f, name, "must be %s, not \"%.64s\"",
                                    allowed, s);
         *out = i;
+    } else if (row.presence == FAPI_IMPLIED) {
+        return 0; /* a member added later: not echoed when absent */
     }
     return fapi_field_echo(f, name, json_string(choices[*out]));
 }

@@ -174,7 +174,13 @@ const fapi_member fapi_members_simulate[] = {
 /* ---- design and inverse-design, each in two forms */
 
 #define CRITERION_MEMBERS                                                     \
-    CHOICE("criterion", fapi_designs_criteria,                                 \
+    {.name = "quantity", .kind = FAPI_KIND_CHOICE, .presence = FAPI_IMPLIED,   \
+     .choices = fapi_designs_quantities,                                       \
+     .doc = "What the peaks measure and the design minimises (inverse: what "  \
+            "ya bounds): the primary's displacement, velocity or absolute "    \
+            "acceleration; minmax and exact-minmax only beside "               \
+            "displacement."},                                                  \
+        CHOICE("criterion", fapi_designs_criteria,                             \
            "equal-resonance: the paper's criterion, mu_lim equal at both "     \
            "resonances and xi2 = xi1 omega_a (Eq 27); minmax: minimise the "   \
            "equivalent-damping peak of |Y1| over (omega_a, mu); exact-minmax: " \
@@ -275,8 +281,13 @@ const fapi_member fapi_members_inverse_si[] = {
 /* m2, k2 and c2 are the unknowns. */
 const fapi_member fapi_members_inverse_physical[] = {
     PRIMARY_SI, CONTACT_SI,
-    STORED(fapi_inverse_si, max_displacement, FAPI_REQUIRED,
-           "Allowed peak displacement of the primary, m."),
+    STORED(fapi_inverse_si, max_displacement, FAPI_OPTIONAL,
+           "Allowed peak displacement of the primary, m (give one of "
+           "max_displacement, max_velocity, max_acceleration)."),
+    STORED(fapi_inverse_si, max_velocity, FAPI_OPTIONAL,
+           "Allowed peak velocity of the primary, m/s."),
+    STORED(fapi_inverse_si, max_acceleration, FAPI_OPTIONAL,
+           "Allowed peak absolute acceleration of the primary, m/s^2."),
     END};
 
 const fapi_schema fapi_schemas[] = {

@@ -10,6 +10,8 @@
  * which the core checks in its own range; points makes the frequencies. */
 static const ftmd_range api_ranges[] = {
     {"max_displacement", 0, INFINITY, 1, 1, "m"},
+    {"max_velocity", 0, INFINITY, 1, 1, "m/s"},
+    {"max_acceleration", 0, INFINITY, 1, 1, "m/s^2"},
     {"points", 2, FAPI_MAX_POINTS, 0, 0, ""},
     {"force_spread", 1, 1000, 0, 0, ""},
     {"detuning", 0, 0.5, 0, 0, ""},

@@ -21,6 +21,7 @@ typedef struct {
     int has_load;        /* the request has a load member */
     const char *load_member; /* its amplitude member, NULL for the force */
     double load_amplitude;   /* its value as given */
+    ftmd_quantity quantity;  /* what the peaks measure (designs) */
     int physical;        /* 1: given in SI units; then phys and the scales */
     ftmd_physical phys;  /* SI inputs (placeholders where a design has none) */
     double omega1;       /* ω1 = √(k1/m1), rad/s */
@@ -36,7 +37,6 @@ typedef struct {
         ftmd_design_request design;   /* design */
         struct {
             ftmd_inverse_request req;
-            double max_displacement;  /* physical only, m */
         } inverse;                    /* inverse-design */
         ftmd_sim_options sim;         /* simulate */
         struct {

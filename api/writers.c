@@ -39,14 +39,33 @@ void fapi_out_peak(fapi_out *o, json_t *obj, const char *key,
     fapi_out_peak_members(o, fapi_out_object(o, obj, key), peak, in);
 }
 
+/* The SI twin of a peak's y1 by the quantity the peaks measure: x1 in m,
+ * velocity_m_s, or acceleration_m_s2. */
+static void si_twin(const fapi_input *in, const char **name, double *scale)
+{
+    switch (in->quantity) {
+    case FTMD_VELOCITY:
+        *name = "velocity_m_s", *scale = in->length * in->omega1;
+        return;
+    case FTMD_ACCELERATION:
+        *name = "acceleration_m_s2", *scale = fapi_input_acceleration_unit(in);
+        return;
+    case FTMD_DISPLACEMENT: break;
+    }
+    *name = "x1", *scale = in->length;
+}
+
 void fapi_out_peak_members(fapi_out *o, json_t *p, const ftmd_peak *peak,
                            const fapi_input *in)
 {
     fapi_out_number(o, p, "omega", peak->omega, FAPI_FINITE);
     fapi_out_number(o, p, "y1", peak->y1, FAPI_FINITE);
     if (in->physical) {
+        const char *name;
+        double scale;
+        si_twin(in, &name, &scale);
         fapi_out_number(o, p, "frequency_hz", peak->omega * fapi_input_hz(in),
                         FAPI_FINITE);
-        fapi_out_number(o, p, "x1", peak->y1 * in->length, FAPI_FINITE);
+        fapi_out_number(o, p, name, peak->y1 * scale, FAPI_FINITE);
     }
 }

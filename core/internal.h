@@ -35,6 +35,22 @@ static inline double ftmdi_load_share(const ftmd_system *s)
     return s->load == FTMD_LOAD_BASE || s->load == FTMD_LOAD_BASE_DISPLACEMENT;
 }
 
+/* The quantity s's peaks measure, of a point and of a periodic motion. */
+static inline double ftmdi_point_quantity(const ftmd_system *s,
+                                          const ftmd_point *p)
+{
+    return s->quantity == FTMD_VELOCITY       ? p->velocity
+           : s->quantity == FTMD_ACCELERATION ? p->acceleration
+                                              : p->y1;
+}
+static inline double ftmdi_periodic_quantity(const ftmd_system *s,
+                                             const ftmd_periodic *p)
+{
+    return s->quantity == FTMD_VELOCITY       ? p->velocity
+           : s->quantity == FTMD_ACCELERATION ? p->acceleration
+                                              : p->y1;
+}
+
 /* The equivalent-damping phasors Y1, Y2 of s at omega for any load (the
  * larger slip root, else the stuck phasor; response.c), and the primary's
  * absolute acceleration amplitude. */

@@ -123,6 +123,9 @@ ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err)
         return ftmdi_fail(err, FTMD_EINVAL, "load",
                           "must be force, unbalance, base or base "
                           "displacement");
+    if (!st && (unsigned)s->quantity > FTMD_ACCELERATION)
+        return ftmdi_fail(err, FTMD_EINVAL, "quantity",
+                          "must be displacement, velocity or acceleration");
     return st ? st : ftmdi_band_validate(s->omega_lo, s->omega_hi, err);
 }
 
@@ -287,6 +290,13 @@ static ftmd_status design_load_validate(ftmd_criterion c,
     ftmd_status st = ftmdi_band_validate(opt->omega_lo, opt->omega_hi, err);
     if (st)
         return st;
+    if ((unsigned)opt->quantity > FTMD_ACCELERATION)
+        return ftmdi_fail(err, FTMD_EINVAL, "quantity",
+                          "must be displacement, velocity or acceleration");
+    if (c == FTMD_EQUAL_RESONANCE && opt->quantity != FTMD_DISPLACEMENT)
+        return ftmdi_fail(err, FTMD_EINVAL, "quantity",
+                          "equal-resonance designs for the displacement: use "
+                          "minmax or exact-minmax");
     if (c == FTMD_EQUAL_RESONANCE && (banded || opt->load != FTMD_LOAD_FORCE))
         return ftmdi_fail(err, FTMD_EINVAL, banded ? "omega_band" : "load",
                           "equal-resonance is the paper's criterion for a "

@@ -404,7 +404,9 @@ ftmd_status ftmd_response_equivalent(const ftmd_system *s, const double *omega,
 static double y1_at(double omega, void *ctx)
 {
     ftmd_point p;
-    return ftmd_response_equivalent_point(ctx, omega, &p) ? HUGE_VAL : p.y1;
+    return ftmd_response_equivalent_point(ctx, omega, &p)
+               ? HUGE_VAL
+               : ftmdi_point_quantity(ctx, &p);
 }
 
 ftmd_status ftmd_peak_refine(const ftmd_system *s, const double *omega,
@@ -495,7 +497,7 @@ ftmd_status ftmd_peak_global(const ftmd_system *s, ftmd_peak *peak)
     }
     size_t bounded = response_sweep(s, w, n, pt); /* points before the first unbounded */
     for (size_t i = 0; i < n; i++) {
-        y[i] = i < bounded ? pt[i].y1 : HUGE_VAL;
+        y[i] = i < bounded ? ftmdi_point_quantity(s, &pt[i]) : HUGE_VAL;
         if (!isfinite(y[i])) {
             *peak = (ftmd_peak){w[i], HUGE_VAL};
             return FTMD_EUNBOUNDED;

@@ -33,6 +33,7 @@ static inline ftmd_system ftmdi_loaded(ftmd_system s,
     s.load = opt->load;
     s.omega_lo = opt->omega_lo;
     s.omega_hi = opt->omega_hi;
+    s.quantity = opt->quantity;
     return s;
 }
 

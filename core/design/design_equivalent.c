@@ -85,9 +85,52 @@ size_t ftmdi_equal_resonance_tunings(double r, double xi1, double fe,
     return n;
 }
 
+/* The quantity s measures of the primary alone at omega: Y0 = p/P, its
+ * velocity ω|Y0|, its absolute acceleration |ω² Y0 + β p| (= |Y0| |1 +
+ * 2iξ1ω| under a base load: the transmissibility). */
+static double alone_at(double omega, void *ctx)
+{
+    const ftmd_system *s = ctx;
+    double y = ftmd_uncontrolled_amplitude(s, omega);
+    if (s->quantity == FTMD_VELOCITY)
+        return omega * y;
+    if (s->quantity == FTMD_ACCELERATION)
+        return ftmdi_load_share(s) ? y * hypot(1, 2 * s->xi1 * omega)
+                                   : omega * omega * y;
+    return y;
+}
+
+/* The largest velocity or acceleration of the primary alone: over a grid of
+ * the band (or log-spaced over every frequency), refined between the
+ * neighbours of the best point. */
+static double alone_rate_peak(const ftmd_system *s)
+{
+    enum { N = 2001 };
+    double lo = s->omega_hi > 0 ? s->omega_lo : FTMD_OMEGA_MIN;
+    double hi = s->omega_hi > 0 ? s->omega_hi : FTMD_OMEGA_MAX;
+    if (s->xi1 == 0 && lo <= 1 && hi >= 1)
+        return INFINITY;
+    double w[N], best = -1;
+    size_t at = 0;
+    for (size_t i = 0; i < N; i++) {
+        double f = (double)i / (N - 1);
+        w[i] = s->omega_hi > 0 ? lo + (hi - lo) * f : lo * pow(hi / lo, f);
+        double y = alone_at(w[i], (void *)s);
+        if (y > best)
+            best = y, at = i;
+    }
+    if (at == 0 || at == N - 1)
+        return best;
+    double y;
+    ftmdi_golden_max(alone_at, (void *)s, w[at - 1], w[at + 1], &y);
+    return ftmdi_max2(best, y);
+}
+
 double ftmdi_uncontrolled_peak(const ftmd_system *s)
 {
     double fe = s->fe, xi1 = s->xi1;
+    if (s->quantity != FTMD_DISPLACEMENT)
+        return alone_rate_peak(s);
     int grows = s->load == FTMD_LOAD_UNBALANCE ||
                 s->load == FTMD_LOAD_BASE_DISPLACEMENT;
     if (s->omega_hi > 0) {

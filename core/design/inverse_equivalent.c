@@ -31,9 +31,10 @@ static ftmd_status check_reachable(const inverse_problem *p, ftmd_error *err)
                           "no absorber is needed: ya = %g is at or above the "
                           "peak of the primary alone (%g)",
                           p->ya, y0);
-    /* The static deflection bounds the paper's force over all frequencies
-     * only. */
-    int static_bound = p->opt.load == FTMD_LOAD_FORCE && !(p->opt.omega_hi > 0);
+    /* The static deflection bounds the displacement under the paper's force
+     * over all frequencies only. */
+    int static_bound = p->opt.load == FTMD_LOAD_FORCE && !(p->opt.omega_hi > 0) &&
+                       p->opt.quantity == FTMD_DISPLACEMENT;
     if (static_bound && p->ya <= p->fe)
         return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                           "ya = %g must exceed fe = %g, the static deflection, "

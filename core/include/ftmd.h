@@ -81,6 +81,14 @@ typedef enum {
     FTMD_LOAD_BASE_DISPLACEMENT = 3
 } ftmd_load;
 
+/* What a peak measures: the primary's displacement y1 (the paper's), its
+ * velocity, or its absolute acceleration (docs/physics.md §7). */
+typedef enum {
+    FTMD_DISPLACEMENT = 0,
+    FTMD_VELOCITY = 1,
+    FTMD_ACCELERATION = 2
+} ftmd_quantity;
+
 /* Nondimensional parameters (physics.md §1). */
 typedef struct {
     double r;       /* mass ratio m2/m1, [1e-9, 1e6] */
@@ -94,6 +102,9 @@ typedef struct {
      * over: [omega_lo, omega_hi] within [FTMD_OMEGA_MIN, FTMD_OMEGA_MAX],
      * or 0, 0 (zero-initialised): all frequencies. */
     double omega_lo, omega_hi;
+    /* What the peaks measure (ftmd_peak.y1 and ftmd_peak_exact.y1 are then
+     * that quantity: y1, ω1 x_s or N/m1 units). */
+    ftmd_quantity quantity;
 } ftmd_system;
 
 /* The load's amplitude at omega on the primary's equation (fe, or fe ω² for
@@ -323,6 +334,9 @@ typedef struct {
      * exact-minmax only, as ftmd_system's. */
     ftmd_load load;
     double omega_lo, omega_hi;
+    /* What the design minimises (inverse: what ya bounds); not the
+     * displacement with minmax and exact-minmax only. */
+    ftmd_quantity quantity;
 } ftmd_design_options;
 
 typedef struct {

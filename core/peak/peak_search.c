@@ -42,7 +42,10 @@
 static int edge_of_sticking(const ftmd_system *s, double omega, double y)
 {
     double lim = ftmd_mu_limit(s, omega);
-    double stuck = ftmd_stuck_amplitude(s, omega);
+    /* the stuck motion's quantity: Ys, ω Ys, or μ_lim/r (Eq 16) */
+    double stuck = s->quantity == FTMD_ACCELERATION ? lim / s->r
+                   : ftmd_stuck_amplitude(s, omega) *
+                         (s->quantity == FTMD_VELOCITY ? omega : 1);
     return s->mu < lim && s->mu >= (1 - PEAK_EDGE) * lim &&
            fabs(y - stuck) <= FTMD_PEAK_RTOL * stuck;
 }
@@ -53,16 +56,18 @@ double ftmdi_peak_steady(peak_search *ps, double omega,
     ftmd_periodic p;
     if (ps->code)
         return NAN;
-    ps->code = ftmdi_periodic_solve(ps->s, omega, hint, 0, &p, ps->err);
+    int rates = ps->s->quantity != FTMD_DISPLACEMENT;
+    ps->code = ftmdi_periodic_solve(ps->s, omega, hint, rates, &p, ps->err);
     if (ps->code)
         return NAN;
-    if (!p.converged && !edge_of_sticking(ps->s, omega, p.y1))
-        ps->unconverged = ftmdi_max2(ps->unconverged, p.y1);
+    double y = ftmdi_periodic_quantity(ps->s, &p);
+    if (!p.converged && !edge_of_sticking(ps->s, omega, y))
+        ps->unconverged = ftmdi_max2(ps->unconverged, y);
     ps->steps +=
         (unsigned long long)p.periods * ftmd_simulate_steps(ps->s, omega);
     if (regime)
         *regime = p.regime == FTMD_STICK ? -1 : (int)p.stops;
-    return p.y1;
+    return y;
 }
 
 /* ---------------------------------------------------------- samples */

@@ -96,10 +96,10 @@ static inline double rk_acceleration(const rk_problem *p, int mode, double t,
 }
 
 /* What the last of `periods` periods from rest did, on a grid of n steps a
- * period: half the peak-to-peak of y1, max |y1|, max |absolute
+ * period: half the peak-to-peak of y1, max |y1|, max |y1'|, max |absolute
  * acceleration| (both sides of every event). */
 typedef struct {
-    double y1, y1_max, acceleration;
+    double y1, y1_max, velocity, acceleration;
 } rk_motion;
 
 static inline void rk_extend(double *lo, double *hi, double v)
@@ -114,9 +114,10 @@ static inline rk_motion rk_run(const rk_problem *p, unsigned periods, int n)
     double x[4] = {0};
     double rest = p->s.r * rk_load(p) * (1 - rk_beta(p)) / (1 + p->s.r);
     int mode = rest <= p->s.mu ? 0 : 1;
-    double lo = 0, hi = 0, alo = 0, ahi = 0;
+    double lo = 0, hi = 0, alo = 0, ahi = 0, vlo = 0, vhi = 0;
     for (unsigned k = 0; k < periods; k++) {
         lo = hi = x[0];
+        vlo = vhi = x[1];
         alo = ahi = rk_acceleration(p, mode, k * period, x);
         for (int j = 0; j < n; j++) {
             double t = k * period + j * h, left = h;
@@ -151,11 +152,12 @@ static inline rk_motion rk_run(const rk_problem *p, unsigned periods, int n)
                 rk_extend(&alo, &ahi, rk_acceleration(p, mode, t, x));
             }
             rk_extend(&lo, &hi, x[0]);
+            rk_extend(&vlo, &vhi, x[1]);
             rk_extend(&alo, &ahi, rk_acceleration(p, mode, t + left, x));
         }
     }
     return (rk_motion){0.5 * (hi - lo), fmax(fabs(lo), fabs(hi)),
-                       fmax(fabs(alo), fabs(ahi))};
+                       fmax(fabs(vlo), fabs(vhi)), fmax(fabs(alo), fabs(ahi))};
 }
 
 #endif

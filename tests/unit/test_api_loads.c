@@ -272,6 +272,65 @@ static void design_refusals_name_their_member(void **state)
                             "invalid-field", cases[i].field));
 }
 
+/* An acceleration target in SI: ya = A m1/N (the unit of acceleration is
+ * N/m1 = ω1² x_s), the same design as the nondimensional request, the peaks'
+ * SI twins in m/s². */
+static void si_acceleration_target_converts_as_derived(void **state)
+{
+    (void)state;
+    json_t *a = call("inverse-design",
+                     "{\"physical\":{\"m1\":45000,\"k1\":6413000,\"c1\":10700,"
+                     "\"normal_force\":2000,\"force\":2000,"
+                     "\"max_acceleration\":0.5},\"criterion\":\"minmax\"}",
+                     200);
+    assert_rel(num(a, "ya"), 0.5 * 45000 / 2000, 1e-11);
+    assert_string_equal(str(a, "quantity"), "acceleration");
+    assert_rel(num(a, "peak.acceleration_m_s2"), num(a, "peak.y1") * 2000 / 45000,
+               1e-11);
+    assert_null(get(a, "peak.x1"));
+    char body[256];
+    snprintf(body, sizeof body,
+             "{\"fe\":1,\"ya\":%.17g,\"xi1\":%.17g,\"criterion\":\"minmax\","
+             "\"quantity\":\"acceleration\"}",
+             num(a, "ya"), num(a, "xi1"));
+    json_t *b = call("inverse-design", body, 200);
+    assert_rel(num(a, "r"), num(b, "r"), 1e-9);
+    assert_rel(num(a, "peak.y1"), num(b, "peak.y1"), 1e-9);
+    json_decref(a);
+    json_decref(b);
+}
+
+#define BRIDGE_SI                                                             \
+    "\"physical\":{\"m1\":45000,\"k1\":6413000,\"c1\":10700,"              \
+    "\"normal_force\":2000,\"force\":2000"
+static void quantity_refusals_name_their_member(void **state)
+{
+    (void)state;
+    struct {
+        const char *endpoint, *body, *field;
+    } cases[] = {
+        {"inverse-design",
+         "{" BRIDGE_SI ",\"max_acceleration\":0.5,\"max_velocity\":0.1}}",
+         "/physical/max_acceleration"}, /* the second of two targets */
+        {"inverse-design", "{" BRIDGE_SI "}}", "/physical/max_displacement"},
+        {"inverse-design",
+         "{" BRIDGE_SI ",\"max_acceleration\":0.5},\"criterion\":\"minmax\","
+         "\"quantity\":\"velocity\"}",
+         "/quantity"},
+        {"inverse-design",
+         "{" BRIDGE_SI ",\"max_acceleration\":-0.5},\"criterion\":\"minmax\"}",
+         "/physical/max_acceleration"},
+        {"design", "{\"r\":0.02,\"fe\":1,\"quantity\":\"acceleration\"}",
+         "/quantity"},
+        {"design",
+         "{\"r\":0.02,\"fe\":1,\"criterion\":\"minmax\",\"quantity\":\"jerk\"}",
+         "/quantity"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
+        json_decref(refused(cases[i].endpoint, cases[i].body, 422,
+                            "invalid-field", cases[i].field));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -281,6 +340,8 @@ int main(void)
         cmocka_unit_test(load_refusals_name_their_member),
         cmocka_unit_test(si_design_is_the_nondimensional_one_converted),
         cmocka_unit_test(design_refusals_name_their_member),
+        cmocka_unit_test(si_acceleration_target_converts_as_derived),
+        cmocka_unit_test(quantity_refusals_name_their_member),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

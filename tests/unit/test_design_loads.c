@@ -42,7 +42,8 @@ static ftmd_system system_of(double r, const ftmd_design *d, double lo,
                          .omega_hi = hi};
 }
 
-/* The largest exact steady amplitude at 1001 points evenly over [lo, hi]
+/* The largest exact steady value of s's quantity at 1001 points evenly
+ * over [lo, hi]
  * (a call's compute budget), every one converged (or at the very edge of
  * sticking, where the contact micro-slips, physics.md §6). */
 static double dense_max(ftmd_system s, double lo, double hi)
@@ -60,7 +61,9 @@ static double dense_max(ftmd_system s, double lo, double hi)
     for (int i = 0; i < N; i++) {
         double lim = ftmd_mu_limit(&s, w[i]);
         assert_true(conv[i] || (s.mu < lim && s.mu >= (1 - 1e-3) * lim));
-        m = fmax(m, pt[i].y1);
+        m = fmax(m, s.quantity == FTMD_ACCELERATION ? pt[i].acceleration
+                    : s.quantity == FTMD_VELOCITY   ? pt[i].velocity
+                                                    : pt[i].y1);
     }
     return m;
 }
@@ -163,6 +166,68 @@ static void base_acceleration_design_holds_on_a_dense_sweep(void **state)
     assert_true(d->peak_exact.y1 < pk.y1);
 }
 
+/* A footbridge-like primary (r free, ξ1 = 0.5 %, force fe = 1), designed
+ * for its acceleration, the comfort criterion. */
+static ftmd_design_options acceleration_over_all(void)
+{
+    return (ftmd_design_options){.quantity = FTMD_ACCELERATION};
+}
+
+/* Minimising the exact acceleration peak gives a lower acceleration peak
+ * than the displacement design, and the certified acceleration peak is the
+ * dense maximum of the exact motion's (events included). */
+static void acceleration_design_lowers_the_acceleration_peak(void **state)
+{
+    (void)state;
+    ftmd_design_request q = {.r = 0.02, .fe = 1, .xi1 = 0.005,
+                             .criterion = FTMD_EXACT_MINMAX,
+                             .options = acceleration_over_all()};
+    ftmd_design_result acc, disp;
+    assert_int_equal(ftmd_design_optimum(&q, &acc, NULL), FTMD_OK);
+    q.options.quantity = FTMD_DISPLACEMENT;
+    assert_int_equal(ftmd_design_optimum(&q, &disp, NULL), FTMD_OK);
+    const ftmd_design *a = &acc.design[0], *d = &disp.design[0];
+    ftmd_system sa = {.r = 0.02, .omega_a = a->omega_a, .xi1 = 0.005,
+                      .xi2 = a->xi2, .mu = a->mu, .fe = 1,
+                      .quantity = FTMD_ACCELERATION};
+    ftmd_system sd = sa;
+    sd.omega_a = d->omega_a, sd.mu = d->mu, sd.xi2 = d->xi2;
+    double ma = dense_band_max(sa, 0.9, 1.1);
+    double md = dense_band_max(sd, 0.9, 1.1);
+    assert_true(ma <= a->peak_exact.y1 * (1 + FTMD_PEAK_RTOL));
+    assert_rel(ma, a->peak_exact.y1, 1e-4);
+    print_message("exact acceleration peak: acceleration design %.6g, "
+                  "displacement design %.6g\n", ma, md);
+    assert_true(ma < md);
+}
+
+/* An acceleration target: the inverse design meets it on a dense sweep of
+ * the exact acceleration, and the exact min-max design of 1 % less mass
+ * does not. */
+static void acceleration_inverse_meets_target_and_one_percent_less_does_not(
+    void **state)
+{
+    (void)state;
+    double ya = 25; /* a quarter of the primary's own 1/(2ξ1) = 100 */
+    ftmd_inverse_request q = {.fe = 1, .ya = ya, .xi1 = 0.005,
+                              .criterion = FTMD_EXACT_MINMAX,
+                              .options = acceleration_over_all()};
+    ftmd_inverse_result res;
+    assert_int_equal(ftmd_design_inverse(&q, &res, NULL), FTMD_OK);
+    const ftmd_design *d = &res.design[0];
+    assert_int_equal(d->meets_target, 1);
+    ftmd_system s = {.r = d->r, .omega_a = d->omega_a, .xi1 = 0.005,
+                     .xi2 = d->xi2, .mu = d->mu, .fe = 1,
+                     .quantity = FTMD_ACCELERATION};
+    assert_true(dense_band_max(s, 0.9, 1.1) <= ya);
+    ftmd_design_request less = {.r = d->r * 0.99, .fe = 1, .xi1 = 0.005,
+                                .criterion = FTMD_EXACT_MINMAX,
+                                .options = acceleration_over_all()};
+    ftmd_design_result lr;
+    assert_int_equal(ftmd_design_optimum(&less, &lr, NULL), FTMD_OK);
+    assert_true(lr.design[0].peak_exact.y1 > ya);
+}
+
 static void refused(ftmd_criterion c, ftmd_design_options opt,
                     const char *field)
 {
@@ -192,6 +257,10 @@ static void what_is_not_offered_is_refused_by_name(void **state)
     refused(FTMD_MINMAX, unbalance_over(1.1, 0.9), "omega_band");
     refused(FTMD_MINMAX, unbalance_over(1e-4, 1), "omega_band");
     refused(FTMD_MINMAX, (ftmd_design_options){.load = (ftmd_load)9}, "load");
+    refused(FTMD_EQUAL_RESONANCE,
+            (ftmd_design_options){.quantity = FTMD_ACCELERATION}, "quantity");
+    refused(FTMD_MINMAX, (ftmd_design_options){.quantity = (ftmd_quantity)5},
+            "quantity");
 }
 
 int main(void)
@@ -201,6 +270,8 @@ int main(void)
         cmocka_unit_test(banded_design_beats_the_wide_design_in_its_band),
         cmocka_unit_test(banded_inverse_meets_target_and_one_percent_less_does_not),
         cmocka_unit_test(base_acceleration_design_holds_on_a_dense_sweep),
+        cmocka_unit_test(acceleration_design_lowers_the_acceleration_peak),
+        cmocka_unit_test(acceleration_inverse_meets_target_and_one_percent_less_does_not),
         cmocka_unit_test(what_is_not_offered_is_refused_by_name),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

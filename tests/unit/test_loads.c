@@ -69,6 +69,8 @@ static void viscous_absorber_equals_linear_closed_form(void **state)
             assert_rel(ex.y1, cabs(y1), 1e-9);
             assert_rel(ex.y2, cabs(y2), 1e-9);
             assert_rel(ex.acceleration, acc, 1e-9);
+            assert_rel(ex.velocity, ws[i] * cabs(y1), 1e-9);
+            assert_rel(pt.velocity, ws[i] * cabs(y1), 1e-12);
         }
     }
 }
@@ -120,6 +122,7 @@ static void check_point_against_rk4(ftmd_load load, double mu, double w,
     rk_problem p = {s, w};
     rk_motion m = rk_run(&p, 400, 4000);
     assert_rel(ex.y1, m.y1_max, 1e-6);
+    assert_rel(ex.velocity, m.velocity, 1e-6);
     assert_rel(ex.acceleration, m.acceleration, 1e-6);
 }
 
