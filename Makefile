@@ -126,6 +126,10 @@ SHLIB     := $(BUILD)/libftmd.so.$(VERSION)
 API_SRC   := $(wildcard api/*.c)
 API_OBJ   := $(API_SRC:%.c=$(BUILD)/obj/%.o)
 API_LIB   := $(BUILD)/libftmd-api.a
+# The api as one C function for other languages (api/call.h; the Python
+# client's in-process transport): its objects are position-independent, and
+# the archives linked in export nothing, so only call.h's functions are seen.
+API_SHLIB := $(BUILD)/libftmd-api.so
 LIB_SRC   := $(CORE_SRC) $(API_SRC)
 TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
@@ -142,7 +146,7 @@ SRV_OBJ   += $(BUILD)/obj/gen/assets.o
 PROGRAMS  := $(BUILD)/ftmd $(BUILD)/ftmd-bench $(BUILD)/ftmd-battery $(BUILD)/ftmd-openapi $(if $(wildcard server/main.c),$(BUILD)/ftmd-server)
 
 .PHONY: all test bench run clean
-all: $(LIB) $(SHLIB) $(PROGRAMS) $(TEST_BIN) $(OPENAPI)
+all: $(LIB) $(SHLIB) $(API_SHLIB) $(PROGRAMS) $(TEST_BIN) $(OPENAPI)
 
 $(BUILD)/obj/core/%.o: core/%.c
 	@mkdir -p $(dir $@)
@@ -150,7 +154,7 @@ $(BUILD)/obj/core/%.o: core/%.c
 
 $(BUILD)/obj/api/%.o: api/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(DEPFLAGS) $(API_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -fPIC $(API_CFLAGS) -c $< -o $@
 
 $(BUILD)/obj/server/%.o: server/%.c
 	@mkdir -p $(dir $@)
@@ -170,6 +174,10 @@ $(SHLIB): $(CORE_OBJ) core/libftmd.map
 $(API_LIB): $(API_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+$(API_SHLIB): $(BUILD)/obj/api/call.o $(API_LIB) $(LIB)
+	$(CC) -shared -Wl,--exclude-libs,ALL -Wl,--no-undefined $(LDFLAGS) -o $@ \
+	    $(BUILD)/obj/api/call.o $(API_LIB) $(LIB) $(API_LIBS)
 
 $(SRV_LIB): $(SRV_OBJ)
 	@mkdir -p $(dir $@)

@@ -16,9 +16,10 @@
 #include "api.h"
 #include "batch.h"
 #include "batch_line.h"
+#include "call.h"
 
 /* A line longer than this is refused like an over-large HTTP body. */
-#define MAX_LINE (1u << 20)
+#define MAX_LINE FAPI_CALL_MAX_LINE
 /* Jobs in flight per worker: enough that no worker waits for the writer. */
 #define JOBS_PER_WORKER 4
 #define MAX_THREADS 256
@@ -66,17 +67,7 @@ static void *worker(void *arg)
             break;
         batch_job *job = &q->ring[q->claimed++ % q->slots];
         pthread_mutex_unlock(&q->lock);
-        if (job->line) {
-            fapi_batch_line(job->line, job->length, &ctx, &job->answer);
-        } else {
-            fapi_answer problem;
-            char detail[64];
-            snprintf(detail, sizeof detail, "the line is over %u bytes",
-                     MAX_LINE);
-            fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &problem);
-            fapi_batch_wrap(&problem, &job->answer);
-            fapi_answer_free(&problem);
-        }
+        fapi_call_line(job->line, job->length, &ctx, &job->answer);
         free(job->line);
         job->line = NULL;
         pthread_mutex_lock(&q->lock);

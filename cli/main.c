@@ -17,11 +17,12 @@
 
 #include "api.h"
 #include "batch.h"
+#include "call.h"
 #include "csv.h"
 #include "ftmd.h"
 
 /* Requests above this size are refused like an over-large HTTP body. */
-#define MAX_REQUEST (16u << 20)
+#define MAX_REQUEST FAPI_CALL_MAX_REQUEST
 
 enum { EXIT_ANSWERED = 0, EXIT_REFUSED = 1, EXIT_USAGE = 2 };
 
@@ -76,13 +77,6 @@ static int unknown_endpoint(const char *name)
         fprintf(stderr, " %s", fapi_endpoint_name(i));
     fprintf(stderr, "\n");
     return EXIT_USAGE;
-}
-
-/* One request per process: its sweep may use every core. */
-static unsigned online_cores(void)
-{
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    return n > 0 ? (unsigned)n : 1;
 }
 
 /* The progress bar: redrawn in place on stderr; the core serialises the
@@ -149,7 +143,8 @@ static int answer(const char *endpoint, const char *path, int csv)
     char *body;
     fapi_answer a;
     progress_bar bar = {0};
-    fapi_context ctx = {.threads = online_cores()};
+    /* One request per process: its sweep may use every core. */
+    fapi_context ctx = {.threads = fapi_online_cores()};
     if (isatty(STDERR_FILENO))
         ctx.progress = (ftmd_progress){draw_progress, &bar};
     if (!in) {
@@ -164,21 +159,9 @@ static int answer(const char *endpoint, const char *path, int csv)
         fclose(in);
     if (!body)
         return EXIT_USAGE;
-    if (length > MAX_REQUEST) {
-        char detail[96];
-        snprintf(detail, sizeof detail, "the request is over %u bytes",
-                 MAX_REQUEST);
-        fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &a);
-    } else {
-        fapi_handle(endpoint, body, length, &ctx, &a);
-        clear_progress(&bar);
-    }
+    fapi_call_answer(endpoint, body, length, csv, &ctx, &a);
+    clear_progress(&bar);
     free(body);
-    if (csv) {
-        fapi_answer json = a;
-        fapi_csv(endpoint, &json, &a);
-        fapi_answer_free(&json);
-    }
     int refused = fapi_is_problem(&a);
     int written = a.body && fwrite(a.body, 1, a.length, stdout) == a.length;
     fapi_answer_free(&a);
@@ -195,7 +178,7 @@ int main(int argc, char **argv)
     int n = 0, options = 1, csv = 0;
     /* `ftmd batch` has options of its own (cli/batch.h). */
     if (argc > 1 && !strcmp(argv[1], "batch"))
-        return cli_batch(argc - 2, argv + 2, online_cores());
+        return cli_batch(argc - 2, argv + 2, fapi_online_cores());
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (options && (!strcmp(a, "--help") || !strcmp(a, "-h"))) {
