@@ -7,6 +7,7 @@ service learns later (pass it as a keyword too) goes through unchanged.
 """
 from __future__ import annotations
 
+import concurrent.futures
 import gzip
 import http.client
 import itertools
@@ -20,10 +21,9 @@ import urllib.parse
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Mapping
 
-try:  # numpy is optional: without it, answers keep plain lists.
-    import numpy
-except ImportError:  # pragma: no cover - depends on the machine
-    numpy = None
+from . import progress as _progress, results
+from .library import Library, find as find_library
+from .results import numpy
 
 ENDPOINTS = ("response", "limit-friction", "design", "inverse-design", "simulate",
              "robustness")
@@ -115,31 +115,24 @@ def _encode(value: Any) -> Any:
     raise TypeError(f"{type(value).__name__} is not JSON serialisable")
 
 
-def _numeric_list(value: list) -> bool:
-    return bool(value) and all(
-        v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
-        for v in value)
-
-
-def _to_arrays(value: Any) -> Any:
-    """Lists of numbers become float arrays (null, "unbounded" in the
-    contract, becomes inf), lists of booleans bool arrays; the rest stays."""
-    if isinstance(value, dict):
-        return {k: _to_arrays(v) for k, v in value.items()}
-    if isinstance(value, list):
-        if _numeric_list(value):
-            return numpy.array([numpy.inf if v is None else v for v in value],
-                               dtype=float)
-        if value and all(isinstance(v, bool) for v in value):
-            return numpy.array(value, dtype=bool)
-        return [_to_arrays(v) for v in value]
-    return value
-
-
 class Client:
-    """Talks to an ftmd server at ``url`` (e.g. "http://127.0.0.1:8080"), or,
-    when ``url`` is None, runs the local ``ftmd`` program (``binary``, else
-    $FTMD, else ``ftmd`` on PATH, else the repository's build/ftmd).
+    """Talks to an ftmd server at ``url`` (e.g. "http://127.0.0.1:8080");
+    or, with ``library``, computes in this process through libftmd-api.so
+    (a path, or True for $FTMD_LIBRARY, else the repository's
+    build/libftmd-api.so, else the system's); or, when neither is given,
+    runs the local ``ftmd`` program (``binary``, else $FTMD, else ``ftmd``
+    on PATH, else the repository's build/ftmd).  The three answer one
+    request with the same bytes.
+
+    The endpoint methods return typed results (ftmd_client.results, where
+    the handling of null is stated); call() the converted dict, raw() the
+    bytes.  ``progress``: told how far each long computation is (exact and
+    robust designs, time-domain responses), as progress(fraction,
+    best_peak) with best_peak None until there is one; a true return stops
+    the computation (FtmdError 503 cancelled).  True draws a tqdm bar
+    when tqdm is installed, else a line on stderr.  Over HTTP it comes from
+    the server's event stream (docs/api.md "Progress and cancellation"),
+    in process from the library; the CLI reports none.
 
     ``arrays``: "numpy" for numpy arrays in answers, "list" for plain lists;
     the default is numpy when it is importable.  ``timeout`` (s) bounds each
@@ -158,7 +151,8 @@ class Client:
                  arrays: str | None = None, timeout: float = 300.0,
                  retries: int = 5, backoff: float = 0.5,
                  max_body: int = HTTP_MAX_BODY, max_lines: int = BATCH_MAX_LINES,
-                 threads: int | None = None):
+                 threads: int | None = None, library: str | bool | None = None,
+                 progress: Any = None):
         if arrays is None:
             arrays = "numpy" if numpy is not None else "list"
         if arrays not in ("numpy", "list"):
@@ -173,8 +167,17 @@ class Client:
         self.max_lines = max_lines
         self.threads = threads
         self.url = url
+        self.progress = progress
+        self.library = None
         self._connection: http.client.HTTPConnection | None = None
-        if url is None:
+        if library and url is None:
+            path = find_library(None if library is True else library)
+            if not path:
+                raise FileNotFoundError(
+                    "no libftmd-api.so: give library=PATH or set $FTMD_LIBRARY")
+            self.library = Library(path)
+            self.binary = None
+        elif url is None:
             self.binary = binary or os.environ.get("FTMD") or shutil.which("ftmd")
             if not self.binary and _REPO_BINARY.is_file():
                 self.binary = str(_REPO_BINARY)
@@ -190,45 +193,45 @@ class Client:
 
     # ----------------------------------------------------------- endpoints
     def response(self, *, system=None, physical=None, omega=None,
-                 frequency_hz=None, method=None, **fields) -> dict:
+                 frequency_hz=None, method=None, **fields) -> results.Response:
         """Steady amplitudes y1, y2 (and regime, mu_limit, peak ...) at each
         frequency; method "equivalent" (default) or "time-domain"."""
-        return self.call("response", _drop_unset(dict(
+        return self.typed("response", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
             frequency_hz=frequency_hz, method=method, **fields)))
 
     def limit_friction(self, *, system=None, physical=None, omega=None,
-                       frequency_hz=None, **fields) -> dict:
+                       frequency_hz=None, **fields) -> results.LimitFriction:
         """The limit friction mu_limit(omega) and the resonances."""
-        return self.call("limit-friction", _drop_unset(dict(
+        return self.typed("limit-friction", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
             frequency_hz=frequency_hz, **fields)))
 
     def design(self, *, r=None, fe=None, xi1=None, criterion=None, xi2=None,
-               physical=None, fe_range=None, force_range=None, **fields) -> dict:
+               physical=None, fe_range=None, force_range=None, **fields) -> results.Design:
         """The optimum absorber (omega_a, mu, xi2) for a mass ratio r;
         criterion "equal-resonance" (default), "minmax" or "exact-minmax";
         xi2 a number or "optimize"."""
-        return self.call("design", _drop_unset(dict(
+        return self.typed("design", _drop_unset(dict(
             r=r, fe=fe, xi1=xi1, criterion=criterion, xi2=xi2,
             physical=physical, fe_range=fe_range, force_range=force_range,
             **fields)))
 
     def inverse_design(self, *, fe=None, ya=None, xi1=None, criterion=None,
                        xi2=None, physical=None, fe_range=None,
-                       force_range=None, margin=None, **fields) -> dict:
+                       force_range=None, margin=None, **fields) -> results.InverseDesign:
         """The smallest absorber that keeps the primary's amplitude at ya
         (below (1 - margin) ya, with a margin)."""
-        return self.call("inverse-design", _drop_unset(dict(
+        return self.typed("inverse-design", _drop_unset(dict(
             fe=fe, ya=ya, xi1=xi1, criterion=criterion, xi2=xi2,
             physical=physical, fe_range=fe_range, force_range=force_range,
             margin=margin, **fields)))
 
     def simulate(self, *, system=None, physical=None, omega=None,
                  frequency_hz=None, periods=None, record_periods=None,
-                 samples_per_period=None, **fields) -> dict:
+                 samples_per_period=None, **fields) -> results.Simulation:
         """The exact time-domain motion at one frequency, from rest."""
-        return self.call("simulate", _drop_unset(dict(
+        return self.typed("simulate", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
             frequency_hz=frequency_hz, periods=periods,
             record_periods=record_periods,
@@ -236,20 +239,26 @@ class Client:
 
     def robustness(self, *, system=None, physical=None, method=None,
                    force_spread=None, detuning=None, levels=None,
-                   **fields) -> dict:
+                   **fields) -> results.Robustness:
         """The amplification peak/fe of an absorber at force levels
         fe/force_spread .. fe*force_spread and tunings omega_a (1 +- detuning);
         method "equivalent" (default) or "time-domain" (exact)."""
-        return self.call("robustness", _drop_unset(dict(
+        return self.typed("robustness", _drop_unset(dict(
             system=system, physical=physical, method=method,
             force_spread=force_spread, detuning=detuning, levels=levels,
             **fields)))
 
     # ------------------------------------------------------------- generic
     def call(self, endpoint: str, request: Mapping[str, Any]) -> dict:
-        """Answers one request (a dict) for endpoint; raises FtmdError."""
-        answer = json.loads(self.raw(endpoint, request))
-        return _to_arrays(answer) if self.arrays == "numpy" else answer
+        """Answers one request (a dict) for endpoint: the answer's members,
+        lists as arrays and nulls as results.convert says (the rule of the
+        typed results, ftmd_client.results); raises FtmdError."""
+        return results.convert(json.loads(self.raw(endpoint, request)), self.arrays)
+
+    def typed(self, endpoint: str, request: Mapping[str, Any]) -> results.Result:
+        """The typed result (ftmd_client.results) of one request."""
+        return results.typed(endpoint, json.loads(self.raw(endpoint, request)),
+                             self.arrays)
 
     def raw(self, endpoint: str, request: Mapping[str, Any] | bytes | str) -> bytes:
         """The answer's bytes, exactly as the service wrote them (the same
@@ -261,9 +270,12 @@ class Client:
             body = request
         else:
             body = json.dumps(request, default=_encode, allow_nan=False).encode()
-        if self.url is None:
-            return self._retrying(lambda: self._run_cli(endpoint, body))
-        return self._post(endpoint, body)
+        with _progress.reporter(self.progress) as progress:
+            if self.library is not None:
+                return self._run_library(endpoint, body, progress=progress)
+            if self.url is None:
+                return self._retrying(lambda: self._run_cli(endpoint, body))
+            return self._post(endpoint, body, progress=progress)
 
     def csv(self, endpoint: str, request: Mapping[str, Any]) -> str:
         """The answer as CSV text (response, limit-friction, simulate):
@@ -271,6 +283,8 @@ class Client:
         if endpoint not in ("response", "limit-friction", "simulate"):
             raise ValueError(f"{endpoint!r} has no CSV form")
         body = json.dumps(request, default=_encode, allow_nan=False).encode()
+        if self.library is not None:
+            return self._run_library(endpoint, body, csv=True).decode()
         if self.url is None:
             return self._retrying(
                 lambda: self._run_cli(endpoint, body, ["--csv"])).decode()
@@ -384,6 +398,9 @@ class Client:
     # ----------------------------------------------------------- transports
     def _send_lines(self, lines: list) -> Iterator[dict]:
         """The answer lines of one batch's lines, in order, as they come."""
+        if self.library is not None:
+            yield from self._library_lines(lines)
+            return
         if self.url is None:
             yield from self._run_batch(lines)
             return
@@ -401,6 +418,29 @@ class Client:
                 except FtmdError as refusal:
                     answer = {"status": refusal.status, "body": refusal.problem}
                 yield ({"id": item["id"], **answer} if "id" in item else answer)
+
+    def _run_library(self, endpoint: str, body: bytes, csv: bool = False,
+                     progress=None) -> bytes:
+        status, data = self.library.call(endpoint, body, csv=csv,
+                                         threads=self.threads or 0, progress=progress)
+        if data is None:
+            raise _failure(f"{self.library.path}: out of memory")
+        if status != 200:
+            raise FtmdError(json.loads(data))
+        return data
+
+    def _library_lines(self, lines: list) -> Iterator[dict]:
+        """Batch lines answered in process, on ``threads`` threads (default:
+        every core) of one line each, as `ftmd batch` does; in order."""
+        def answer(line: bytes) -> dict:
+            _, data = self.library.call("batch", line.rstrip(b"\n"), threads=1)
+            if data is None:
+                raise _failure(f"{self.library.path}: out of memory")
+            return json.loads(data)
+
+        workers = self.threads or os.cpu_count() or 1
+        with concurrent.futures.ThreadPoolExecutor(workers) as pool:
+            yield from pool.map(answer, lines)
 
     def _run_cli(self, endpoint: str, body: bytes, options=()) -> bytes:
         try:
@@ -477,7 +517,7 @@ class Client:
     def _batch_result(self, line: Mapping[str, Any]):
         if line["status"] != 200:
             return FtmdError(line["body"])
-        return _to_arrays(line["body"]) if self.arrays == "numpy" else line["body"]
+        return results.convert(line["body"], self.arrays)
 
     def _connect(self) -> http.client.HTTPConnection:
         if self._connection is None:
@@ -520,15 +560,58 @@ class Client:
         return connection.getresponse()
 
     def _post(self, endpoint: str, body: bytes,
-              kind: str = "application/json", accept: str | None = None) -> bytes:
+              kind: str = "application/json", accept: str | None = None,
+              progress=None) -> bytes:
         if len(body) > self.max_body:
             raise FtmdError(_too_large(len(body), self.max_body))
         accept = accept or kind
+        if progress is not None:
+            headers = {"Content-Type": kind, "Accept": _progress.ACCEPT,
+                       "Accept-Encoding": "identity"}
+            return self._retrying(
+                lambda: self._post_events(endpoint, body, headers, progress))
         headers = {"Content-Type": kind, "Accept": accept, "Accept-Encoding": "gzip"}
         return self._retrying(lambda: self._post_once(endpoint, body, headers))
 
     def _post_once(self, endpoint: str, body: bytes, headers: Mapping[str, str]) -> bytes:
+        return self._plain(endpoint, self._request(endpoint, body, headers),
+                           headers["Accept"])
+
+    def _post_events(self, endpoint: str, body: bytes, headers: Mapping[str, str],
+                     progress) -> bytes:
+        """POST asking for the event stream: progress told of each progress
+        event, the result event's data the answer (its newline put back).
+        A true return from progress closes the connection, which stops the
+        computation on the server, and raises the cancelled problem."""
         reply = self._request(endpoint, body, headers)
+        if reply.getheader("Content-Type", "").split(";")[0].strip() != "text/event-stream":
+            return self._plain(endpoint, reply, "application/json")
+        try:
+            for event, data in _progress.events(reply):
+                if event == "progress":
+                    report = json.loads(data)
+                    if progress(report["fraction"], report.get("best_peak")):
+                        self.close()
+                        stop = FtmdError(_progress.CANCELLED)
+                        stop.retryable = False  # the caller's own stop
+                        raise stop
+                elif event in ("result", "problem"):
+                    reply.read()  # the stream's end: the connection serves again
+                    if reply.will_close:
+                        self.close()
+                    if event == "problem":
+                        raise FtmdError(json.loads(data))
+                    return data.encode() + b"\n"
+        except (OSError, http.client.HTTPException) as e:
+            self.close()
+            raise _failure(f"POST {self.url}/{endpoint}: {e}", connection=True) from e
+        self.close()
+        raise _failure(f"POST {self.url}/{endpoint}: the event stream ended without "
+                       "a result", connection=True)
+
+    def _plain(self, endpoint: str, reply: http.client.HTTPResponse, accept: str) -> bytes:
+        """The body of a plain (not streamed) reply, in the form accept
+        names; a refusal raised."""
         try:
             data = reply.read()
         except (OSError, http.client.HTTPException) as e:
@@ -541,7 +624,7 @@ class Client:
         if reply.status != 200:
             raise self._refusal(reply, data)
         got = reply.getheader("Content-Type", "").split(";")[0].strip()
-        want = headers["Accept"].split(";")[0].strip()
+        want = accept.split(";")[0].strip()
         if got != want:
             # A server that answers another form than asked (one without
             # CSV answers JSON): not what the caller can use.
