@@ -45,7 +45,7 @@ check "make python-wheel builds ftmd_client-$version-py3-none-any.whl" test -f "
     "$TMP/venv2/bin/pip" install --no-index "$wheel" >"$TMP/pip2.log" 2>&1
 check "the wheel installs and answers (omega_a = 1/sqrt(1.25), physics.md Eq 21)" \
     "$TMP/venv2/bin/python" -c "import sys; from ftmd_client import Client
-sys.exit(abs(Client('$URL').design(r=0.25, fe=1)['omega_a'] - 1.25 ** -0.5) > 1e-11)"
+sys.exit(abs(Client('$URL').design(r=0.25, fe=1).omega_a - 1.25 ** -0.5) > 1e-11)"
 
 # --------------------------------------------------------------- example
 PYTHONPATH=$ROOT/clients/python "$PY" clients/python/examples/design_study.py \
@@ -65,7 +65,7 @@ where=$(cd "$TMP" && PYTHONPATH=$site "$PY" -c \
 check "the installed package is the one imported" \
     test "$where" = "$site/ftmd_client/__init__.py"
 omega_a=$(cd "$TMP" && PYTHONPATH=$site FTMD=$CLI "$PY" -c \
-    'from ftmd_client import Client; print(Client().design(r=0.25, fe=1)["omega_a"])')
+    'from ftmd_client import Client; print(Client().design(r=0.25, fe=1).omega_a)')
 # physics.md Eq 21: 1/sqrt(1 + 0.25) = 0.894427191
 check "the installed client answers (omega_a = 1/sqrt(1.25))" \
     "$PY" -c "import sys; sys.exit(abs($omega_a - 1.25 ** -0.5) > 1e-11)"

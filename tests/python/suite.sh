@@ -3,12 +3,13 @@
 # shellcheck shell=bash
 
 # run_suite LABEL PYTHON FILE [ENV...]: the unittest FILE (printing
-# through tests/python/tap.py) under PYTHON against $URL and $CLI, its
+# through tests/python/tap.py) under PYTHON against $URL, $CLI and the
+# library BUILD/libftmd-api.so, its
 # lines prefixed with [LABEL] and its counts added to ours.
 run_suite() {
     local label=$1 python=$2 file=$3
     shift 3
-    env "$@" FTMD_URL="$URL" FTMD="$CLI" FTMD_HEADER="$ROOT/core/include/ftmd.h" \
+    env "$@" FTMD_URL="$URL" FTMD="$CLI" FTMD_LIBRARY="$BUILD/libftmd-api.so" FTMD_HEADER="$ROOT/core/include/ftmd.h" \
         PYTHONDONTWRITEBYTECODE=1 "$python" "$file" >"$TMP/py.out" 2>"$TMP/py.err"
     local rc=$?
     sed "s/^/[$label] /" "$TMP/py.out" | grep -v ' passed, .* failed$'

@@ -12,16 +12,19 @@ import json
 import math
 import os
 import sys
+import time
 import unittest
 
 if os.environ.get("FTMD_TEST_NO_NUMPY") == "1":
     sys.modules["numpy"] = None  # "import numpy" now raises ImportError
 
 import tap  # noqa: E402  (tests/python/tap.py, beside this file)
-from ftmd_client import Client, FtmdError  # noqa: E402
+from ftmd_client import Client, FtmdError, results  # noqa: E402
 
 URL = os.environ["FTMD_URL"]
 CLI = os.environ["FTMD"]
+LIBRARY = os.environ["FTMD_LIBRARY"]
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 NUMPY = os.environ.get("FTMD_TEST_NO_NUMPY") != "1"
 
 SYSTEM = {"r": 0.1, "omega_a": 0.95, "xi1": 0.01, "xi2": 0.01, "mu": 0.3, "fe": 1}
@@ -66,29 +69,29 @@ class BothTransports(unittest.TestCase):
         r, fe = 0.1, 2.0
         for client in (self.http, self.cli):
             d = client.design(r=r, fe=fe)
-            self.assertAlmostEqual(d["omega_a"], 1 / math.sqrt(1 + r), places=10)
-            self.assertAlmostEqual(d["mu"], fe * math.sqrt(r / (1 + r)), places=10)
-            self.assertEqual(d["criterion"], "equal-resonance")
+            self.assertAlmostEqual(d.omega_a, 1 / math.sqrt(1 + r), places=10)
+            self.assertAlmostEqual(d.mu, fe * math.sqrt(r / (1 + r)), places=10)
+            self.assertEqual(d.criterion, "equal-resonance")
 
     def test_undamped_inverse_design_is_the_closed_form(self):
         # physics.md section 5: r = fe^2 / (Ya (Ya - 2 fe)) (Eq 24).
         fe, ya = 1.0, 5.0
         d = self.http.inverse_design(fe=fe, ya=ya)
-        self.assertAlmostEqual(d["r"], fe**2 / (ya * (ya - 2 * fe)), places=10)
+        self.assertAlmostEqual(d.r, fe**2 / (ya * (ya - 2 * fe)), places=10)
 
     def test_stuck_response_is_the_single_mass_formula(self):
         # A friction too large to slip: both masses move as one,
         # y1 = fe / |1 - (1+r) w^2| when xi1 = 0 (physics.md section 2).
         system = {"r": 0.1, "omega_a": 1, "mu": 1000, "fe": 1}
         a = self.cli.response(system=system, omega=[0.5, 0.7])
-        for w, y1 in zip([0.5, 0.7], a["y1"]):
+        for w, y1 in zip([0.5, 0.7], a.y1):
             self.assertAlmostEqual(y1, 1 / abs(1 - 1.1 * w * w), places=9)
-        self.assertEqual(a["regime"], ["stick", "stick"])
+        self.assertEqual(a.regime, ["stick", "stick"])
 
     def test_unset_keywords_are_not_sent(self):
         # xi2 is refused with equal-resonance (docs/api.md): a client that
         # sent its defaults would be refused here.
-        self.assertEqual(self.http.design(r=0.1, fe=1, xi1=0.01)["criterion"],
+        self.assertEqual(self.http.design(r=0.1, fe=1, xi1=0.01).criterion,
                          "equal-resonance")
 
 
@@ -201,12 +204,12 @@ class Arrays(unittest.TestCase):
         import numpy
         a = Client(URL, arrays="numpy").response(
             system=SYSTEM, omega=numpy.linspace(0.5, 1.5, 11))
-        self.assertIsInstance(a["y1"], numpy.ndarray)
-        self.assertEqual(a["y1"].shape, (11,))
+        self.assertIsInstance(a.y1, numpy.ndarray)
+        self.assertEqual(a.y1.shape, (11,))
         # The inputs' own grid comes back: linspace's points, in order.
-        numpy.testing.assert_allclose(a["omega"], numpy.linspace(0.5, 1.5, 11),
+        numpy.testing.assert_allclose(a.omega, numpy.linspace(0.5, 1.5, 11),
                                       rtol=1e-11)
-        self.assertIsInstance(a["regime"], list)  # strings stay a list
+        self.assertIsInstance(a.regime, list)  # strings stay a list
 
     def test_null_is_unbounded_and_becomes_inf(self):
         # docs/api.md: mu_limit is null (unbounded) at the stuck resonance
@@ -215,15 +218,15 @@ class Arrays(unittest.TestCase):
         system = {"r": 3, "omega_a": 1, "fe": 1}
         a = Client(binary=CLI, arrays="numpy").limit_friction(
             system=system, omega=[0.25, 0.5])
-        self.assertTrue(numpy.isfinite(a["mu_limit"][0]))
-        self.assertEqual(a["mu_limit"][1], numpy.inf)
+        self.assertTrue(numpy.isfinite(a.mu_limit[0]))
+        self.assertEqual(a.mu_limit[1], numpy.inf)
 
 
 @unittest.skipIf(NUMPY, "numpy importable")
 class PlainLists(unittest.TestCase):
     def test_default_is_lists_without_numpy(self):
         a = Client(URL).response(system=SYSTEM, omega=[0.9, 1.1])
-        self.assertIsInstance(a["y1"], list)
+        self.assertIsInstance(a.y1, list)
         with self.assertRaises(ValueError):
             Client(URL, arrays="numpy")
 
@@ -445,6 +448,244 @@ class Ids(unittest.TestCase):
         got = dict(Client(binary=CLI).stream(lines))
         self.assertEqual((got[0]["id"], got[0]["status"]), ("a", 200))
         self.assertEqual((got[1]["id"], got[1]["status"]), (2, 422))
+
+
+def problem_of(client, endpoint, body):
+    """The problem client raises for body, None when answered."""
+    try:
+        client.raw(endpoint, body)
+    except FtmdError as e:
+        return e.problem
+    return None
+
+
+class ThreeTransports(unittest.TestCase):
+    """The contract's "same body" rule across the three transports: the
+    CLI, the library in process (api/call.h, the path the CLI itself takes)
+    and the server, for answers, refusals, CSV and batch lines."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.clients = {"cli": Client(binary=CLI), "library": Client(library=LIBRARY),
+                       "http": Client(URL)}
+
+    def same(self, get):
+        got = {name: get(client) for name, client in self.clients.items()}
+        self.assertEqual(got["library"], got["cli"])
+        self.assertEqual(got["http"], got["cli"])
+        return got["cli"]
+
+    def test_every_endpoint_same_bytes(self):
+        exact = ("design", dict(r=0.05, fe=1, criterion="exact-minmax"))
+        for method, kwargs in CALLS + [exact]:
+            endpoint = method.replace("_", "-")
+            with self.subTest(endpoint=endpoint):
+                body = self.same(lambda c: c.raw(endpoint, kwargs))
+                self.assertTrue(body.endswith(b"\n"))
+
+    def test_every_example_same_bytes(self):
+        # examples/<endpoint>.json and -physical.json (docs/api.md).
+        for endpoint in results.TYPES:
+            for name in (endpoint, endpoint + "-physical"):
+                path = os.path.join(ROOT, "examples", name + ".json")
+                if os.path.exists(path):
+                    with self.subTest(example=name), open(path, "rb") as f:
+                        body = f.read()
+                        self.same(lambda c: c.raw(endpoint, body))
+
+    def test_refusals_are_the_same_problem(self):
+        cases = [("design", {"r": -1, "fe": 1}), ("design", b"{not json"),
+                 ("inverse-design", {"fe": 1, "ya": 2}),
+                 ("simulate", dict(system=SYSTEM, omega=0.9, record_periods=1000,
+                                   samples_per_period=1000))]
+        for endpoint, body in cases:
+            with self.subTest(endpoint=endpoint, body=body):
+                self.assertIsNotNone(self.same(lambda c: problem_of(c, endpoint, body)))
+
+    def test_csv_same_text(self):
+        request = dict(system=SYSTEM, omega=[0.8, 0.9, 1.0])
+        self.assertTrue(self.same(lambda c: c.csv("response", request)).startswith("# ftmd "))
+
+    def test_batch_lines_same_answers(self):
+        # POST /batch does not echo ids (docs/api.md "Batches"): compared
+        # without them, by position.
+        lines = [{"endpoint": m.replace("_", "-"), "request": kw} for m, kw in CALLS]
+        lines.append({"endpoint": "design", "request": {"r": -1, "fe": 1}})
+        got = self.same(lambda c: sorted(c.stream(lines), key=lambda p: p[0]))
+        self.assertEqual([a["status"] for _, a in got], [200] * len(CALLS) + [422])
+
+    def test_library_batch_line_over_1_mib_is_413(self):
+        # The CLI's line limit (cli/batch.c, api/call.h): the same answer in
+        # process.
+        big = {"endpoint": "response", "request": {"system": SYSTEM, "omega": [1.0] * 300000}}
+        for name in ("cli", "library"):
+            [(_, answer)] = list(self.clients[name].stream([big]))
+            self.assertEqual((answer["status"], answer["body"]["type"]),
+                             (413, "/problems/body-too-large"))
+
+
+def leftovers(value, path="") -> list:
+    """The paths of the members some typed object left in its extra."""
+    import dataclasses
+    if isinstance(value, list):
+        return [p for k, v in enumerate(value) for p in leftovers(v, f"{path}/{k}")]
+    if not dataclasses.is_dataclass(value):
+        return []
+    found = [f"{path}/{name}" for name in value.extra]
+    for f in dataclasses.fields(value):
+        if f.name not in ("extra", "raw", "data"):
+            found += leftovers(getattr(value, f.name), f"{path}/{f.name}")
+    return found
+
+
+class Typed(unittest.TestCase):
+    """ftmd_client.results: a dataclass per endpoint, raw kept, and one
+    rule for null: unbounded (docs/api.md "No NaN, no infinity") is inf in
+    the members listed there, scalars and arrays alike, with numpy or not."""
+
+    MODES = ["numpy", "list"] if NUMPY else ["list"]
+
+    def test_every_example_answer_is_named_by_its_class(self):
+        # Every member of every example answer (nondimensional and SI) is
+        # a field of its class: nothing left over in extra.
+        client = Client(library=LIBRARY)
+        for endpoint, kind in results.TYPES.items():
+            for name in (endpoint, endpoint + "-physical"):
+                path = os.path.join(ROOT, "examples", name + ".json")
+                if not os.path.exists(path):
+                    continue
+                with self.subTest(example=name), open(path) as f:
+                    got = client.typed(endpoint, json.load(f))
+                    self.assertIsInstance(got, kind)
+                    self.assertEqual(leftovers(got), [])
+
+    def test_design_fields_and_raw(self):
+        # Equal resonance, undamped: omega_a = 1/sqrt(1+r) (physics.md Eq 21);
+        # xi1 = 0 leaves the uncontrolled peak unbounded (docs/api.md).
+        for arrays in self.MODES:
+            d = Client(library=LIBRARY, arrays=arrays).design(r=0.1, fe=1)
+            self.assertIsInstance(d, results.Design)
+            self.assertAlmostEqual(d.omega_a, 1 / math.sqrt(1.1), places=10)
+            self.assertIsInstance(d.peak, results.Peak)
+            self.assertIsInstance(d.peak_exact, results.ExactPeak)
+            self.assertIsInstance(d.peak_exact.humps[0], results.Peak)
+            self.assertEqual(d.peak_exact.humps[0].y1, d.peak_exact.y1)
+            self.assertEqual((d.unique, d.alternatives), (True, []))
+            self.assertEqual(d.y1_uncontrolled_peak, math.inf)
+            self.assertIsNone(d.raw["y1_uncontrolled_peak"])
+            self.assertEqual(d.data["y1_uncontrolled_peak"], math.inf)
+
+    def test_null_is_inf_in_arrays_and_nested_objects_alike(self):
+        # mu_limit is unbounded at the stuck resonance 1/sqrt(1+r) with
+        # xi1 = 0: r = 3 puts it at 0.5, exact in binary; friction_margin
+        # with it (docs/api.md).
+        for arrays in self.MODES:
+            a = Client(binary=CLI, arrays=arrays).limit_friction(
+                system={"r": 3, "omega_a": 1, "fe": 1, "mu": 0.5}, omega=[0.25, 0.5])
+            self.assertEqual(list(a.mu_limit)[1], math.inf)
+            self.assertEqual(list(a.friction_margin)[1], math.inf)
+            self.assertTrue(math.isfinite(list(a.mu_limit)[0]))
+            self.assertEqual(a.raw["mu_limit"][1], None)
+            # call()'s dict follows the same rule.
+            same = Client(binary=CLI, arrays=arrays).call("limit-friction", {
+                "system": a.raw["system"], "omega": a.raw["omega"]})
+            self.assertEqual(list(same["mu_limit"]), list(a.mu_limit))
+
+    def test_other_nulls_stay_none(self):
+        # meets_target null: not certified; viscous_baseline null: none
+        # exists; target_margin null: 1 - peak/ya with the peak unbounded.
+        got = results.typed("inverse-design", {"meets_target": None,
+                                                "viscous_baseline": None,
+                                                "target_margin": None})
+        self.assertIsNone(got.meets_target)
+        self.assertIsNone(got.viscous_baseline)
+        self.assertEqual(got.target_margin, -math.inf)
+        self.assertIsNone(got.omega_a)  # absent
+
+    def test_unknown_members_are_kept(self):
+        got = results.typed("design", {"omega_a": 0.9, "learned_later": [1, None]})
+        self.assertEqual((got.omega_a, got.extra), (0.9, {"learned_later": [1, None]}))
+
+
+class Progress(unittest.TestCase):
+    """docs/api.md "Progress and cancellation": an exact design reports how
+    far it is, fraction in [0, 1] never decreasing, then its answer, the
+    plain one's bytes; a callback's true return stops it.  Each request is
+    no earlier test or run (the suite runs three times against one server)
+    sent, so that the server's cache has no answer (a cached answer streams
+    its result alone): r is offset by the process id."""
+
+    R = 0.06 + (os.getpid() % 100000) * 1e-8
+
+    def reports(self, make, r):
+        request = {"r": r, "fe": 1, "criterion": "exact-minmax"}
+        seen = []
+        got = make(lambda f, best: seen.append((f, best))).raw("design", request)
+        self.assertEqual(got, Client(binary=CLI).raw("design", request))
+        self.assertTrue(seen)
+        fractions = [f for f, _ in seen]
+        self.assertEqual(fractions, sorted(fractions))
+        self.assertTrue(all(0 <= f <= 1 for f in fractions))
+        self.assertTrue(all(b is None or b > 0 for _, b in seen))
+
+    def test_over_http_from_the_event_stream(self):
+        self.reports(lambda p: Client(URL, progress=p), self.R + 1e-3)
+
+    def test_in_process_from_the_library(self):
+        self.reports(lambda p: Client(library=LIBRARY, progress=p), self.R + 2e-3)
+
+    def cancelled(self, client, r):
+        with self.assertRaises(FtmdError) as caught:
+            client.design(r=r, fe=1, criterion="exact-minmax")
+        self.assertEqual((caught.exception.status, caught.exception.type),
+                         (503, "/problems/cancelled"))
+
+    def test_a_true_return_stops_it_in_process(self):
+        self.cancelled(Client(library=LIBRARY, progress=lambda f, b: True), self.R + 3e-3)
+
+    def test_a_true_return_stops_it_on_the_server(self):
+        # Leaving cancels: the server counts the stopped computation.
+        def cancelled_count():
+            import urllib.request
+            with urllib.request.urlopen(URL + "/metrics") as r:
+                for line in r.read().decode().splitlines():
+                    if line.startswith('ftmd_computations_cancelled_total{endpoint="design"}'):
+                        return float(line.split()[-1])
+            return 0.0
+        before = cancelled_count()
+        self.cancelled(Client(URL, progress=lambda f, b: True), self.R + 4e-3)
+        deadline = time.monotonic() + 20
+        while cancelled_count() == before and time.monotonic() < deadline:
+            time.sleep(0.05)  # polling the counter, bounded by the deadline
+        self.assertEqual(cancelled_count(), before + 1)
+
+    def bar(self, hide_tqdm):
+        import subprocess
+        code = ("import sys\n"
+                + ("sys.modules['tqdm'] = None\n" if hide_tqdm else "")
+                + "from ftmd_client import Client\n"
+                f"Client(library={LIBRARY!r}, progress=True).design("
+                f"r={self.R + 5e-3}, fe=1, criterion='exact-minmax')\n")
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True,
+                              timeout=120)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return done.stderr.decode()
+
+    def test_true_draws_a_tqdm_bar(self):
+        try:
+            import tqdm  # noqa: F401
+        except ImportError:
+            self.skipTest("python3-tqdm is not installed")
+        err = self.bar(False)
+        self.assertIn("ftmd", err)
+        self.assertIn("%|", err)  # tqdm's bar, as the bar_format asks
+        self.assertIn("best peak", err)
+
+    def test_true_without_tqdm_draws_a_line(self):
+        err = self.bar(True)
+        self.assertIn("\rftmd ", err)
+        self.assertNotIn("%|", err)
+        self.assertIn("best peak", err)
 
 
 class Version(unittest.TestCase):

@@ -27,7 +27,7 @@ def study(client, ratios, fe, xi1):
     for r in ratios:
         for criterion, found in peaks.items():
             design = client.design(r=r, fe=fe, xi1=xi1, criterion=criterion)
-            found.append(design["peak"]["y1"])
+            found.append(design.peak.y1)
     return peaks
 
 
