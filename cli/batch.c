@@ -17,6 +17,7 @@
 #include "batch.h"
 #include "batch_line.h"
 #include "call.h"
+#include "resume.h"
 
 /* A line longer than this is refused like an over-large HTTP body. */
 #define MAX_LINE FAPI_CALL_MAX_LINE
@@ -53,6 +54,7 @@ typedef struct {
     int progress;     /* stderr is a terminal */
     int last_percent;
     int refused;
+    const cli_answered *skip; /* ids answered before (--resume) */
 } batch_io;
 
 static void *worker(void *arg)
@@ -176,7 +178,8 @@ static int feed(batch_queue *q, batch_io *io)
             rc = got;
             break;
         }
-        if (job.line && fapi_batch_blank(job.line, job.length)) {
+        if (job.line && (fapi_batch_blank(job.line, job.length) ||
+                         cli_answered_has(io->skip, job.line, job.length))) {
             free(job.line);
             continue;
         }
@@ -265,15 +268,16 @@ static int run(batch_io *io, unsigned threads)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: ftmd batch [--threads N] [FILE]   NDJSON "
-                    "{\"endpoint\",\"request\"} lines in, "
-                    "{\"status\",\"body\"} lines out\n");
+    fprintf(stderr, "usage: ftmd batch [--threads N] [--resume OUT] [FILE]   "
+                    "NDJSON {\"id\",\"endpoint\",\"request\"} lines in, "
+                    "{\"id\",\"status\",\"body\"} lines out (appended to "
+                    "OUT, skipping the ids it answers)\n");
     return EXIT_USAGE;
 }
 
 int cli_batch(int argc, char **argv, unsigned threads)
 {
-    const char *path = NULL;
+    const char *path = NULL, *resume = NULL;
     if (threads > MAX_THREADS)
         threads = MAX_THREADS;
     for (int i = 0; i < argc; i++) {
@@ -286,6 +290,8 @@ int cli_batch(int argc, char **argv, unsigned threads)
                 return EXIT_USAGE;
             }
             threads = (unsigned)n;
+        } else if (!strcmp(argv[i], "--resume") && i + 1 < argc) {
+            resume = argv[++i];
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             fprintf(stderr, "ftmd batch: unknown option %s\n", argv[i]);
             return usage();
@@ -296,22 +302,32 @@ int cli_batch(int argc, char **argv, unsigned threads)
             return usage();
         }
     }
+    cli_answered done = {0};
+    FILE *out = resume ? cli_resume_open(resume, &done) : stdout;
+    if (!out)
+        return EXIT_USAGE;
     int from_stdin = !path || !strcmp(path, "-");
     batch_io io = {.in = from_stdin ? stdin : fopen(path, "rb"),
-                   .out = stdout,
+                   .out = out,
+                   .skip = &done,
                    .name = from_stdin ? "stdin" : path,
                    .progress = isatty(STDERR_FILENO),
                    .last_percent = -1};
-    if (!io.in) {
+    int rc = EXIT_USAGE;
+    if (!io.in)
         fprintf(stderr, "ftmd batch: cannot open %s: %s\n", path,
                 strerror(errno));
-        return EXIT_USAGE;
-    }
     struct stat st;
-    if (fstat(fileno(io.in), &st) == 0 && S_ISREG(st.st_mode))
+    if (io.in && fstat(fileno(io.in), &st) == 0 && S_ISREG(st.st_mode))
         io.size = st.st_size;
-    int rc = run(&io, threads);
-    if (!from_stdin)
+    if (io.in)
+        rc = run(&io, threads);
+    if (io.in && !from_stdin)
         fclose(io.in);
+    if (resume && fclose(out) != 0 && rc != EXIT_USAGE) {
+        fprintf(stderr, "ftmd batch: cannot write %s\n", resume);
+        rc = EXIT_USAGE;
+    }
+    cli_answered_free(&done);
     return rc;
 }
