@@ -1,7 +1,9 @@
 /* `ftmd batch`: lines answered by worker threads, written in input order.
  *
- * The main thread reads lines into a ring of jobs and writes the answers of
- * the finished prefix; workers take the oldest unclaimed job.  The ring
+ * The main thread reads lines into a ring of jobs; workers take the oldest
+ * unclaimed job, and whichever thread finishes one writes the answers of the
+ * finished prefix (one writer at a time), so that an answer is written as
+ * soon as those before it are, even while the main thread waits for input.  The ring
  * bounds memory (a few lines per worker in flight) and keeps the order
  * without sorting.  All state lives in one batch_run on main's stack. */
 #include <errno.h>
@@ -35,6 +37,8 @@ typedef struct {
     off_t end; /* input offset after the line, for the progress bar */
 } batch_job;
 
+typedef struct batch_io batch_io;
+
 typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t work;     /* a job was queued, or the input ended */
@@ -45,9 +49,12 @@ typedef struct {
      * slots; job k lives in ring[k % slots]. */
     size_t queued, claimed, written;
     int input_ended;
+    int writing;      /* a thread is writing the finished prefix */
+    int write_failed; /* the output cannot be written: answers discarded */
+    batch_io *io;
 } batch_queue;
 
-typedef struct {
+struct batch_io {
     FILE *in, *out;
     const char *name; /* of the input, for messages */
     off_t size;       /* of a regular input file, else 0 */
@@ -55,7 +62,9 @@ typedef struct {
     int last_percent;
     int refused;
     const cli_answered *skip; /* ids answered before (--resume) */
-} batch_io;
+};
+
+static void write_ready(batch_queue *q);
 
 static void *worker(void *arg)
 {
@@ -74,6 +83,7 @@ static void *worker(void *arg)
         job->line = NULL;
         pthread_mutex_lock(&q->lock);
         job->done = 1;
+        write_ready(q);
         pthread_cond_signal(&q->finished);
     }
     pthread_mutex_unlock(&q->lock);
@@ -141,10 +151,15 @@ static void show_progress(batch_io *io, size_t written, off_t end, int last)
         fputc('\n', stderr);
 }
 
-/* Writes the answers of the finished prefix; called with q->lock held.
- * -1 when the output cannot be written. */
-static int write_finished(batch_queue *q, batch_io *io)
+/* Writes the answers of the finished prefix, unless another thread is at
+ * it (it then writes these too) or the output failed; called with q->lock
+ * held. */
+static void write_ready(batch_queue *q)
 {
+    batch_io *io = q->io;
+    if (q->writing || q->write_failed)
+        return;
+    q->writing = 1;
     while (q->written < q->queued && q->ring[q->written % q->slots].done) {
         batch_job *job = &q->ring[q->written % q->slots];
         /* The slot stays ours until written moves past it. */
@@ -157,14 +172,16 @@ static int write_finished(batch_queue *q, batch_io *io)
         pthread_mutex_lock(&q->lock);
         q->written++;
         show_progress(io, q->written, job->end, 0);
-        if (!ok)
-            return -1;
+        if (!ok) {
+            q->write_failed = 1;
+            break;
+        }
     }
-    return 0;
+    q->writing = 0;
 }
 
-/* Reads every line and queues it, writing answers as they finish.
- * 0, or -1 on a read or write error (then the input is left unread). */
+/* Reads every line and queues it.  0, or -1 on a read or write error (then
+ * the input is left unread). */
 static int feed(batch_queue *q, batch_io *io)
 {
     int rc = 0;
@@ -184,11 +201,9 @@ static int feed(batch_queue *q, batch_io *io)
             continue;
         }
         pthread_mutex_lock(&q->lock);
-        while (q->queued - q->written == q->slots && rc == 0) {
-            rc = write_finished(q, io);
-            if (rc == 0 && q->queued - q->written == q->slots)
-                pthread_cond_wait(&q->finished, &q->lock);
-        }
+        while (q->queued - q->written == q->slots && !q->write_failed)
+            pthread_cond_wait(&q->finished, &q->lock);
+        rc = q->write_failed ? -1 : 0;
         if (rc == 0) {
             q->ring[q->queued++ % q->slots] = job;
             pthread_cond_signal(&q->work);
@@ -203,17 +218,13 @@ static int feed(batch_queue *q, batch_io *io)
 }
 
 /* Ends the input and writes what is left.  -1 on a write error. */
-static int drain(batch_queue *q, batch_io *io, int rc)
+static int drain(batch_queue *q, int rc)
 {
     pthread_mutex_lock(&q->lock);
     q->input_ended = 1;
     pthread_cond_broadcast(&q->work);
     while (q->written < q->queued) {
-        if (rc == 0)
-            rc = write_finished(q, io);
-        if (q->written == q->queued)
-            break;
-        if (rc) {
+        if (q->write_failed) {
             /* Cannot write: discard the answers as they finish. */
             batch_job *job = &q->ring[q->written % q->slots];
             if (job->done) {
@@ -224,13 +235,15 @@ static int drain(batch_queue *q, batch_io *io, int rc)
         }
         pthread_cond_wait(&q->finished, &q->lock);
     }
+    if (q->write_failed)
+        rc = -1;
     pthread_mutex_unlock(&q->lock);
     return rc;
 }
 
 static int run(batch_io *io, unsigned threads)
 {
-    batch_queue q = {.slots = (size_t)threads * JOBS_PER_WORKER};
+    batch_queue q = {.slots = (size_t)threads * JOBS_PER_WORKER, .io = io};
     pthread_t tid[MAX_THREADS];
     unsigned started = 0;
     q.ring = calloc(q.slots, sizeof *q.ring);
@@ -250,7 +263,7 @@ static int run(batch_io *io, unsigned threads)
     int rc = started ? feed(&q, io) : -1;
     if (!started)
         fprintf(stderr, "ftmd batch: cannot start a thread\n");
-    rc = drain(&q, io, rc);
+    rc = drain(&q, rc);
     for (unsigned i = 0; i < started; i++)
         pthread_join(tid[i], NULL);
     pthread_cond_destroy(&q.finished);

@@ -13,9 +13,11 @@ import json
 import math
 import os
 import signal
+import subprocess
 import sys
 import tempfile
 import threading
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
@@ -27,6 +29,7 @@ from ftmd_client import Client, FtmdError, study  # noqa: E402
 
 URL = os.environ["FTMD_URL"]
 CLI = os.environ["FTMD"]
+LIBRARY = os.environ["FTMD_LIBRARY"]
 # FTMD_STUDY_DESIGNS equal-resonance designs (400 by default; .ci/run asks
 # 2000 once): half as many mass ratios, undamped and damped primary.
 N = int(os.environ.get("FTMD_STUDY_DESIGNS", "400")) // 2 * 2
@@ -195,11 +198,93 @@ class OnDask(unittest.TestCase):
         # A study already complete is answered from its file alone.
         self.assertEqual(study.run_dask(ITEMS, DASK, CLI_CLIENT, out=out), SERIAL)
 
+    def test_workers_in_process_through_the_library(self):
+        # Each worker loads libftmd-api.so (api/call.h): the CLI's answers.
+        answers = study.run_dask(ITEMS[:40], DASK,
+                                 functools.partial(Client, library=LIBRARY, threads=1))
+        self.assertEqual(answers, SERIAL[:40])
+
     def test_workers_against_the_service(self):
         # The server answers in order, echoing the ids: the answers are the
         # CLI's.
         answers = study.run_dask(ITEMS[:40], DASK, functools.partial(Client, URL))
         self.assertEqual(answers, SERIAL[:40])
+
+
+class CliResume(unittest.TestCase):
+    """`ftmd batch --resume OUT` (cli/resume.h): stopped by SIGKILL after 60
+    answers, run again on the whole input, it answers exactly the other
+    ids, appending them; OUT then holds every id once, the serial answers."""
+
+    def lines(self, items):
+        return b"".join(json.dumps(i).encode() + b"\n" for i in items)
+
+    def count_lines(self, path):
+        try:
+            with open(path, "rb") as f:
+                return f.read().count(b"\n")
+        except FileNotFoundError:  # not yet created
+            return 0
+
+    def stopped_after(self, out, n):
+        """ftmd batch --resume out given the first n items on a pipe that
+        stays open, killed once out holds their n answers."""
+        process = subprocess.Popen([CLI, "batch", "--threads", "1", "--resume", out],
+                                   stdin=subprocess.PIPE)
+        process.stdin.write(self.lines(ITEMS[:n]))
+        process.stdin.flush()
+        deadline = time.monotonic() + 60
+        while self.count_lines(out) < n and time.monotonic() < deadline:
+            time.sleep(0.01)  # polling the file, bounded by the deadline
+        process.kill()
+        process.wait()
+        process.stdin.close()
+        self.assertEqual(self.count_lines(out), n)
+
+    def test_a_stopped_cli_study_resumes_without_redoing_answered_ids(self):
+        out = results_file("cli-resume.ndjson")
+        self.stopped_after(out, 60)
+        # Id 5's answer replaced by a marker: it must survive, unanswered
+        # again; and a line cut short by the stop, dropped.
+        with open(out) as f:
+            kept = [line for line in f if json.loads(line)["id"] != 5]
+        marker = json.dumps({"id": 5, "status": 200, "body": {"marker": True}}) + "\n"
+        with open(out, "w") as f:
+            f.writelines(kept + [marker, '{"id":60,"status":200,"bo'])
+        source = results_file("cli-resume.in")
+        with open(source, "wb") as f:
+            f.write(self.lines(ITEMS))
+        done = subprocess.run([CLI, "batch", "--resume", out, source], capture_output=True)
+        self.assertEqual((done.returncode, done.stdout), (0, b""))
+        with open(out) as f:
+            answers = [json.loads(line) for line in f]
+        self.assertEqual([a["id"] for a in answers[60:]], list(range(60, N)))
+        self.assertEqual(sorted(a["id"] for a in answers), list(range(N)))
+        self.assertEqual(answers[59], json.loads(marker))
+        by_id = {a["id"]: a for a in answers}
+        self.assertEqual([by_id[k] for k in range(N) if k != 5],
+                         [a for a in SERIAL if a["id"] != 5])
+        # The file is a study's results file too: nothing left to send.
+        self.assertEqual(len(study.run(ITEMS, Client(binary="/nonexistent"), out=out)), N)
+
+    def test_a_503_line_is_no_answer(self):
+        out = results_file("cli-busy.ndjson")
+        with open(out, "w") as f:
+            f.write(json.dumps({"id": 0, "status": 503, "body": {}}) + "\n")
+        done = subprocess.run([CLI, "batch", "--resume", out], input=self.lines(ITEMS[:2]))
+        self.assertEqual(done.returncode, 0)
+        self.assertEqual(ids_in(out), [0, 0, 1])
+
+    def test_a_file_that_is_not_answers_is_refused(self):
+        out = results_file("cli-bad.ndjson")
+        with open(out, "w") as f:
+            f.write("not an answer\n")
+        done = subprocess.run([CLI, "batch", "--resume", out], input=self.lines(ITEMS[:2]),
+                              capture_output=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn(b"is not an answer line", done.stderr)
+        with open(out) as f:
+            self.assertEqual(f.read(), "not an answer\n")  # left as it was
 
 
 class Building(unittest.TestCase):
