@@ -645,19 +645,9 @@ class Progress(unittest.TestCase):
 
     def test_a_true_return_stops_it_on_the_server(self):
         # Leaving cancels: the server counts the stopped computation.
-        def cancelled_count():
-            import urllib.request
-            with urllib.request.urlopen(URL + "/metrics") as r:
-                for line in r.read().decode().splitlines():
-                    if line.startswith('ftmd_computations_cancelled_total{endpoint="design"}'):
-                        return float(line.split()[-1])
-            return 0.0
-        before = cancelled_count()
+        before = cancelled_designs()
         self.cancelled(Client(URL, progress=lambda f, b: True), self.R + 4e-3)
-        deadline = time.monotonic() + 20
-        while cancelled_count() == before and time.monotonic() < deadline:
-            time.sleep(0.05)  # polling the counter, bounded by the deadline
-        self.assertEqual(cancelled_count(), before + 1)
+        self.assertEqual(wait_for_count(before), before + 1)
 
     def bar(self, hide_tqdm):
         import subprocess
@@ -686,6 +676,101 @@ class Progress(unittest.TestCase):
         self.assertIn("\rftmd ", err)
         self.assertNotIn("%|", err)
         self.assertIn("best peak", err)
+
+
+def cancelled_designs():
+    """The server's count of design computations stopped (docs/api.md
+    "Leaving cancels")."""
+    import urllib.request
+    with urllib.request.urlopen(URL + "/metrics") as r:
+        for line in r.read().decode().splitlines():
+            if line.startswith('ftmd_computations_cancelled_total{endpoint="design"}'):
+                return float(line.split()[-1])
+    return 0.0
+
+
+def wait_for_count(before):
+    """Polls the count until it moves from before, bounded by a deadline."""
+    deadline = time.monotonic() + 20
+    while cancelled_designs() == before and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return cancelled_designs()
+
+
+class Async(unittest.TestCase):
+    """ftmd_client.AsyncClient: the same answers as Client on every
+    transport, Client's retries, and a cancelled task stops its
+    computation on the server."""
+
+    def run_async(self, coroutine):
+        import asyncio
+        return asyncio.run(coroutine)
+
+    def test_concurrent_requests_same_bytes_as_the_sync_client(self):
+        import asyncio
+        from ftmd_client import AsyncClient
+        requests = [{"r": 0.01 * k, "fe": 1} for k in range(1, 9)]
+        want = [Client(binary=CLI).raw("design", r) for r in requests]
+
+        async def gather(**options):
+            async with AsyncClient(**options) as client:
+                return await asyncio.gather(*(client.raw("design", r) for r in requests))
+
+        for options in (dict(url=URL), dict(library=LIBRARY), dict(binary=CLI)):
+            with self.subTest(**options):
+                self.assertEqual(self.run_async(gather(**options)), want)
+
+    def test_typed_results_and_refusals(self):
+        from ftmd_client import AsyncClient
+
+        async def go():
+            async with AsyncClient(URL) as client:
+                d = await client.design(r=0.1, fe=1)
+                with self.assertRaises(FtmdError) as caught:
+                    await client.design(r=-1, fe=1)
+                return d, caught.exception
+        d, e = self.run_async(go())
+        self.assertIsInstance(d, results.Design)
+        self.assertAlmostEqual(d.omega_a, 1 / math.sqrt(1.1), places=10)  # Eq 21
+        self.assertEqual((e.status, e.field), (422, "/r"))
+
+    def test_503_with_retry_after_is_waited_for_and_a_4xx_is_not(self):
+        import ftmd_client.aio as aio
+        from ftmd_client import AsyncClient
+        waits = []
+
+        async def record(seconds):
+            waits.append(seconds)
+        saved, aio._sleep = aio._sleep, record
+        try:
+            want = Client(URL).raw("design", Retries.REQUEST)
+            with Stub(["503", "503", "forward"], retry_after=7) as stub:
+                got = self.run_async(AsyncClient(stub.url).raw("design", Retries.REQUEST))
+            self.assertEqual((got, waits, len(stub.posts)), (want, [7, 7], 3))
+            with Stub(["429"], retry_after=1) as stub:
+                with self.assertRaises(FtmdError) as caught:
+                    self.run_async(AsyncClient(stub.url).raw("design", Retries.REQUEST))
+            self.assertEqual((caught.exception.status, len(stub.posts)), (429, 1))
+        finally:
+            aio._sleep = saved
+
+    def test_a_cancelled_task_stops_the_server_computation(self):
+        import asyncio
+        from ftmd_client import AsyncClient
+        r = Progress.R + 6e-3
+
+        async def go():
+            started = asyncio.Event()
+            async with AsyncClient(URL, progress=lambda f, b: started.set()) as client:
+                task = asyncio.create_task(
+                    client.design(r=r, fe=1, criterion="exact-minmax"))
+                await started.wait()  # the server reports: it computes
+                task.cancel()
+                with self.assertRaises(asyncio.CancelledError):
+                    await task
+        before = cancelled_designs()
+        self.run_async(go())
+        self.assertEqual(wait_for_count(before), before + 1)
 
 
 class Version(unittest.TestCase):

@@ -103,6 +103,14 @@ def _retry_after(value: str | None) -> float | None:
         return None
 
 
+def wait_before(e: FtmdError | None, tries: int, backoff: float) -> float:
+    """Before the try after tries failed ones: the server's Retry-After
+    when it gave one, else an exponential backoff."""
+    if e is not None and e.retry_after is not None:
+        return e.retry_after
+    return backoff * 2 ** tries
+
+
 def _drop_unset(fields: Mapping[str, Any]) -> dict:
     """The request: every keyword given (None means "not given")."""
     return {k: v for k, v in fields.items() if v is not None}
@@ -115,7 +123,68 @@ def _encode(value: Any) -> Any:
     raise TypeError(f"{type(value).__name__} is not JSON serialisable")
 
 
-class Client:
+class Endpoints:
+    """One method per endpoint, each sending only the members given, through
+    self.typed (a Client's answers; an AsyncClient's coroutines)."""
+
+    def response(self, *, system=None, physical=None, omega=None,
+                 frequency_hz=None, method=None, **fields) -> results.Response:
+        """Steady amplitudes y1, y2 (and regime, mu_limit, peak ...) at each
+        frequency; method "equivalent" (default) or "time-domain"."""
+        return self.typed("response", _drop_unset(dict(
+            system=system, physical=physical, omega=omega,
+            frequency_hz=frequency_hz, method=method, **fields)))
+
+    def limit_friction(self, *, system=None, physical=None, omega=None,
+                       frequency_hz=None, **fields) -> results.LimitFriction:
+        """The limit friction mu_limit(omega) and the resonances."""
+        return self.typed("limit-friction", _drop_unset(dict(
+            system=system, physical=physical, omega=omega,
+            frequency_hz=frequency_hz, **fields)))
+
+    def design(self, *, r=None, fe=None, xi1=None, criterion=None, xi2=None,
+               physical=None, fe_range=None, force_range=None, **fields) -> results.Design:
+        """The optimum absorber (omega_a, mu, xi2) for a mass ratio r;
+        criterion "equal-resonance" (default), "minmax" or "exact-minmax";
+        xi2 a number or "optimize"."""
+        return self.typed("design", _drop_unset(dict(
+            r=r, fe=fe, xi1=xi1, criterion=criterion, xi2=xi2,
+            physical=physical, fe_range=fe_range, force_range=force_range,
+            **fields)))
+
+    def inverse_design(self, *, fe=None, ya=None, xi1=None, criterion=None,
+                       xi2=None, physical=None, fe_range=None,
+                       force_range=None, margin=None, **fields) -> results.InverseDesign:
+        """The smallest absorber that keeps the primary's amplitude at ya
+        (below (1 - margin) ya, with a margin)."""
+        return self.typed("inverse-design", _drop_unset(dict(
+            fe=fe, ya=ya, xi1=xi1, criterion=criterion, xi2=xi2,
+            physical=physical, fe_range=fe_range, force_range=force_range,
+            margin=margin, **fields)))
+
+    def simulate(self, *, system=None, physical=None, omega=None,
+                 frequency_hz=None, periods=None, record_periods=None,
+                 samples_per_period=None, **fields) -> results.Simulation:
+        """The exact time-domain motion at one frequency, from rest."""
+        return self.typed("simulate", _drop_unset(dict(
+            system=system, physical=physical, omega=omega,
+            frequency_hz=frequency_hz, periods=periods,
+            record_periods=record_periods,
+            samples_per_period=samples_per_period, **fields)))
+
+    def robustness(self, *, system=None, physical=None, method=None,
+                   force_spread=None, detuning=None, levels=None,
+                   **fields) -> results.Robustness:
+        """The amplification peak/fe of an absorber at force levels
+        fe/force_spread .. fe*force_spread and tunings omega_a (1 +- detuning);
+        method "equivalent" (default) or "time-domain" (exact)."""
+        return self.typed("robustness", _drop_unset(dict(
+            system=system, physical=physical, method=method,
+            force_spread=force_spread, detuning=detuning, levels=levels,
+            **fields)))
+
+
+class Client(Endpoints):
     """Talks to an ftmd server at ``url`` (e.g. "http://127.0.0.1:8080");
     or, with ``library``, computes in this process through libftmd-api.so
     (a path, or True for $FTMD_LIBRARY, else the repository's
@@ -191,63 +260,6 @@ class Client:
             self._parts = parts
             self.binary = None
 
-    # ----------------------------------------------------------- endpoints
-    def response(self, *, system=None, physical=None, omega=None,
-                 frequency_hz=None, method=None, **fields) -> results.Response:
-        """Steady amplitudes y1, y2 (and regime, mu_limit, peak ...) at each
-        frequency; method "equivalent" (default) or "time-domain"."""
-        return self.typed("response", _drop_unset(dict(
-            system=system, physical=physical, omega=omega,
-            frequency_hz=frequency_hz, method=method, **fields)))
-
-    def limit_friction(self, *, system=None, physical=None, omega=None,
-                       frequency_hz=None, **fields) -> results.LimitFriction:
-        """The limit friction mu_limit(omega) and the resonances."""
-        return self.typed("limit-friction", _drop_unset(dict(
-            system=system, physical=physical, omega=omega,
-            frequency_hz=frequency_hz, **fields)))
-
-    def design(self, *, r=None, fe=None, xi1=None, criterion=None, xi2=None,
-               physical=None, fe_range=None, force_range=None, **fields) -> results.Design:
-        """The optimum absorber (omega_a, mu, xi2) for a mass ratio r;
-        criterion "equal-resonance" (default), "minmax" or "exact-minmax";
-        xi2 a number or "optimize"."""
-        return self.typed("design", _drop_unset(dict(
-            r=r, fe=fe, xi1=xi1, criterion=criterion, xi2=xi2,
-            physical=physical, fe_range=fe_range, force_range=force_range,
-            **fields)))
-
-    def inverse_design(self, *, fe=None, ya=None, xi1=None, criterion=None,
-                       xi2=None, physical=None, fe_range=None,
-                       force_range=None, margin=None, **fields) -> results.InverseDesign:
-        """The smallest absorber that keeps the primary's amplitude at ya
-        (below (1 - margin) ya, with a margin)."""
-        return self.typed("inverse-design", _drop_unset(dict(
-            fe=fe, ya=ya, xi1=xi1, criterion=criterion, xi2=xi2,
-            physical=physical, fe_range=fe_range, force_range=force_range,
-            margin=margin, **fields)))
-
-    def simulate(self, *, system=None, physical=None, omega=None,
-                 frequency_hz=None, periods=None, record_periods=None,
-                 samples_per_period=None, **fields) -> results.Simulation:
-        """The exact time-domain motion at one frequency, from rest."""
-        return self.typed("simulate", _drop_unset(dict(
-            system=system, physical=physical, omega=omega,
-            frequency_hz=frequency_hz, periods=periods,
-            record_periods=record_periods,
-            samples_per_period=samples_per_period, **fields)))
-
-    def robustness(self, *, system=None, physical=None, method=None,
-                   force_spread=None, detuning=None, levels=None,
-                   **fields) -> results.Robustness:
-        """The amplification peak/fe of an absorber at force levels
-        fe/force_spread .. fe*force_spread and tunings omega_a (1 +- detuning);
-        method "equivalent" (default) or "time-domain" (exact)."""
-        return self.typed("robustness", _drop_unset(dict(
-            system=system, physical=physical, method=method,
-            force_spread=force_spread, detuning=detuning, levels=levels,
-            **fields)))
-
     # ------------------------------------------------------------- generic
     def call(self, endpoint: str, request: Mapping[str, Any]) -> dict:
         """Answers one request (a dict) for endpoint: the answer's members,
@@ -263,13 +275,8 @@ class Client:
     def raw(self, endpoint: str, request: Mapping[str, Any] | bytes | str) -> bytes:
         """The answer's bytes, exactly as the service wrote them (the same
         from the CLI and the server); raises FtmdError on a problem."""
-        _check_endpoint(endpoint)
-        if isinstance(request, str):
-            body = request.encode()
-        elif isinstance(request, bytes):
-            body = request
-        else:
-            body = json.dumps(request, default=_encode, allow_nan=False).encode()
+        check_endpoint(endpoint)
+        body = request_body(request)
         with _progress.reporter(self.progress) as progress:
             if self.library is not None:
                 return self._run_library(endpoint, body, progress=progress)
@@ -317,7 +324,7 @@ class Client:
         is yielded as it is and a failed exchange raises FtmdError."""
         lines = list(lines)
         for line in lines:
-            _check_endpoint(line.get("endpoint"))
+            check_endpoint(line.get("endpoint"))
         encoded = [json.dumps(line, default=_encode, allow_nan=False).encode() + b"\n"
                    for line in lines]
         pending = []
@@ -365,11 +372,7 @@ class Client:
 
     # -------------------------------------------------------------- retries
     def _wait(self, e: FtmdError | None, tries: int) -> float:
-        """The server's Retry-After when it gave one, else an exponential
-        backoff."""
-        if e is not None and e.retry_after is not None:
-            return e.retry_after
-        return self.backoff * 2 ** tries
+        return wait_before(e, tries, self.backoff)
 
     def _retrying(self, attempt):
         """attempt(), sent again after a wait while it fails retryably."""
@@ -632,15 +635,32 @@ class Client:
         return data
 
     def _refusal(self, reply: http.client.HTTPResponse, data: bytes) -> FtmdError:
-        wait = _retry_after(reply.getheader("Retry-After"))
-        if reply.getheader("Content-Type", "").startswith("application/problem+json"):
-            return FtmdError(json.loads(data), wait)
-        return FtmdError({"type": "about:blank", "title": reply.reason,
-                          "status": reply.status,
-                          "detail": data.decode(errors="replace")[:500]}, wait)
+        return refusal(reply.status, reply.reason, reply.getheader("Content-Type", ""),
+                       reply.getheader("Retry-After"), data)
 
 
-def _check_endpoint(endpoint: Any) -> None:
+def refusal(status: int, reason: str, kind: str, retry_after: str | None,
+            data: bytes) -> FtmdError:
+    """The FtmdError of an HTTP answer that is not a 200: its problem, or
+    for a body that is none (a proxy's page) one of type about:blank."""
+    wait = _retry_after(retry_after)
+    if kind.startswith("application/problem+json"):
+        return FtmdError(json.loads(data), wait)
+    return FtmdError({"type": "about:blank", "title": reason, "status": status,
+                      "detail": data.decode(errors="replace")[:500]}, wait)
+
+
+def request_body(request: Mapping[str, Any] | bytes | str) -> bytes:
+    """A request's JSON text: a dict encoded (numpy inputs as lists), text
+    and bytes as they are."""
+    if isinstance(request, str):
+        return request.encode()
+    if isinstance(request, bytes):
+        return request
+    return json.dumps(request, default=_encode, allow_nan=False).encode()
+
+
+def check_endpoint(endpoint: Any) -> None:
     if endpoint not in ENDPOINTS:
         raise ValueError(f"unknown endpoint {endpoint!r}; the endpoints are "
                          + ", ".join(ENDPOINTS))
