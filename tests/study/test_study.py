@@ -130,6 +130,14 @@ class Serial(unittest.TestCase):
         self.assertEqual(answers, SERIAL[:100])
         self.assertEqual(ids_in(out), list(range(100)))
 
+    def test_progress_counts_each_answer_from_those_out_holds(self):
+        out = results_file("progress.ndjson")
+        study.run(ITEMS[:20], Client(binary=CLI), out=out)
+        told = []
+        study.run(ITEMS[:50], Client(binary=CLI), out=out,
+                  progress=lambda answered, total: told.append((answered, total)))
+        self.assertEqual(told, [(k, 50) for k in range(21, 51)])
+
     def test_a_finished_study_sends_nothing(self):
         out = results_file("finished.ndjson")
         study.run(ITEMS[:5], Client(binary=CLI), out=out)

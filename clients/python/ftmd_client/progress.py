@@ -68,6 +68,48 @@ class _Bar:
             sys.stderr.write("\n")
 
 
+class _Count:
+    """A study's progress=True: answers counted on a tqdm bar when tqdm is
+    importable, else on a line redrawn on stderr."""
+
+    def __init__(self, total: int, initial: int):
+        try:
+            from tqdm import tqdm
+        except ImportError:
+            tqdm = None
+        self._bar = tqdm(total=total, initial=initial, desc="ftmd study",
+                         unit="answer") if tqdm else None
+        self._total, self._drawn = total, False
+
+    def __call__(self, answered: int, total: int) -> None:
+        if self._bar is not None:
+            self._bar.update(answered - self._bar.n)
+        else:
+            sys.stderr.write(f"\rftmd study: {answered} of {total} answered")
+            sys.stderr.flush()
+            self._drawn = True
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+        elif self._drawn:
+            sys.stderr.write("\n")
+
+
+@contextlib.contextmanager
+def counter(progress, total: int, initial: int) -> Iterator[Callable | None]:
+    """The callback for a study's progress option: None, a callable
+    progress(answered, total) as given, or True (a bar, closed at the end)."""
+    if progress is True:
+        bar = _Count(total, initial)
+        try:
+            yield bar
+        finally:
+            bar.close()
+    else:
+        yield progress
+
+
 @contextlib.contextmanager
 def reporter(progress) -> Iterator[Callable | None]:
     """The callback for a Client's progress option: None, a callable (as

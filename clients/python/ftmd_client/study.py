@@ -25,6 +25,7 @@ import json
 import os
 from typing import Any, Callable, Iterable, Mapping
 
+from . import progress as _progress
 from .client import Client, FtmdError
 
 
@@ -75,12 +76,14 @@ def answered(out: str | os.PathLike) -> dict:
 
 
 def run(items: list[Mapping[str, Any]], client: Client | None = None,
-        out: str | os.PathLike | None = None) -> list[dict]:
+        out: str | os.PathLike | None = None, progress=None) -> list[dict]:
     """Answers the items with client (default: the local ftmd), in one
     stream of batches, appending each answer to out as it comes; the
-    answers, in the items' order."""
+    answers, in the items' order.  progress: called as progress(answered,
+    total) after each answer (those of out included), or True for a tqdm
+    bar (a line on stderr without tqdm)."""
     todo, done = _plan(items, out)
-    with _Results(out, done) as results:
+    with _Results(out, done, len(items), progress) as results:
         if todo:
             client = client or Client()
             for position, answer in client.stream(todo):
@@ -90,7 +93,7 @@ def run(items: list[Mapping[str, Any]], client: Client | None = None,
 
 def run_dask(items: list[Mapping[str, Any]], dask, make_client: Callable[[], Client] = Client,
              out: str | os.PathLike | None = None, partitions: int | None = None,
-             retries: int = 2) -> list[dict]:
+             retries: int = 2, progress=None) -> list[dict]:
     """Answers the items on the Dask cluster of the distributed.Client
     dask: the items not yet answered in out are cut into partitions
     (default: 4 a worker), each answered on a worker by make_client() (a
@@ -99,7 +102,8 @@ def run_dask(items: list[Mapping[str, Any]], dask, make_client: Callable[[], Cli
     retries times when it raises; a partition lost with its worker is
     redone by Dask.  Each partition's answers go to out as it finishes.
     Raises the first partition's error left after its retries, once every
-    other partition is in out; the answers, in the items' order."""
+    other partition is in out; the answers, in the items' order.  progress:
+    as run's, told as each partition comes back."""
     from distributed import as_completed
 
     todo, done = _plan(items, out)
@@ -110,7 +114,7 @@ def run_dask(items: list[Mapping[str, Any]], dask, make_client: Callable[[], Cli
     futures = [dask.submit(_answer_part, part, make_client, retries=retries, pure=False)
                for part in parts]
     failure = None
-    with _Results(out, done) as results:
+    with _Results(out, done, len(items), progress) as results:
         for future in as_completed(futures):
             try:
                 answers = future.result()
@@ -157,10 +161,13 @@ def _plan(items: list[Mapping[str, Any]], out) -> tuple[list, dict]:
 
 
 class _Results:
-    """The answers by id, each one also appended to the results file."""
+    """The answers by id, each one also appended to the results file and
+    counted to progress."""
 
-    def __init__(self, out, done: dict):
-        self.done = done
+    def __init__(self, out, done: dict, total: int, progress):
+        self.done, self.total = done, total
+        self._counter = _progress.counter(progress, total, len(done))
+        self.progress = self._counter.__enter__()
         self.file = open(out, "ab") if out is not None else None
 
     def add(self, answer: dict) -> None:
@@ -168,11 +175,14 @@ class _Results:
             self.file.write(json.dumps(answer, allow_nan=False).encode() + b"\n")
             self.file.flush()
         self.done[_key(answer["id"])] = answer
+        if self.progress is not None:
+            self.progress(len(self.done), self.total)
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
+        self._counter.__exit__(*exc)
         if self.file is not None:
             self.file.close()
 
