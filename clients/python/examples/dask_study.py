@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """A design study on Dask: equal-resonance (or --criterion) designs over a
 range of mass ratios, on a LocalCluster of --workers processes (or the
-cluster at --scheduler), each worker running `ftmd batch --threads 1`;
+cluster at --scheduler), each worker running `ftmd batch --threads 1`, or
+with --library computing in process through libftmd-api.so;
 prints the designs per second and writes the answers to --out (NDJSON; run
 again with the same file, it resumes).
 
     PYTHONPATH=clients/python clients/python/examples/dask_study.py \
-        --workers 2 --designs 400 [--binary build/ftmd] [--out study.ndjson]
+        --workers 2 --designs 400 [--binary build/ftmd | --library] [--out study.ndjson]
 
 Needs Debian's python3-distributed (and python3-pandas for --csv).
 """
@@ -27,6 +28,8 @@ def main():
     parser.add_argument("--designs", type=int, default=400)
     parser.add_argument("--criterion", default="equal-resonance")
     parser.add_argument("--binary", default=None, help="ftmd on the workers (default: PATH)")
+    parser.add_argument("--library", nargs="?", const=True, default=None,
+                        help="compute in process (libftmd-api.so: PATH, else found)")
     parser.add_argument("--out", default=None, help="the results file (NDJSON)")
     parser.add_argument("--csv", default=None, help="also the answers as a CSV table")
     args = parser.parse_args()
@@ -39,14 +42,17 @@ def main():
     with Dask(args.scheduler or cluster) as dask:
         dask.wait_for_workers(args.workers if cluster else 1)
         start = time.perf_counter()
+        transport = (dict(library=args.library) if args.library
+                     else dict(binary=args.binary))
         answers = study.run_dask(items, dask, functools.partial(
-            Client, binary=args.binary, threads=1), out=args.out)
+            Client, threads=1, **transport), out=args.out)
         seconds = time.perf_counter() - start
     if cluster:
         cluster.close()
     refused = sum(a["status"] != 200 for a in answers)
     workers = args.workers if cluster else "the cluster's"
-    print(f"{n} designs ({args.criterion}) on {workers} workers: {seconds:.1f} s, "
+    where = "in process" if args.library else "through the CLI"
+    print(f"{n} designs ({args.criterion}) on {workers} workers {where}: {seconds:.1f} s, "
           f"{n / seconds:.1f} designs/s, {refused} refused")
     if args.csv:
         study.frame(answers).to_csv(args.csv, index=False)
