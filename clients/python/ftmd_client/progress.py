@@ -35,73 +35,70 @@ def events(lines: Iterable[bytes]) -> Iterator[tuple[str, str]]:
                 data.append(value)
 
 
-class _Bar:
-    """progress=True: a tqdm bar when tqdm is importable, else a line
-    redrawn on stderr; shown from the first report."""
+class _Display:
+    """A tqdm bar (made at the first report) when tqdm is importable, else a
+    line redrawn on stderr."""
 
-    def __init__(self):
+    def __init__(self, **bar):
         try:
             from tqdm import tqdm
         except ImportError:
             tqdm = None
-        self._tqdm, self._bar, self._drawn = tqdm, None, False
+        self._tqdm, self._options, self._bar, self._drawn = tqdm, bar, None, False
+
+    def _show(self, line: str, update: Callable) -> None:
+        if self._tqdm is None:
+            sys.stderr.write("\r" + line)
+            sys.stderr.flush()
+            self._drawn = True
+            return
+        if self._bar is None:
+            self._bar = self._tqdm(**self._options)
+        update(self._bar)
+        self._bar.refresh()
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+        elif self._drawn:
+            sys.stderr.write("\n")
+
+
+class _Bar(_Display):
+    """A Client's progress=True: how far, and the best peak so far."""
+
+    def __init__(self):
+        super().__init__(total=1.0, desc="ftmd",
+                         bar_format="{desc} {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}{postfix}]")
 
     def __call__(self, fraction: float, best_peak: float | None) -> bool:
         peak = "" if best_peak is None else f"best peak {best_peak:.4g}"
-        if self._tqdm is None:
-            sys.stderr.write(f"\rftmd {fraction:4.0%}  {peak}")
-            sys.stderr.flush()
-            self._drawn = True
-        else:
-            if self._bar is None:
-                self._bar = self._tqdm(total=1.0, desc="ftmd",
-                                       bar_format="{desc} {percentage:3.0f}%|{bar}| {postfix}")
-            self._bar.n = fraction
-            self._bar.set_postfix_str(peak, refresh=False)
-            self._bar.refresh()
+
+        def update(bar):
+            bar.n = fraction
+            bar.set_postfix_str(peak, refresh=False)
+        self._show(f"ftmd {fraction:4.0%}  {peak}", update)
         return False
 
-    def close(self) -> None:
-        if self._bar is not None:
-            self._bar.close()
-        elif self._drawn:
-            sys.stderr.write("\n")
 
-
-class _Count:
-    """A study's progress=True: answers counted on a tqdm bar when tqdm is
-    importable, else on a line redrawn on stderr."""
+class _Count(_Display):
+    """A study's progress=True: the answers counted."""
 
     def __init__(self, total: int, initial: int):
-        try:
-            from tqdm import tqdm
-        except ImportError:
-            tqdm = None
-        self._bar = tqdm(total=total, initial=initial, desc="ftmd study",
-                         unit="answer") if tqdm else None
-        self._total, self._drawn = total, False
+        super().__init__(total=total, initial=initial, desc="ftmd study", unit="answer")
 
     def __call__(self, answered: int, total: int) -> None:
-        if self._bar is not None:
-            self._bar.update(answered - self._bar.n)
-        else:
-            sys.stderr.write(f"\rftmd study: {answered} of {total} answered")
-            sys.stderr.flush()
-            self._drawn = True
-
-    def close(self) -> None:
-        if self._bar is not None:
-            self._bar.close()
-        elif self._drawn:
-            sys.stderr.write("\n")
+        def update(bar):
+            bar.n = answered
+        self._show(f"ftmd study: {answered} of {total} answered", update)
 
 
 @contextlib.contextmanager
-def counter(progress, total: int, initial: int) -> Iterator[Callable | None]:
-    """The callback for a study's progress option: None, a callable
-    progress(answered, total) as given, or True (a bar, closed at the end)."""
+def _option(progress, make_bar) -> Iterator[Callable | None]:
+    """A progress option: None, a callable (as given), or True (the bar
+    make_bar() makes, closed at the end)."""
     if progress is True:
-        bar = _Count(total, initial)
+        bar = make_bar()
         try:
             yield bar
         finally:
@@ -110,15 +107,12 @@ def counter(progress, total: int, initial: int) -> Iterator[Callable | None]:
         yield progress
 
 
-@contextlib.contextmanager
-def reporter(progress) -> Iterator[Callable | None]:
-    """The callback for a Client's progress option: None, a callable (as
-    given), or True (a bar, closed at the end)."""
-    if progress is True:
-        bar = _Bar()
-        try:
-            yield bar
-        finally:
-            bar.close()
-    else:
-        yield progress
+def counter(progress, total: int, initial: int):
+    """A study's progress option: a callable is told (answered, total)."""
+    return _option(progress, lambda: _Count(total, initial))
+
+
+def reporter(progress):
+    """A Client's progress option: a callable is told (fraction, best peak
+    or None)."""
+    return _option(progress, _Bar)
