@@ -14,6 +14,14 @@ unsigned fapi_online_cores(void)
     return n > 0 ? (unsigned)n : 1;
 }
 
+int fapi_call_known(const char *endpoint)
+{
+    for (size_t i = 0; endpoint && i < fapi_endpoint_count(); i++)
+        if (!strcmp(endpoint, fapi_endpoint_name(i)))
+            return 1;
+    return 0;
+}
+
 void fapi_call_answer(const char *endpoint, const char *body, size_t length,
                       int csv, const fapi_context *ctx, fapi_answer *out)
 {
@@ -55,8 +63,13 @@ char *fapi_call(const char *endpoint, const char *body, size_t length,
     fapi_context ctx = {.threads = threads ? threads : fapi_online_cores(),
                         .progress = {progress, user}};
     fapi_answer a;
+    if (!body) /* no body: an empty one, not the CLI's dropped line */
+        body = "", length = 0;
     if (endpoint && !strcmp(endpoint, "batch"))
         fapi_call_line(body, length, &ctx, &a);
+    else if (csv && fapi_call_known(endpoint) && !fapi_csv_supported(endpoint))
+        fapi_problem(FAPI_PROBLEM_INVALID_FIELD, NULL,
+                     "this endpoint's answers have no CSV form", &a);
     else
         fapi_call_answer(endpoint, body, length, csv, &ctx, &a);
     *status = a.body ? a.status : 503;

@@ -23,6 +23,9 @@
  * one process answers one request at a time. */
 unsigned fapi_online_cores(void);
 
+/* 1 when endpoint names one of the api's endpoints. */
+int fapi_call_known(const char *endpoint);
+
 /* *out = the answer to body (length bytes) for endpoint with the
  * resources of ctx: 413 over FAPI_CALL_MAX_REQUEST, else fapi_handle's
  * answer, turned into its CSV form (csv.h) when csv is nonzero. */
@@ -37,12 +40,13 @@ void fapi_call_line(const char *line, size_t length, const fapi_context *ctx,
 
 /* For a foreign caller, without structs.  endpoint: an endpoint's name, or
  * "batch" for one batch line (body: the line; the answer: its answer line
- * as `ftmd batch` writes it; csv is then ignored).  threads: 0 for every
- * online core.  progress: NULL, or told how far a long computation is as
- * fapi_context.progress is (a nonzero return stops it: 503 cancelled).
- * Returns the answer's bytes, NUL-terminated, *length bytes without the
- * NUL, and its status in *status; NULL (status 503) only when memory ran
- * out.  Free it with fapi_call_free. */
+ * as `ftmd batch` writes it; csv is then ignored); body NULL is an empty
+ * one; csv for an endpoint without a CSV form is refused 422.  threads: 0
+ * for every online core.  progress: NULL, or told how far a long
+ * computation is as fapi_context.progress is (a nonzero return stops it:
+ * 503 cancelled).  Returns the answer's bytes, NUL-terminated, *length
+ * bytes without the NUL, and its status in *status; NULL (status 503) only
+ * when memory ran out.  Free it with fapi_call_free. */
 char *fapi_call(const char *endpoint, const char *body, size_t length,
                 int csv, unsigned threads, ftmd_progress_fn progress,
                 void *user, int *status, size_t *answer_length);

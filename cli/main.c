@@ -46,14 +46,6 @@ static void help(void)
     printf("\nreference: docs/api.md\n");
 }
 
-static int known_endpoint(const char *name)
-{
-    for (size_t i = 0; i < fapi_endpoint_count(); i++)
-        if (!strcmp(name, fapi_endpoint_name(i)))
-            return 1;
-    return 0;
-}
-
 /* "ftmd: --csv is for a, b and c", the endpoints from the api's table. */
 static int csv_unsupported(void)
 {
@@ -210,7 +202,7 @@ int main(int argc, char **argv)
         usage(stderr);
         return EXIT_USAGE;
     }
-    if (!known_endpoint(arg[0]))
+    if (!fapi_call_known(arg[0]))
         return unknown_endpoint(arg[0]);
     if (csv && !fapi_csv_supported(arg[0]))
         return csv_unsupported();

@@ -538,6 +538,46 @@ def leftovers(value, path="") -> list:
     return found
 
 
+class LibraryEntry(unittest.TestCase):
+    """fapi_call's own cases (api/call.h), through ctypes: what the CLI
+    refuses by its usage (exit 2) is a problem here, never a crash or a
+    500."""
+
+    def setUp(self):
+        from ftmd_client.library import Library
+        self.library = Library(LIBRARY)
+
+    def problem(self, *args, **kwargs):
+        status, data = self.library.call(*args, **kwargs)
+        return status, json.loads(data)
+
+    def test_csv_of_an_endpoint_without_one_is_422(self):
+        status, body = self.problem("design", b'{"r":0.1,"fe":1}', csv=True)
+        self.assertEqual((status, body["type"]), (422, "/problems/invalid-field"))
+
+    def test_an_unknown_endpoint_is_404(self):
+        status, body = self.problem("desing", b"{}")
+        self.assertEqual((status, body["type"]), (404, "/problems/not-found"))
+
+    def test_an_empty_batch_line_is_400_in_its_line(self):
+        status, line = self.problem("batch", b"")
+        self.assertEqual((status, line["status"], line["body"]["type"]),
+                         (400, 400, "/problems/not-json"))
+
+    def test_a_batch_line_keeps_its_id(self):
+        status, line = self.problem("batch", b'{"id":"x","endpoint":"design",'
+                                             b'"request":{"r":0.1,"fe":1}}')
+        self.assertEqual((status, line["id"], line["body"]["criterion"]),
+                         (200, "x", "equal-resonance"))
+
+    def test_an_exception_in_progress_stops_and_is_raised(self):
+        def boom(fraction, best):
+            raise KeyError("from the callback")
+        with self.assertRaises(KeyError):
+            self.library.call("design", b'{"r":0.0617,"fe":1,"criterion":"exact-minmax"}',
+                              progress=boom)
+
+
 class Typed(unittest.TestCase):
     """ftmd_client.results: a dataclass per endpoint, raw kept, and one
     rule for null: unbounded (docs/api.md "No NaN, no infinity") is inf in
