@@ -3,7 +3,8 @@
 # /usr/bin/python3 against the real BUILD/ftmd-server (on a free loopback
 # port) and the real BUILD/ftmd, once with numpy (answers as arrays) and
 # once with numpy made unimportable (plain lists); then the package
-# installed offline by pip into a fresh venv and the suite run from there,
+# installed offline by pip into a fresh venv and the suite run from there
+# (against the CLI, the library in process and the server),
 # the wheel of `make python-wheel`, and `make install` of the client into a
 # DESTDIR and an import from there.
 # Usage: tests/python/run.sh BUILD.  Ends with "N passed, N failed".
@@ -20,6 +21,15 @@ start_server --quiet || bail "the server starts"
 . tests/python/suite.sh
 run_suite numpy "$PY" tests/python/test_client.py PYTHONPATH="$ROOT/clients/python"
 run_suite lists "$PY" tests/python/test_client.py PYTHONPATH="$ROOT/clients/python" FTMD_TEST_NO_NUMPY=1
+
+# ------------------------------------------------------ the library
+# libftmd-api.so exports exactly the functions api/call.h declares (the
+# Makefile links the archives with --exclude-libs): nothing of the api's or
+# the core's insides becomes a foreign caller's ABI.
+declared=$(sed -n 's/^[a-z].* \**\(fapi_[a-z_]*\)(.*/\1/p' api/call.h | sort -u)
+exported=$(nm -D --defined-only "$BUILD/libftmd-api.so" | awk '$2 == "T" { print $3 }' | sort -u)
+check "libftmd-api.so exports exactly api/call.h's functions ($(echo $declared | wc -w))" \
+    test "$declared" = "$exported" || diff <(echo "$declared") <(echo "$exported")
 
 # ------------------------------------------------------ pip, venv, wheel
 # No network: pip takes nothing from an index, and builds with Debian's
