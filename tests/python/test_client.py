@@ -794,6 +794,37 @@ class Async(unittest.TestCase):
         finally:
             aio._sleep = saved
 
+    def test_a_cancelled_in_process_task_stops_at_its_next_report(self):
+        # The computation runs on a thread; after the cancel, the next
+        # report stops it: the user's callback is told nothing more, and the
+        # thread ends (counted by threading.active_count) long before the
+        # design would have (an exact design reports about 160 times).
+        import asyncio
+        import threading
+        from ftmd_client import AsyncClient
+        told = []
+
+        async def go():
+            loop = asyncio.get_running_loop()
+            started = asyncio.Event()
+
+            def report(fraction, best):
+                told.append(fraction)
+                loop.call_soon_threadsafe(started.set)
+            client = AsyncClient(library=LIBRARY, progress=report)
+            task = asyncio.create_task(
+                client.design(r=Progress.R + 7e-3, fe=1, criterion="exact-minmax"))
+            await started.wait()
+            task.cancel()
+            with self.assertRaises(asyncio.CancelledError):
+                await task
+            return len(told)
+        threads = threading.active_count()
+        at_cancel = self.run_async(go())  # asyncio.run joins its threads
+        self.assertEqual(threading.active_count(), threads)
+        self.assertLessEqual(len(told), at_cancel + 1)
+        self.assertLess(len(told), 50)
+
     def test_a_cancelled_task_stops_the_server_computation(self):
         import asyncio
         from ftmd_client import AsyncClient
