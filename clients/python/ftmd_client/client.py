@@ -212,8 +212,9 @@ class Client(Endpoints):
     HTTP are cut under ``max_body`` bytes and ``max_lines`` lines, the
     server's limits.  Over HTTP one keep-alive connection is reused; a
     Client is not meant to be shared between threads.  ``threads``: the
-    worker threads of each `ftmd batch` (default: every core), e.g. 1 for
-    one Dask worker a core.
+    worker threads of each `ftmd batch`, or in process those of one
+    request and those answering batch lines (default: every core), e.g. 1
+    for one Dask worker a core.
     """
 
     def __init__(self, url: str | None = None, *, binary: str | None = None,

@@ -68,8 +68,8 @@ class _Bar(_Display):
     """A Client's progress=True: how far, and the best peak so far."""
 
     def __init__(self):
-        super().__init__(total=1.0, desc="ftmd",
-                         bar_format="{desc} {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}{postfix}]")
+        super().__init__(total=1.0, desc="ftmd", bar_format=(
+            "{desc} {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}{postfix}]"))
 
     def __call__(self, fraction: float, best_peak: float | None) -> bool:
         peak = "" if best_peak is None else f"best peak {best_peak:.4g}"
