@@ -30,8 +30,9 @@ static void usage(FILE *to)
 {
     fprintf(to, "usage: ftmd ENDPOINT [--csv] [FILE]   answer the JSON request "
                 "in FILE (default: stdin)\n"
-                "       ftmd batch [--threads N] [FILE]   one answer line per "
-                "NDJSON request line\n"
+                "       ftmd batch [--threads N] [--resume OUT] [FILE]   one "
+                "answer line per NDJSON request line (appended to OUT, "
+                "skipping the ids it answers)\n"
                 "       ftmd --help | --version\n"
                 "exit status: 0 answered, 1 refused (problem on stdout), "
                 "2 usage error\n");
