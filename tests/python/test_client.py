@@ -794,6 +794,28 @@ class Async(unittest.TestCase):
         finally:
             aio._sleep = saved
 
+    def test_a_refused_connection_is_an_ftmd_error_after_its_retries(self):
+        import socket
+        import ftmd_client.aio as aio
+        from ftmd_client import AsyncClient
+        waits = []
+
+        async def record(seconds):
+            waits.append(seconds)
+        with socket.socket() as s:  # a port nobody listens on
+            s.bind(("127.0.0.1", 0))
+            port = s.getsockname()[1]
+        saved, aio._sleep = aio._sleep, record
+        try:
+            with self.assertRaises(FtmdError) as caught:
+                self.run_async(AsyncClient(f"http://127.0.0.1:{port}", retries=1)
+                               .raw("design", Retries.REQUEST))
+        finally:
+            aio._sleep = saved
+        self.assertIsNone(caught.exception.status)
+        self.assertIsInstance(caught.exception.__cause__, ConnectionRefusedError)
+        self.assertEqual(waits, [0.5])
+
     def test_a_cancelled_in_process_task_stops_at_its_next_report(self):
         # The computation runs on a thread; after the cancel, the next
         # report stops it: the user's callback is told nothing more, and the
