@@ -1,7 +1,9 @@
 /* `ftmd batch`: lines answered by worker threads, written in input order.
  *
- * The main thread reads lines into a ring of jobs and writes the answers of
- * the finished prefix; workers take the oldest unclaimed job.  The ring
+ * The main thread reads lines into a ring of jobs; workers take the oldest
+ * unclaimed job, and whichever thread finishes one writes the answers of the
+ * finished prefix (one writer at a time), so that an answer is written as
+ * soon as those before it are, even while the main thread waits for input.  The ring
  * bounds memory (a few lines per worker in flight) and keeps the order
  * without sorting.  All state lives in one batch_run on main's stack. */
 #include <errno.h>
@@ -16,9 +18,11 @@
 #include "api.h"
 #include "batch.h"
 #include "batch_line.h"
+#include "call.h"
+#include "resume.h"
 
 /* A line longer than this is refused like an over-large HTTP body. */
-#define MAX_LINE (1u << 20)
+#define MAX_LINE FAPI_CALL_MAX_LINE
 /* Jobs in flight per worker: enough that no worker waits for the writer. */
 #define JOBS_PER_WORKER 4
 #define MAX_THREADS 256
@@ -33,6 +37,8 @@ typedef struct {
     off_t end; /* input offset after the line, for the progress bar */
 } batch_job;
 
+typedef struct batch_io batch_io;
+
 typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t work;     /* a job was queued, or the input ended */
@@ -43,16 +49,22 @@ typedef struct {
      * slots; job k lives in ring[k % slots]. */
     size_t queued, claimed, written;
     int input_ended;
+    int writing;      /* a thread is writing the finished prefix */
+    int write_failed; /* the output cannot be written: answers discarded */
+    batch_io *io;
 } batch_queue;
 
-typedef struct {
+struct batch_io {
     FILE *in, *out;
     const char *name; /* of the input, for messages */
     off_t size;       /* of a regular input file, else 0 */
     int progress;     /* stderr is a terminal */
     int last_percent;
     int refused;
-} batch_io;
+    const cli_answered *skip; /* ids answered before (--resume) */
+};
+
+static void write_ready(batch_queue *q);
 
 static void *worker(void *arg)
 {
@@ -66,21 +78,12 @@ static void *worker(void *arg)
             break;
         batch_job *job = &q->ring[q->claimed++ % q->slots];
         pthread_mutex_unlock(&q->lock);
-        if (job->line) {
-            fapi_batch_line(job->line, job->length, &ctx, &job->answer);
-        } else {
-            fapi_answer problem;
-            char detail[64];
-            snprintf(detail, sizeof detail, "the line is over %u bytes",
-                     MAX_LINE);
-            fapi_problem(FAPI_PROBLEM_BODY_TOO_LARGE, NULL, detail, &problem);
-            fapi_batch_wrap(&problem, &job->answer);
-            fapi_answer_free(&problem);
-        }
+        fapi_call_line(job->line, job->length, &ctx, &job->answer);
         free(job->line);
         job->line = NULL;
         pthread_mutex_lock(&q->lock);
         job->done = 1;
+        write_ready(q);
         pthread_cond_signal(&q->finished);
     }
     pthread_mutex_unlock(&q->lock);
@@ -148,10 +151,15 @@ static void show_progress(batch_io *io, size_t written, off_t end, int last)
         fputc('\n', stderr);
 }
 
-/* Writes the answers of the finished prefix; called with q->lock held.
- * -1 when the output cannot be written. */
-static int write_finished(batch_queue *q, batch_io *io)
+/* Writes the answers of the finished prefix, unless another thread is at
+ * it (it then writes these too) or the output failed; called with q->lock
+ * held. */
+static void write_ready(batch_queue *q)
 {
+    batch_io *io = q->io;
+    if (q->writing || q->write_failed)
+        return;
+    q->writing = 1;
     while (q->written < q->queued && q->ring[q->written % q->slots].done) {
         batch_job *job = &q->ring[q->written % q->slots];
         /* The slot stays ours until written moves past it. */
@@ -164,14 +172,16 @@ static int write_finished(batch_queue *q, batch_io *io)
         pthread_mutex_lock(&q->lock);
         q->written++;
         show_progress(io, q->written, job->end, 0);
-        if (!ok)
-            return -1;
+        if (!ok) {
+            q->write_failed = 1;
+            break;
+        }
     }
-    return 0;
+    q->writing = 0;
 }
 
-/* Reads every line and queues it, writing answers as they finish.
- * 0, or -1 on a read or write error (then the input is left unread). */
+/* Reads every line and queues it.  0, or -1 on a read or write error (then
+ * the input is left unread). */
 static int feed(batch_queue *q, batch_io *io)
 {
     int rc = 0;
@@ -185,16 +195,15 @@ static int feed(batch_queue *q, batch_io *io)
             rc = got;
             break;
         }
-        if (job.line && fapi_batch_blank(job.line, job.length)) {
+        if (job.line && (fapi_batch_blank(job.line, job.length) ||
+                         cli_answered_has(io->skip, job.line, job.length))) {
             free(job.line);
             continue;
         }
         pthread_mutex_lock(&q->lock);
-        while (q->queued - q->written == q->slots && rc == 0) {
-            rc = write_finished(q, io);
-            if (rc == 0 && q->queued - q->written == q->slots)
-                pthread_cond_wait(&q->finished, &q->lock);
-        }
+        while (q->queued - q->written == q->slots && !q->write_failed)
+            pthread_cond_wait(&q->finished, &q->lock);
+        rc = q->write_failed ? -1 : 0;
         if (rc == 0) {
             q->ring[q->queued++ % q->slots] = job;
             pthread_cond_signal(&q->work);
@@ -209,17 +218,13 @@ static int feed(batch_queue *q, batch_io *io)
 }
 
 /* Ends the input and writes what is left.  -1 on a write error. */
-static int drain(batch_queue *q, batch_io *io, int rc)
+static int drain(batch_queue *q, int rc)
 {
     pthread_mutex_lock(&q->lock);
     q->input_ended = 1;
     pthread_cond_broadcast(&q->work);
     while (q->written < q->queued) {
-        if (rc == 0)
-            rc = write_finished(q, io);
-        if (q->written == q->queued)
-            break;
-        if (rc) {
+        if (q->write_failed) {
             /* Cannot write: discard the answers as they finish. */
             batch_job *job = &q->ring[q->written % q->slots];
             if (job->done) {
@@ -230,13 +235,15 @@ static int drain(batch_queue *q, batch_io *io, int rc)
         }
         pthread_cond_wait(&q->finished, &q->lock);
     }
+    if (q->write_failed)
+        rc = -1;
     pthread_mutex_unlock(&q->lock);
     return rc;
 }
 
 static int run(batch_io *io, unsigned threads)
 {
-    batch_queue q = {.slots = (size_t)threads * JOBS_PER_WORKER};
+    batch_queue q = {.slots = (size_t)threads * JOBS_PER_WORKER, .io = io};
     pthread_t tid[MAX_THREADS];
     unsigned started = 0;
     q.ring = calloc(q.slots, sizeof *q.ring);
@@ -256,7 +263,7 @@ static int run(batch_io *io, unsigned threads)
     int rc = started ? feed(&q, io) : -1;
     if (!started)
         fprintf(stderr, "ftmd batch: cannot start a thread\n");
-    rc = drain(&q, io, rc);
+    rc = drain(&q, rc);
     for (unsigned i = 0; i < started; i++)
         pthread_join(tid[i], NULL);
     pthread_cond_destroy(&q.finished);
@@ -274,15 +281,16 @@ static int run(batch_io *io, unsigned threads)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: ftmd batch [--threads N] [FILE]   NDJSON "
-                    "{\"endpoint\",\"request\"} lines in, "
-                    "{\"status\",\"body\"} lines out\n");
+    fprintf(stderr, "usage: ftmd batch [--threads N] [--resume OUT] [FILE]   "
+                    "NDJSON {\"id\",\"endpoint\",\"request\"} lines in, "
+                    "{\"id\",\"status\",\"body\"} lines out (appended to "
+                    "OUT, skipping the ids it answers)\n");
     return EXIT_USAGE;
 }
 
 int cli_batch(int argc, char **argv, unsigned threads)
 {
-    const char *path = NULL;
+    const char *path = NULL, *resume = NULL;
     if (threads > MAX_THREADS)
         threads = MAX_THREADS;
     for (int i = 0; i < argc; i++) {
@@ -295,6 +303,8 @@ int cli_batch(int argc, char **argv, unsigned threads)
                 return EXIT_USAGE;
             }
             threads = (unsigned)n;
+        } else if (!strcmp(argv[i], "--resume") && i + 1 < argc) {
+            resume = argv[++i];
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             fprintf(stderr, "ftmd batch: unknown option %s\n", argv[i]);
             return usage();
@@ -305,22 +315,32 @@ int cli_batch(int argc, char **argv, unsigned threads)
             return usage();
         }
     }
+    cli_answered done = {0};
+    FILE *out = resume ? cli_resume_open(resume, &done) : stdout;
+    if (!out)
+        return EXIT_USAGE;
     int from_stdin = !path || !strcmp(path, "-");
     batch_io io = {.in = from_stdin ? stdin : fopen(path, "rb"),
-                   .out = stdout,
+                   .out = out,
+                   .skip = &done,
                    .name = from_stdin ? "stdin" : path,
                    .progress = isatty(STDERR_FILENO),
                    .last_percent = -1};
-    if (!io.in) {
+    int rc = EXIT_USAGE;
+    if (!io.in)
         fprintf(stderr, "ftmd batch: cannot open %s: %s\n", path,
                 strerror(errno));
-        return EXIT_USAGE;
-    }
     struct stat st;
-    if (fstat(fileno(io.in), &st) == 0 && S_ISREG(st.st_mode))
+    if (io.in && fstat(fileno(io.in), &st) == 0 && S_ISREG(st.st_mode))
         io.size = st.st_size;
-    int rc = run(&io, threads);
-    if (!from_stdin)
+    if (io.in)
+        rc = run(&io, threads);
+    if (io.in && !from_stdin)
         fclose(io.in);
+    if (resume && fclose(out) != 0 && rc != EXIT_USAGE) {
+        fprintf(stderr, "ftmd batch: cannot write %s\n", resume);
+        rc = EXIT_USAGE;
+    }
+    cli_answered_free(&done);
     return rc;
 }
