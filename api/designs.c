@@ -72,10 +72,26 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
     return 0;
 }
 
+/* max_stroke, in units of x_s (SI requests: m). */
+static int read_stroke(fapi_fields *top, const fapi_input *in,
+                       ftmd_design_options *opt)
+{
+    double s;
+    if (!fapi_field_has(top, "max_stroke"))
+        return 0;
+    if (fapi_field_number(top, "max_stroke", &s) ||
+        fapi_field_check(top, "max_stroke", s))
+        return -1;
+    opt->max_stroke = in->physical ? s / in->length : s;
+    return 0;
+}
+
 int fapi_designs_read_band(fapi_fields *top, const fapi_input *in,
                            ftmd_design_options *opt)
 {
     const char *name = in->physical ? "frequency_band" : "omega_band";
+    if (read_stroke(top, in, opt))
+        return -1;
     if (!fapi_field_has(top, name))
         return 0;
     fapi_fields f;
@@ -229,6 +245,14 @@ static void emit_tuning(fapi_out *o, json_t *obj, const fapi_input *in,
     emit_peak_exact(o, obj, &d->peak_exact, in);
     if (band_of(in))
         fapi_out_peak(o, obj, "peak_outside_band", &d->peak_outside_band, in);
+    if (json_object_get(in->echo, "max_stroke")) {
+        fapi_out_number(o, obj, "stroke_peak", d->stroke_peak,
+                        FAPI_NULL_IF_INFINITE);
+        if (in->physical)
+            fapi_out_number(o, obj, "stroke_peak_m",
+                            d->stroke_peak * in->length, FAPI_NULL_IF_INFINITE);
+        fapi_out_bool(o, obj, "meets_stroke", d->meets_stroke);
+    }
     if (d->robustness.n)
         emit_robustness(o, obj, &d->robustness);
     if (with_r)
@@ -289,4 +313,7 @@ void fapi_designs_emit_head(fapi_out *o, const fapi_input *in, ftmd_criterion c)
     if (band_of(in))
         fapi_out_copy(o, o->root, in->physical ? "frequency_band" : "omega_band",
                       band_of(in));
+    if (json_object_get(in->echo, "max_stroke"))
+        fapi_out_copy(o, o->root, "max_stroke",
+                      json_object_get(in->echo, "max_stroke"));
 }

@@ -45,8 +45,9 @@ int fapi_designs_read_range(fapi_fields *top, const fapi_input *in,
 int fapi_designs_read_load(fapi_fields *top, fapi_input *in,
                            ftmd_design_options *opt);
 
-/* omega_band {from, to}, or frequency_band in Hz for an SI request, into
- * opt->omega_lo, omega_hi; in->omega1 must be set for SI. */
+/* max_stroke (SI: m) into opt->max_stroke, and omega_band {from, to}, or
+ * frequency_band in Hz for an SI request, into opt->omega_lo, omega_hi;
+ * in->omega1 and in->length must be set for SI. */
 int fapi_designs_read_band(fapi_fields *top, const fapi_input *in,
                            ftmd_design_options *opt);
 

@@ -214,12 +214,17 @@ const fapi_member fapi_members_simulate[] = {
 #define DOC_FREQUENCY_BAND                                                    \
     "The operating band {from, to} in Hz: the peaks are taken over it "        \
     "alone; minmax and exact-minmax only."
+#define DOC_MAX_STROKE                                                        \
+    "The absorber's travel allowed, |x2 - x1| amplitude: the certified exact " \
+    "stroke must stay within it; exact-minmax only, not with a force range"
 #define LOAD_MEMBERS                                                          \
     OBJECT("load", FAPI_OPTIONAL, "Load", DOC_DESIGN_LOAD),                    \
-        OBJECT("omega_band", FAPI_OPTIONAL, "Band", DOC_OMEGA_BAND)
+        OBJECT("omega_band", FAPI_OPTIONAL, "Band", DOC_OMEGA_BAND),           \
+        NUMBER("max_stroke", FAPI_OPTIONAL, 0, DOC_MAX_STROKE " (units of x_s).")
 #define LOAD_MEMBERS_SI                                                       \
     OBJECT("load", FAPI_OPTIONAL, "PhysicalLoad", DOC_DESIGN_LOAD),            \
-        OBJECT("frequency_band", FAPI_OPTIONAL, "Band", DOC_FREQUENCY_BAND)
+        OBJECT("frequency_band", FAPI_OPTIONAL, "Band", DOC_FREQUENCY_BAND),   \
+        NUMBER("max_stroke", FAPI_OPTIONAL, 0, DOC_MAX_STROKE " (m).")
 
 const fapi_member fapi_members_design[] = {
     STORED(ftmd_design_request, r, FAPI_REQUIRED, DOC_R),

@@ -12,6 +12,7 @@ static const ftmd_range api_ranges[] = {
     {"max_displacement", 0, INFINITY, 1, 1, "m"},
     {"max_velocity", 0, INFINITY, 1, 1, "m/s"},
     {"max_acceleration", 0, INFINITY, 1, 1, "m/s^2"},
+    {"max_stroke", 0, INFINITY, 1, 1, ""},
     {"points", 2, FAPI_MAX_POINTS, 0, 0, ""},
     {"force_spread", 1, 1000, 0, 0, ""},
     {"detuning", 0, 0.5, 0, 0, ""},

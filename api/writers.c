@@ -50,6 +50,9 @@ static void si_twin(const fapi_input *in, const char **name, double *scale)
     case FTMD_ACCELERATION:
         *name = "acceleration_m_s2", *scale = fapi_input_acceleration_unit(in);
         return;
+    case FTMD_STROKE:
+        *name = "stroke_m", *scale = in->length;
+        return;
     case FTMD_DISPLACEMENT: break;
     }
     *name = "x1", *scale = in->length;

@@ -41,6 +41,7 @@ static inline double ftmdi_point_quantity(const ftmd_system *s,
 {
     return s->quantity == FTMD_VELOCITY       ? p->velocity
            : s->quantity == FTMD_ACCELERATION ? p->acceleration
+           : s->quantity == FTMD_STROKE       ? p->stroke
                                               : p->y1;
 }
 static inline double ftmdi_periodic_quantity(const ftmd_system *s,
@@ -48,6 +49,7 @@ static inline double ftmdi_periodic_quantity(const ftmd_system *s,
 {
     return s->quantity == FTMD_VELOCITY       ? p->velocity
            : s->quantity == FTMD_ACCELERATION ? p->acceleration
+           : s->quantity == FTMD_STROKE       ? p->stroke
                                               : p->y1;
 }
 

@@ -123,9 +123,10 @@ ftmd_status ftmd_system_validate(const ftmd_system *s, ftmd_error *err)
         return ftmdi_fail(err, FTMD_EINVAL, "load",
                           "must be force, unbalance, base or base "
                           "displacement");
-    if (!st && (unsigned)s->quantity > FTMD_ACCELERATION)
+    if (!st && (unsigned)s->quantity > FTMD_STROKE)
         return ftmdi_fail(err, FTMD_EINVAL, "quantity",
-                          "must be displacement, velocity or acceleration");
+                          "must be displacement, velocity, acceleration or "
+                          "stroke");
     return st ? st : ftmdi_band_validate(s->omega_lo, s->omega_hi, err);
 }
 
@@ -293,6 +294,15 @@ static ftmd_status design_load_validate(ftmd_criterion c,
     if ((unsigned)opt->quantity > FTMD_ACCELERATION)
         return ftmdi_fail(err, FTMD_EINVAL, "quantity",
                           "must be displacement, velocity or acceleration");
+    if (!(opt->max_stroke >= 0 && opt->max_stroke <= FTMD_MAX_RATIO))
+        return ftmdi_fail(err, FTMD_EINVAL, "max_stroke",
+                          "must be a finite number in (0, %g], or 0 for no "
+                          "limit", FTMD_MAX_RATIO);
+    if (opt->max_stroke > 0 &&
+        (c != FTMD_EXACT_MINMAX || opt->fe_hi > 0))
+        return ftmdi_fail(err, FTMD_EINVAL, "max_stroke",
+                          "a stroke limit needs criterion exact-minmax and "
+                          "no force range");
     if (c == FTMD_EQUAL_RESONANCE && opt->quantity != FTMD_DISPLACEMENT)
         return ftmdi_fail(err, FTMD_EINVAL, "quantity",
                           "equal-resonance designs for the displacement: use "

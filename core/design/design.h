@@ -78,6 +78,7 @@ ftmd_status ftmdi_inverse_equivalent(const ftmd_inverse_request *req,
 
 /* ---- design_exact.c, design_finish.c, inverse_exact.c: the searches ---- */
 
+
 /* What a min-max search minimises, over (ωa, μ) and ξ2 when optimised. */
 typedef struct {
     double r, xi1, fe;
@@ -90,6 +91,13 @@ typedef struct {
     atomic_ullong *steps; /* integration steps spent, against
                              FTMD_DESIGN_STEP_BUDGET (NULL: not counted) */
 } ftmdi_problem;
+
+/* The certified exact stroke peak of design d of p (at p->fe, p's load and
+ * band) with the peak search's flags; *converged cleared when it is not
+ * converged and certified; INFINITY when unbounded. */
+ftmd_status ftmdi_design_stroke(const ftmdi_problem *p, const ftmd_design *d,
+                                int flags, double *stroke, int *converged,
+                                ftmd_error *err);
 
 /* The humps of each force level's exact peak at the last design evaluated
  * and at the best one so far: the next evaluation's seeds, so that a hump

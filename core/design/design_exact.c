@@ -27,6 +27,35 @@
 #define EXACT_XTOL 1e-5
 #define EQUIVALENT_MAXEVAL 2000
 #define EQUIVALENT_XTOL 1e-7
+/* A stroke limit is aimed below by this factor (the certified stroke's
+ * tolerance and the search's slack), and passing it raises the objective by
+ * STROKE_PENALTY per unit of relative excess. */
+#define STROKE_AIM (1 - 1e-3)
+#define STROKE_PENALTY 100.0
+#define STROKE_GROWTH 1.25 /* friction steps of a start within the limit */
+#define STROKE_STEPS 16
+
+ftmd_status ftmdi_design_stroke(const ftmdi_problem *p, const ftmd_design *d,
+                                int flags, double *stroke, int *converged,
+                                ftmd_error *err)
+{
+    ftmd_system s = ftmdi_loaded(
+        (ftmd_system){.r = p->r, .omega_a = d->omega_a, .xi1 = p->xi1,
+                      .xi2 = d->xi2, .mu = d->mu, .fe = p->fe},
+        &p->opt);
+    s.quantity = FTMD_STROKE;
+    ftmd_peak_exact pk;
+    ftmd_status st = ftmdi_peak_exact(&s, NULL, flags, &pk, p->steps, err);
+    if (st == FTMD_EUNBOUNDED) {
+        *stroke = INFINITY;
+        return FTMD_OK;
+    }
+    if (st)
+        return st;
+    *stroke = pk.y1;
+    *converged &= pk.converged && pk.certified;
+    return FTMD_OK;
+}
 
 int ftmdi_needs_search(ftmd_criterion c, const ftmd_design_options *opt)
 {
@@ -146,6 +175,17 @@ ftmd_status ftmdi_design_objective(const ftmdi_problem *p,
     double worst = 0;
     for (size_t i = 0; i < n; i++)
         worst = fmax(worst, (p->absolute ? f[i] : 1) * amp[i]);
+    if (p->exact && p->opt.max_stroke > 0) {
+        /* Past the limit (aimed below by STROKE_AIM) the value rises
+         * steeply: the search stays within it, and an inverse design that
+         * cannot is refused. */
+        double stroke, lim = p->opt.max_stroke * STROKE_AIM;
+        int flags = p->checked ? FTMDI_PEAK_HUMPS | FTMDI_PEAK_DENSE : 0;
+        if ((st = ftmdi_design_stroke(p, d, flags, &stroke, &conv, err)))
+            return st;
+        if (stroke > lim)
+            worst *= 1 + STROKE_PENALTY * (stroke / lim - 1);
+    }
     *value = worst;
     if (converged)
         *converged &= conv;
@@ -330,6 +370,30 @@ ftmd_status ftmdi_search_from(const ftmdi_problem *p, ftmdi_progress *pr,
     return FTMD_OK;
 }
 
+/* More friction shortens the stroke (the contact sticks longer): the
+ * first of `from` with μ grown by STROKE_GROWTH a step whose stroke is
+ * within the limit, a start inside it (the stroke is flat over the slipping
+ * band, so a search from outside may not find its way in).  Adds nothing
+ * when none of STROKE_STEPS steps is. */
+static ftmd_status stroke_start(const ftmdi_problem *p, const ftmd_design *from,
+                                ftmd_design *out, size_t *n, ftmd_error *err)
+{
+    ftmd_design d = *from;
+    for (int k = 0; k < STROKE_STEPS; k++, d.mu *= STROKE_GROWTH) {
+        double stroke;
+        int conv = 1;
+        ftmd_status st = ftmdi_design_stroke(p, &d, 0, &stroke, &conv, err);
+        if (st)
+            return st;
+        if (stroke <= p->opt.max_stroke * STROKE_AIM) {
+            *out = d;
+            (*n)++;
+            return FTMD_OK;
+        }
+    }
+    return FTMD_OK;
+}
+
 /* The equivalent min-max design at fixed ξ2 and fe alone (design.c), the
  * start of every search. */
 static ftmd_status equivalent_start(const ftmdi_problem *p, ftmd_design *d,
@@ -350,10 +414,13 @@ ftmd_status ftmdi_search_design(const ftmdi_problem *p, ftmdi_progress *pr,
                                 double lo, double hi, ftmd_design *out,
                                 int *evaluations, ftmd_error *err)
 {
-    ftmd_design start[2];
+    ftmd_design start[3];
     size_t n = 1;
     ftmd_status st = equivalent_start(p, &start[0], evaluations, err);
     if (st)
+        return st;
+    if (p->exact && p->opt.max_stroke > 0 &&
+        (st = stroke_start(p, &start[0], &start[n], &n, err)))
         return st;
     if (p->opt.optimize_xi2) {
         /* μ = 0 is a candidate: a hybrid is never worse than the viscous

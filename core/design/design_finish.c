@@ -17,6 +17,7 @@ static ftmd_status amplification_at(const ftmdi_problem *p,
     ftmdi_problem one = *p;
     one.exact = 1;
     one.absolute = 0;
+    one.opt.max_stroke = 0; /* the amplification itself */
     one.opt.fe_lo = one.opt.fe_hi = f;
     return ftmdi_design_objective(&one, d, NULL, converged, amp, err);
 }
@@ -140,6 +141,14 @@ ftmd_status ftmdi_design_check(const ftmdi_problem *p, ftmd_design *d,
         return ftmdi_fail(err, st, "",
                           "the exact peak outside the band of a design "
                           "failed");
+    if (p->opt.max_stroke > 0) {
+        int conv = 1;
+        if ((st = ftmdi_design_stroke(p, d, FTMDI_PEAK_HUMPS | FTMDI_PEAK_DENSE,
+                                      &d->stroke_peak, &conv, err)))
+            return st;
+        d->meets_stroke =
+            conv && d->stroke_peak * (1 + FTMD_PEAK_RTOL) <= p->opt.max_stroke;
+    }
     return robustness(p, d, &d->robustness, err);
 }
 

@@ -129,6 +129,12 @@ static ftmd_status bracket(inverse_state *is, double ya, trial *lo, trial *hi,
             *lo = t;
         }
     }
+    if (is->p.opt.max_stroke > 0)
+        return ftmdi_fail(err, FTMD_ENOSOLUTION, "max_stroke",
+                          "no absorber with r in [%g, %g] keeps the exact "
+                          "peak at ya = %g with its stroke within "
+                          "max_stroke = %g",
+                          INV_R_MIN, INV_R_MAX, ya, is->p.opt.max_stroke);
     return ftmdi_fail(err, FTMD_ENOSOLUTION, "ya",
                      "no absorber with r in [%g, %g] keeps the exact peak at "
                      "ya = %g",

@@ -86,7 +86,9 @@ typedef enum {
 typedef enum {
     FTMD_DISPLACEMENT = 0,
     FTMD_VELOCITY = 1,
-    FTMD_ACCELERATION = 2
+    FTMD_ACCELERATION = 2,
+    FTMD_STROKE = 3 /* the absorber's travel |y2 - y1| (peaks only: a
+                       design does not minimise it, it bounds it) */
 } ftmd_quantity;
 
 /* Nondimensional parameters (physics.md §1). */
@@ -337,6 +339,9 @@ typedef struct {
     /* What the design minimises (inverse: what ya bounds); not the
      * displacement with minmax and exact-minmax only. */
     ftmd_quantity quantity;
+    /* > 0: the certified exact stroke peak must stay <= it (units of x_s);
+     * exact-minmax only, not with a force range. */
+    double max_stroke;
 } ftmd_design_options;
 
 typedef struct {
@@ -369,6 +374,10 @@ typedef struct {
                                     peak outside it, where the resonances
                                     lie (y1 = 0: nothing there) */
     ftmd_robustness robustness; /* n = 0 without a force range */
+    /* With max_stroke only: the certified exact stroke peak, dense-checked,
+     * and whether it (raised by FTMD_PEAK_RTOL) is <= max_stroke. */
+    double stroke_peak;
+    int meets_stroke;
     /* Inverse designs only (0 otherwise): */
     int meets_target; /* 1: the certified exact peak, raised by its
                          tolerance FTMD_PEAK_RTOL, <= (1 - margin) ya

@@ -42,8 +42,9 @@
 static int edge_of_sticking(const ftmd_system *s, double omega, double y)
 {
     double lim = ftmd_mu_limit(s, omega);
-    /* the stuck motion's quantity: Ys, ω Ys, or μ_lim/r (Eq 16) */
-    double stuck = s->quantity == FTMD_ACCELERATION ? lim / s->r
+    /* the stuck motion's quantity: Ys, ω Ys, μ_lim/r (Eq 16), no stroke */
+    double stuck = s->quantity == FTMD_STROKE         ? 0
+                   : s->quantity == FTMD_ACCELERATION ? lim / s->r
                    : ftmd_stuck_amplitude(s, omega) *
                          (s->quantity == FTMD_VELOCITY ? omega : 1);
     return s->mu < lim && s->mu >= (1 - PEAK_EDGE) * lim &&
@@ -56,7 +57,8 @@ double ftmdi_peak_steady(peak_search *ps, double omega,
     ftmd_periodic p;
     if (ps->code)
         return NAN;
-    int rates = ps->s->quantity != FTMD_DISPLACEMENT;
+    int rates = ps->s->quantity == FTMD_VELOCITY ||
+                ps->s->quantity == FTMD_ACCELERATION;
     ps->code = ftmdi_periodic_solve(ps->s, omega, hint, rates, &p, ps->err);
     if (ps->code)
         return NAN;

@@ -63,6 +63,7 @@ static double dense_max(ftmd_system s, double lo, double hi)
         assert_true(conv[i] || (s.mu < lim && s.mu >= (1 - 1e-3) * lim));
         m = fmax(m, s.quantity == FTMD_ACCELERATION ? pt[i].acceleration
                     : s.quantity == FTMD_VELOCITY   ? pt[i].velocity
+                    : s.quantity == FTMD_STROKE     ? pt[i].stroke
                                                     : pt[i].y1);
     }
     return m;
@@ -228,6 +229,60 @@ static void acceleration_inverse_meets_target_and_one_percent_less_does_not(
     assert_true(lr.design[0].peak_exact.y1 > ya);
 }
 
+/* The paper's example absorber (r = 0.1, ξ1 = 0.01, fe = 1) with its travel
+ * limited to 70 % of the free exact min-max design's: the design keeps its
+ * exact stroke within the limit on a dense sweep (the stroke is flat over
+ * the slipping band and the contact sticks beyond it, so 0.5-1.5 holds it),
+ * at the price of a higher peak. */
+static void stroke_limited_design_keeps_its_stroke(void **state)
+{
+    (void)state;
+    ftmd_design_request q = {.r = 0.1, .fe = 1, .xi1 = 0.01,
+                             .criterion = FTMD_EXACT_MINMAX};
+    ftmd_design_result free_, held;
+    assert_int_equal(ftmd_design_optimum(&q, &free_, NULL), FTMD_OK);
+    const ftmd_design *f = &free_.design[0];
+    ftmd_system s = {.r = 0.1, .omega_a = f->omega_a, .xi1 = 0.01,
+                     .xi2 = f->xi2, .mu = f->mu, .fe = 1,
+                     .quantity = FTMD_STROKE};
+    double free_stroke = dense_band_max(s, 0.5, 1.5);
+    q.options.max_stroke = 0.7 * free_stroke;
+    assert_int_equal(ftmd_design_optimum(&q, &held, NULL), FTMD_OK);
+    const ftmd_design *d = &held.design[0];
+    assert_int_equal(d->meets_stroke, 1);
+    s.omega_a = d->omega_a, s.mu = d->mu, s.xi2 = d->xi2;
+    double stroke = dense_band_max(s, 0.5, 1.5);
+    assert_true(stroke <= q.options.max_stroke);
+    assert_rel(stroke, d->stroke_peak, 1e-4);
+    assert_true(d->peak_exact.y1 > f->peak_exact.y1);
+}
+
+/* The smallest absorber keeping both the peak <= 5 and the stroke within
+ * 70 % of the free design's: both hold on dense sweeps; a limit no absorber
+ * up to r = 10 can keep is refused naming max_stroke. */
+static void stroke_limited_inverse_meets_both_or_says_none_does(void **state)
+{
+    (void)state;
+    ftmd_inverse_request q = {.fe = 1, .ya = 5, .xi1 = 0.01,
+                              .criterion = FTMD_EXACT_MINMAX,
+                              .options = {.max_stroke = 8.4}};
+    ftmd_inverse_result res;
+    ftmd_error err = {0};
+    assert_int_equal(ftmd_design_inverse(&q, &res, &err), FTMD_OK);
+    const ftmd_design *d = &res.design[0];
+    assert_int_equal(d->meets_target, 1);
+    assert_int_equal(d->meets_stroke, 1);
+    ftmd_system s = {.r = d->r, .omega_a = d->omega_a, .xi1 = 0.01,
+                     .xi2 = d->xi2, .mu = d->mu, .fe = 1,
+                     .quantity = FTMD_STROKE};
+    assert_true(dense_band_max(s, 0.5, 1.5) <= 8.4);
+    s.quantity = FTMD_DISPLACEMENT;
+    assert_true(dense_band_max(s, 0.5, 1.5) <= 5);
+    q.options.max_stroke = 0.5;
+    assert_int_equal(ftmd_design_inverse(&q, &res, &err), FTMD_ENOSOLUTION);
+    assert_string_equal(err.field, "max_stroke");
+}
+
 static void refused(ftmd_criterion c, ftmd_design_options opt,
                     const char *field)
 {
@@ -261,6 +316,13 @@ static void what_is_not_offered_is_refused_by_name(void **state)
             (ftmd_design_options){.quantity = FTMD_ACCELERATION}, "quantity");
     refused(FTMD_MINMAX, (ftmd_design_options){.quantity = (ftmd_quantity)5},
             "quantity");
+    /* the stroke limit is checked on the exact motion, at the design force */
+    refused(FTMD_MINMAX, (ftmd_design_options){.max_stroke = 5}, "max_stroke");
+    refused(FTMD_EXACT_MINMAX,
+            (ftmd_design_options){.max_stroke = 5, .fe_lo = 0.05, .fe_hi = 0.2},
+            "max_stroke");
+    refused(FTMD_EXACT_MINMAX, (ftmd_design_options){.max_stroke = -1},
+            "max_stroke");
 }
 
 int main(void)
@@ -272,6 +334,8 @@ int main(void)
         cmocka_unit_test(base_acceleration_design_holds_on_a_dense_sweep),
         cmocka_unit_test(acceleration_design_lowers_the_acceleration_peak),
         cmocka_unit_test(acceleration_inverse_meets_target_and_one_percent_less_does_not),
+        cmocka_unit_test(stroke_limited_design_keeps_its_stroke),
+        cmocka_unit_test(stroke_limited_inverse_meets_both_or_says_none_does),
         cmocka_unit_test(what_is_not_offered_is_refused_by_name),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

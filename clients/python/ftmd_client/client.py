@@ -128,52 +128,66 @@ class Endpoints:
     self.typed (a Client's answers; an AsyncClient's coroutines)."""
 
     def response(self, *, system=None, physical=None, omega=None,
-                 frequency_hz=None, method=None, **fields) -> results.Response:
+                 frequency_hz=None, method=None, load=None,
+                 **fields) -> results.Response:
         """Steady amplitudes y1, y2 (and regime, mu_limit, peak ...) at each
-        frequency; method "equivalent" (default) or "time-domain"."""
+        frequency; method "equivalent" (default) or "time-domain"; load a
+        dict such as {"kind": "base", "acceleration": a}."""
         return self.typed("response", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
-            frequency_hz=frequency_hz, method=method, **fields)))
+            frequency_hz=frequency_hz, method=method, load=load, **fields)))
 
     def limit_friction(self, *, system=None, physical=None, omega=None,
-                       frequency_hz=None, **fields) -> results.LimitFriction:
+                       frequency_hz=None, load=None,
+                       **fields) -> results.LimitFriction:
         """The limit friction mu_limit(omega) and the resonances."""
         return self.typed("limit-friction", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
-            frequency_hz=frequency_hz, **fields)))
+            frequency_hz=frequency_hz, load=load, **fields)))
 
     def design(self, *, r=None, fe=None, xi1=None, criterion=None, xi2=None,
-               physical=None, fe_range=None, force_range=None, **fields) -> results.Design:
+               physical=None, fe_range=None, force_range=None, load=None,
+               omega_band=None, frequency_band=None, quantity=None,
+               max_stroke=None, **fields) -> results.Design:
         """The optimum absorber (omega_a, mu, xi2) for a mass ratio r;
         criterion "equal-resonance" (default), "minmax" or "exact-minmax";
-        xi2 a number or "optimize"."""
+        xi2 a number or "optimize"; a load, an operating band, the quantity
+        minimised ("displacement", "velocity", "acceleration") and a stroke
+        limit as in docs/api.md."""
         return self.typed("design", _drop_unset(dict(
             r=r, fe=fe, xi1=xi1, criterion=criterion, xi2=xi2,
             physical=physical, fe_range=fe_range, force_range=force_range,
-            **fields)))
+            load=load, omega_band=omega_band, frequency_band=frequency_band,
+            quantity=quantity, max_stroke=max_stroke, **fields)))
 
     def inverse_design(self, *, fe=None, ya=None, xi1=None, criterion=None,
                        xi2=None, physical=None, fe_range=None,
-                       force_range=None, margin=None, **fields) -> results.InverseDesign:
+                       force_range=None, margin=None, load=None,
+                       omega_band=None, frequency_band=None, quantity=None,
+                       max_stroke=None, **fields) -> results.InverseDesign:
         """The smallest absorber that keeps the primary's amplitude at ya
-        (below (1 - margin) ya, with a margin)."""
+        (below (1 - margin) ya, with a margin); load, band, quantity and
+        stroke limit as in design."""
         return self.typed("inverse-design", _drop_unset(dict(
             fe=fe, ya=ya, xi1=xi1, criterion=criterion, xi2=xi2,
             physical=physical, fe_range=fe_range, force_range=force_range,
-            margin=margin, **fields)))
+            margin=margin, load=load, omega_band=omega_band,
+            frequency_band=frequency_band, quantity=quantity,
+            max_stroke=max_stroke, **fields)))
 
     def simulate(self, *, system=None, physical=None, omega=None,
                  frequency_hz=None, periods=None, record_periods=None,
-                 samples_per_period=None, **fields) -> results.Simulation:
+                 samples_per_period=None, load=None,
+                 **fields) -> results.Simulation:
         """The exact time-domain motion at one frequency, from rest."""
         return self.typed("simulate", _drop_unset(dict(
             system=system, physical=physical, omega=omega,
             frequency_hz=frequency_hz, periods=periods,
             record_periods=record_periods,
-            samples_per_period=samples_per_period, **fields)))
+            samples_per_period=samples_per_period, load=load, **fields)))
 
     def robustness(self, *, system=None, physical=None, method=None,
-                   force_spread=None, detuning=None, levels=None,
+                   force_spread=None, detuning=None, levels=None, load=None,
                    **fields) -> results.Robustness:
         """The amplification peak/fe of an absorber at force levels
         fe/force_spread .. fe*force_spread and tunings omega_a (1 +- detuning);
@@ -181,7 +195,7 @@ class Endpoints:
         return self.typed("robustness", _drop_unset(dict(
             system=system, physical=physical, method=method,
             force_spread=force_spread, detuning=detuning, levels=levels,
-            **fields)))
+            load=load, **fields)))
 
 
 class Client(Endpoints):

@@ -85,11 +85,14 @@ def _nest(kind, value):
 
 @dataclass
 class Peak(_Typed):
-    """A maximum of y1: at omega (SI requests: frequency_hz, x1 in m)."""
+    """A maximum of y1 (of the design's quantity): at omega (SI requests:
+    frequency_hz, and x1 in m, velocity_m_s or acceleration_m_s2)."""
     omega: float | None = None
     y1: float | None = None
     frequency_hz: float | None = None
     x1: float | None = None
+    velocity_m_s: float | None = None
+    acceleration_m_s2: float | None = None
 
 
 @dataclass
@@ -137,6 +140,9 @@ class Response(Result):
     x2: Any = None
     stroke_m: Any = None
     friction_force_n: Any = None
+    load: dict | None = None          # with a load member: its echo,
+    acceleration: Any = None          # and the primary's absolute acceleration
+    acceleration_m_s2: Any = None
     _nested: ClassVar[dict] = {"peak": Peak}
 
 
@@ -164,7 +170,12 @@ class _DesignFields(_Typed):
     robustness: dict | None = None
     k2: float | None = None
     c2: float | None = None
-    _nested: ClassVar[dict] = {"peak": Peak, "peak_exact": ExactPeak}
+    peak_outside_band: Peak | None = None  # with a band
+    stroke_peak: float | None = None       # with max_stroke
+    stroke_peak_m: float | None = None
+    meets_stroke: bool | None = None
+    _nested: ClassVar[dict] = {"peak": Peak, "peak_exact": ExactPeak,
+                               "peak_outside_band": Peak}
 
 
 @dataclass
@@ -188,6 +199,11 @@ class Design(Result, _DesignFields):
     unique: bool | None = None
     alternatives: list | None = None
     evaluations: int | None = None
+    load: dict | None = None
+    omega_band: dict | None = None
+    frequency_band: dict | None = None
+    quantity: str | None = None
+    max_stroke: float | None = None
     _nested: ClassVar[dict] = {**_DesignFields._nested, "alternatives": [Alternative]}
 
 
