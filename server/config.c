@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "cors.h"
 
 const char srv_usage[] =
     "usage: ftmd-server [--bind ADDR] [--port N] [--threads N] "
@@ -39,6 +40,12 @@ const char srv_usage[] =
     "(FTMD_BODY_RATE, 1024)\n"
     "  --drain-seconds S    for running work on SIGTERM "
     "(FTMD_DRAIN_SECONDS, 5)\n"
+    "  --log-format F       access log as plain or json lines "
+    "(FTMD_LOG_FORMAT, plain)\n"
+    "  --cors-origin O      an origin (scheme://host[:port]) whose pages may "
+    "call;\n"
+    "                       repeatable (FTMD_CORS_ORIGIN: space-separated, "
+    "none)\n"
     "  --quiet              no access log on stderr\n"
     "  --help               this text\n"
     "The listening address is printed on stdout.  SIGTERM, SIGINT or SIGQUIT\n"
@@ -85,8 +92,12 @@ static int fail(char *err, size_t errlen, const char *what, const char *flag,
     return -1;
 }
 
-static int set_bind(srv_config *c, const char *value,
-                    const char *from, char *err, size_t errlen)
+/* An option whose value is text: its setter stores it or says why not. */
+typedef int text_setter(srv_config *c, const char *value, const char *from,
+                        char *err, size_t errlen);
+
+static int set_bind(srv_config *c, const char *value, const char *from,
+                    char *err, size_t errlen)
 {
     unsigned char addr[16];
     if (strlen(value) >= sizeof c->bind ||
@@ -97,6 +108,47 @@ static int set_bind(srv_config *c, const char *value,
     strcpy(c->bind, value);
     return 0;
 }
+
+static int set_log_format(srv_config *c, const char *value, const char *from,
+                          char *err, size_t errlen)
+{
+    if (strcmp(value, "plain") != 0 && strcmp(value, "json") != 0)
+        return fail(err, errlen, "not plain or json", from, value);
+    c->log_json = value[0] == 'j';
+    return 0;
+}
+
+/* Adds the origins of value, separated by spaces (an origin has none). */
+static int add_cors_origins(srv_config *c, const char *value,
+                            const char *from, char *err, size_t errlen)
+{
+    char one[SRV_CORS_ORIGIN_MAX];
+    for (const char *p = value + strspn(value, " "); *p;
+         p += strspn(p, " ")) {
+        size_t n = strcspn(p, " ");
+        snprintf(one, sizeof one, "%.*s", (int)n, p);
+        if (n >= sizeof one || !srv_cors_origin_valid(one))
+            return fail(err, errlen,
+                        "not an origin: scheme://host[:port], the scheme "
+                        "http or https, the host in lower case, no path",
+                        from, value);
+        if (c->cors_count == SRV_CORS_ORIGINS)
+            return fail(err, errlen, "more than 16 origins", from, value);
+        strcpy(c->cors_origins[c->cors_count++], one);
+        p += n;
+    }
+    return 0;
+}
+
+static const struct {
+    const char *flag, *env;
+    text_setter *set;
+} text_options[] = {
+    {"--bind", "FTMD_BIND", set_bind},
+    {"--log-format", "FTMD_LOG_FORMAT", set_log_format},
+    {"--cors-origin", "FTMD_CORS_ORIGIN", add_cors_origins},
+};
+enum { NTEXT = sizeof text_options / sizeof *text_options };
 
 /* Stores value for option o in *c; from names --flag or its variable. */
 static int set(srv_config *c, const option *o, const char *value,
@@ -126,24 +178,30 @@ static int match(const char *arg, const char *flag, const char **value)
     return 1;
 }
 
-static int parse_arg(srv_config *c, int argc, char *const argv[],
-                     int *i, char *err, size_t errlen)
+/* The command line's --cors-origin values replace the environment's. */
+static int parse_arg(srv_config *c, int argc, char *const argv[], int *i,
+                     int *cors_seen, char *err, size_t errlen)
 {
-    const char *arg = argv[*i], *value;
+    const char *arg = argv[*i], *value = NULL;
     const option *o = NULL;
-    int bind = match(arg, "--bind", &value);
-    for (size_t k = 0; !bind && !o && k < NOPTIONS; k++)
+    size_t t = 0;
+    while (t < NTEXT && !match(arg, text_options[t].flag, &value))
+        t++;
+    for (size_t k = 0; t == NTEXT && !o && k < NOPTIONS; k++)
         if (match(arg, options[k].flag, &value))
             o = &options[k];
-    if (!bind && !o)
+    if (t == NTEXT && !o)
         return fail(err, errlen, "unknown option (see --help)", arg, NULL);
     if (!value) {
         if (*i + 1 >= argc)
             return fail(err, errlen, "needs a value", arg, NULL);
         value = argv[++*i];
     }
-    return bind ? set_bind(c, value, "--bind", err, errlen)
-                : set(c, o, value, o->flag, err, errlen);
+    if (o)
+        return set(c, o, value, o->flag, err, errlen);
+    if (text_options[t].set == add_cors_origins && !(*cors_seen)++)
+        c->cors_count = 0;
+    return text_options[t].set(c, value, text_options[t].flag, err, errlen);
 }
 
 void srv_config_defaults(srv_config *c, unsigned cores)
@@ -162,20 +220,25 @@ srv_config_outcome srv_config_parse(srv_config *c,
                                              size_t errlen)
 {
     srv_config_defaults(c, cores);
-    const char *v = getenv("FTMD_BIND");
-    if (v && *v && set_bind(c, v, "FTMD_BIND", err, errlen) != 0)
-        return SRV_CONFIG_ERROR;
+    const char *v;
+    for (size_t t = 0; t < NTEXT; t++) {
+        v = getenv(text_options[t].env);
+        if (v && *v &&
+            text_options[t].set(c, v, text_options[t].env, err, errlen))
+            return SRV_CONFIG_ERROR;
+    }
     for (size_t k = 0; k < NOPTIONS; k++) {
         v = getenv(options[k].env);
         if (v && *v && set(c, &options[k], v, options[k].env, err, errlen))
             return SRV_CONFIG_ERROR;
     }
+    int cors_seen = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
             return SRV_CONFIG_HELP;
         if (strcmp(argv[i], "--quiet") == 0)
             c->quiet = 1;
-        else if (parse_arg(c, argc, argv, &i, err, errlen) != 0)
+        else if (parse_arg(c, argc, argv, &i, &cors_seen, err, errlen) != 0)
             return SRV_CONFIG_ERROR;
     }
     return SRV_CONFIG_RUN;

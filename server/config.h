@@ -7,6 +7,10 @@
 
 #include <stddef.h>
 
+/* At most this many --cors-origin values, each shorter than the max. */
+#define SRV_CORS_ORIGINS 16u
+#define SRV_CORS_ORIGIN_MAX 128u
+
 typedef struct {
     char bind[64];        /* numeric IPv4 or IPv6 address */
     unsigned port;        /* 0: the system picks a free port */
@@ -26,6 +30,10 @@ typedef struct {
     unsigned drain_seconds;  /* s given to running work on SIGTERM */
     unsigned cores;       /* the machine's, for the sweep threads */
     int quiet;            /* no access log */
+    int log_json;         /* --log-format json: one JSON object a line */
+    /* --cors-origin: the origins whose pages may call the service. */
+    char cors_origins[SRV_CORS_ORIGINS][SRV_CORS_ORIGIN_MAX];
+    unsigned cors_count;
 } srv_config;
 
 #define SRV_MAX_THREADS 1024u

@@ -19,6 +19,7 @@ static struct {
     size_t head, used; /* head: first queued byte */
     unsigned long long dropped;
     int fd, running, stopping, writing;
+    int json; /* srv_log's messages as JSON objects */
     pthread_t thread;
 } L = {.lock = PTHREAD_MUTEX_INITIALIZER,
        .more = PTHREAD_COND_INITIALIZER,
@@ -75,17 +76,9 @@ int srv_log_start(int fd)
     return L.running ? 0 : -1;
 }
 
-void srv_log(const char *fmt, ...)
+/* Queues len bytes, the last a newline. */
+static void queue(const char *line, size_t len)
 {
-    char line[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    int n = vsnprintf(line, sizeof line - 1, fmt, ap);
-    va_end(ap);
-    if (n < 0)
-        return;
-    size_t len = (size_t)n < sizeof line - 1 ? (size_t)n : sizeof line - 2;
-    line[len++] = '\n';
     pthread_mutex_lock(&L.lock);
     if (!L.running) {
         pthread_mutex_unlock(&L.lock);
@@ -104,6 +97,82 @@ void srv_log(const char *fmt, ...)
         pthread_cond_signal(&L.more);
     }
     pthread_mutex_unlock(&L.lock);
+}
+
+/* Formats one line (truncated to fit), as a JSON message when wrap. */
+static void vlog(int wrap, const char *fmt, va_list ap)
+{
+    char text[SRV_LOG_LINE], line[SRV_LOG_LINE];
+    int n = vsnprintf(text, sizeof text - 1, fmt, ap);
+    if (n < 0)
+        return;
+    char *out = text;
+    if (wrap) {
+        char when[SRV_LOG_TIME], message[SRV_LOG_LINE - 64];
+        srv_log_time(when);
+        srv_log_json_escape(message, sizeof message, text);
+        n = snprintf(line, sizeof line - 1,
+                     "{\"time\":\"%s\",\"message\":\"%s\"}", when, message);
+        out = line;
+    }
+    size_t len = (size_t)n < SRV_LOG_LINE - 1 ? (size_t)n : SRV_LOG_LINE - 2;
+    out[len] = '\n';
+    queue(out, len + 1);
+}
+
+void srv_log_set_json(int json) { L.json = json; }
+
+void srv_log(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vlog(L.json, fmt, ap);
+    va_end(ap);
+}
+
+void srv_log_record(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vlog(0, fmt, ap);
+    va_end(ap);
+}
+
+void srv_log_time(char out[SRV_LOG_TIME])
+{
+    struct timespec t;
+    struct tm tm;
+    clock_gettime(CLOCK_REALTIME, &t);
+    gmtime_r(&t.tv_sec, &tm);
+    size_t n = strftime(out, SRV_LOG_TIME, "%Y-%m-%dT%H:%M:%S", &tm);
+    snprintf(out + n, SRV_LOG_TIME - n, ".%03ldZ", t.tv_nsec / 1000000);
+}
+
+void srv_log_json_escape(char *dst, size_t size, const char *src)
+{
+    static const char hex[] = "0123456789abcdef";
+    size_t k = 0;
+    for (; *src; src++) {
+        unsigned char ch = (unsigned char)*src;
+        int quoted = ch == '"' || ch == '\\';
+        int plain = ch >= 0x20 && ch < 0x7f && !quoted;
+        size_t need = plain ? 1 : quoted ? 2 : 6;
+        if (k + need >= size)
+            break;
+        if (plain) {
+            dst[k++] = (char)ch;
+        } else if (quoted) {
+            dst[k++] = '\\';
+            dst[k++] = (char)ch;
+        } else {
+            memcpy(dst + k, "\\u00", 4);
+            dst[k + 4] = hex[ch >> 4];
+            dst[k + 5] = hex[ch & 15];
+            k += 6;
+        }
+    }
+    if (size)
+        dst[k] = '\0';
 }
 
 unsigned long long srv_log_dropped(void)

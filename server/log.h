@@ -14,9 +14,28 @@
 /* Starts the writer on fd; -1 when the thread cannot be made. */
 int srv_log_start(int fd);
 
-/* Queues one line (a newline is added), printf-style; never blocks on the
- * fd.  Before srv_log_start (or after srv_log_stop) it writes directly. */
+/* The longest line, newline included; a longer one is truncated. */
+#define SRV_LOG_LINE 1024u
+/* "2026-12-25T05:20:31.123Z" and its NUL. */
+#define SRV_LOG_TIME 32u
+
+/* Queues one message (a newline is added), printf-style; never blocks on
+ * the fd.  Before srv_log_start (or after srv_log_stop) it writes
+ * directly.  With srv_log_set_json(1) the message is written as
+ * {"time":"...","message":"..."}. */
 void srv_log(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+void srv_log_set_json(int json);
+
+/* The same for a line already in the log's format (an access record). */
+void srv_log_record(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+
+/* Now, in ISO 8601 UTC with milliseconds. */
+void srv_log_time(char out[SRV_LOG_TIME]);
+
+/* src as the inside of a JSON string (RFC 8259 §7), NUL-terminated in dst
+ * (size bytes), truncated at a whole character as needed. */
+void srv_log_json_escape(char *dst, size_t size, const char *src);
 
 unsigned long long srv_log_dropped(void);
 

@@ -58,6 +58,7 @@ int main(int argc, char **argv)
         sigaddset(&set, signals[i]);
     pthread_sigmask(SIG_BLOCK, &set, NULL);
     signal(SIGPIPE, SIG_IGN);
+    srv_log_set_json(cfg.log_json);
     if (srv_log_start(2) != 0) {
         fprintf(stderr, "ftmd-server: cannot start the log\n");
         return 1;

@@ -14,6 +14,13 @@
 
 typedef struct srv_service srv_service;
 
+/* What the answer cache did for a reply, for the access log. */
+typedef enum {
+    SRV_LOOKUP_NONE, /* not consulted: no computation, or refused first */
+    SRV_LOOKUP_HIT,
+    SRV_LOOKUP_MISS  /* computed */
+} srv_lookup;
+
 typedef struct {
     int status;
     const char *content_type;
@@ -28,6 +35,10 @@ typedef struct {
     srv_cache_kind kind;  /* which Cache-Control and Vary it gets */
     const char *endpoint; /* the api endpoint of a computation (for its
                              CSV form), else NULL */
+    srv_lookup lookup;
+    /* A CORS preflight (OPTIONS with Access-Control-Request-Method) of a
+     * route: its methods, which http/respond.c offers a listed origin. */
+    const char *preflight;
 } srv_reply;
 
 /* An empty reply to what r answers (its label, kind and endpoint). */

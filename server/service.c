@@ -75,6 +75,9 @@ int srv_service_begin(srv_service *s, const srv_request *req, srv_done *done,
     reply_to_route(out, r);
     if (!r) {
         srv_reply_problem(s, out, FAPI_PROBLEM_NOT_FOUND, "no such path");
+    } else if (req->preflight) {
+        out->status = 204;
+        out->allow = out->preflight = allow_of(r);
     } else if (!method_matches(r, req->method)) {
         char detail[160];
         snprintf(detail, sizeof detail, "%s takes %s", out->label,

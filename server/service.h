@@ -28,6 +28,9 @@ typedef struct {
     const char *body; /* length bytes, need not be NUL-terminated */
     size_t length;
     int late;                  /* arrived after draining began */
+    /* OPTIONS with Access-Control-Request-Method: a CORS preflight, answered
+     * 204 on any route (its methods in srv_reply.preflight). */
+    int preflight;
     /* Told how far a computation is once it runs (on its threads, so
      * thread-safe), and asked whether to go on: a nonzero return stops it,
      * answered 503 cancelled.  fn may be NULL. */

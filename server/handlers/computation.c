@@ -222,9 +222,11 @@ static void task_decode(srv_job *j, srv_job_event e)
         t->reply.status = 200;
         t->reply.content_type = "application/json";
         t->reply.body = hit;
+        t->reply.lookup = SRV_LOOKUP_HIT;
         task_finish(t);
         return;
     }
+    t->reply.lookup = SRV_LOOKUP_MISS;
     task_dispatch(t);
 }
 
@@ -249,6 +251,7 @@ int srv_computation_answer(const srv_route *r, srv_service *s,
         out->status = 200;
         out->content_type = "application/json";
         out->body = hit;
+        out->lookup = SRV_LOOKUP_HIT;
         return 1;
     }
     task *t = calloc(1, sizeof *t);

@@ -40,6 +40,9 @@ static enum MHD_Result on_headers(struct MHD_Connection *c, srv_exchange *x,
     h->inflight++; /* a request from now on: the drain waits for it */
     pthread_mutex_unlock(&h->lock);
     x->state = SRV_X_BODY;
+    srv_request_id(MHD_lookup_connection_value(c, MHD_HEADER_KIND,
+                                               "X-Request-Id"),
+                   x->request_id);
     srv_log_escape(x->method, sizeof x->method, method, strlen(method));
     srv_conn_phase(h, x->conn, SRV_PHASE_BODY);
     srv_hygiene *hy = &x->hygiene;
@@ -70,6 +73,9 @@ static void request_of(struct MHD_Connection *c, srv_exchange *x,
         .body = srv_upload_bytes(&x->upload),
         .length = x->upload.length,
         .late = x->late,
+        .preflight = strcmp(method, "OPTIONS") == 0 &&
+                     MHD_lookup_connection_value(
+                         c, MHD_HEADER_KIND, "Access-Control-Request-Method"),
         .progress = {.fn = srv_exchange_on_progress, .user = x},
         .wake = {.fn = srv_exchange_wake, .ctx = x},
     };
@@ -95,6 +101,7 @@ static enum MHD_Result answer_now(struct MHD_Connection *c, srv_exchange *x,
         return srv_respond(c, x, rep, 0);
     }
     x->label = rep->label;
+    x->lookup = rep->lookup;
     srv_events_finish(x->events, rep->status, rep->body);
     rep->body = NULL;
     return srv_chunked_events(c, x);
@@ -176,8 +183,31 @@ enum MHD_Result srv_access_handler(void *cls, struct MHD_Connection *c,
     return MHD_YES;
 }
 
-/* The access log line: method target status bytes microseconds, both
- * strings from the client escaped (server/log.h). */
+/* The access record, both strings from the client escaped (server/log.h):
+ * plain "method target status bytes microseconds request-id", or one JSON
+ * object (docs/RELIABILITY.md, "Logs"). */
+static void log_access(const srv_exchange *x, double seconds, int json)
+{
+    static const char *const lookups[] = {"none", "hit", "miss"};
+    const char *method = x->method[0] ? x->method : "-";
+    const char *id = x->request_id[0] ? x->request_id : "-";
+    if (!json) {
+        srv_log_record("%s %s %d %zu %.0f %s", method, x->target, x->status,
+                       x->bytes, seconds * 1e6, id);
+        return;
+    }
+    char when[SRV_LOG_TIME], m[2 * sizeof x->method],
+        path[2 * sizeof x->target];
+    srv_log_time(when);
+    srv_log_json_escape(m, sizeof m, method);
+    srv_log_json_escape(path, sizeof path, x->target);
+    srv_log_record("{\"time\":\"%s\",\"request_id\":\"%s\",\"client\":\"%s\","
+                   "\"method\":\"%s\",\"path\":\"%s\",\"status\":%d,"
+                   "\"bytes\":%zu,\"duration_s\":%.6f,\"cache\":\"%s\"}",
+                   when, id, x->client, m, path, x->status,
+                   x->bytes, seconds, lookups[x->lookup]);
+}
+
 void srv_access_completed(void *cls, struct MHD_Connection *c,
                           void **con_cls, enum MHD_RequestTerminationCode toe)
 {
@@ -194,8 +224,7 @@ void srv_access_completed(void *cls, struct MHD_Connection *c,
         srv_metrics_observe(srv_service_metrics(h->service), x->label,
                             x->status, seconds);
     if (!h->cfg.quiet)
-        srv_log("%s %s %d %zu %.0f", x->method[0] ? x->method : "-",
-                x->target, x->status, x->bytes, seconds * 1e6);
+        log_access(x, seconds, h->cfg.log_json);
     srv_conn *k = x->conn;
     srv_conn_phase(h, k, SRV_PHASE_HEADERS);
     srv_exchange_complete(x);

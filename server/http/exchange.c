@@ -1,4 +1,6 @@
 /* The exchanges (exchange.h). */
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,6 +9,25 @@
 #include "http/transport.h"
 #include "log.h"
 #include "monotonic.h"
+
+/* The numeric address of c's peer, or "-". */
+static void client_of(struct MHD_Connection *c, char *out, size_t size)
+{
+    const union MHD_ConnectionInfo *i =
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+    const struct sockaddr *a = i ? i->client_addr : NULL;
+    const void *bytes =
+        !a                        ? NULL
+        : a->sa_family == AF_INET ? (const void *)&((const struct sockaddr_in *)
+                                                        (const void *)a)
+                                        ->sin_addr
+        : a->sa_family == AF_INET6
+            ? (const void *)&((const struct sockaddr_in6 *)(const void *)a)
+                  ->sin6_addr
+            : NULL;
+    if (!bytes || !inet_ntop(a->sa_family, bytes, out, (socklen_t)size))
+        snprintf(out, size, "-");
+}
 
 srv_exchange *srv_exchange_new(srv_http *h, struct MHD_Connection *c,
                                const char *uri)
@@ -25,6 +46,7 @@ srv_exchange *srv_exchange_new(srv_http *h, struct MHD_Connection *c,
         x->conn->x = x;
         pthread_mutex_unlock(&h->lock);
     }
+    client_of(c, x->client, sizeof x->client);
     srv_log_escape(x->target, sizeof x->target, uri, strlen(uri));
     /* The method is judged with the headers. */
     srv_hygiene_start(&x->hygiene, uri);
@@ -114,6 +136,7 @@ void srv_exchange_wake(void *arg)
  * of its stream or as its answer. */
 static void settle(srv_exchange *x, srv_reply *rep)
 {
+    x->lookup = rep->lookup;
     if (x->events) {
         srv_events_finish(x->events, rep->status, rep->body);
     } else {

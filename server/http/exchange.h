@@ -14,6 +14,7 @@
 #include "http/watchdog.h"
 #include "list.h"
 #include "reply.h"
+#include "request_id.h"
 #include "repr/event_stream.h"
 #include "stream.h"
 
@@ -41,6 +42,8 @@ struct srv_exchange {
     srv_hygiene hygiene;  /* started on the raw request line */
     char target[256];     /* the raw target, escaped, for the log */
     char method[32];      /* escaped, for the log */
+    char client[48];      /* the peer's numeric address, for the log */
+    char request_id[SRV_REQUEST_ID_MAX]; /* echoed and logged */
     srv_upload upload;
     int late; /* arrived while draining */
     srv_exchange_state state;
@@ -53,6 +56,8 @@ struct srv_exchange {
     size_t bytes;
     const char *label;
     srv_cache_kind kind;
+    srv_lookup lookup;
+    const char *preflight; /* the methods a preflight answered offers */
 };
 
 /* The exchange of connection c, made at its raw request line uri; NULL

@@ -1,6 +1,7 @@
 /* Service replies as MHD responses (respond.h). */
 #include <stdio.h>
 
+#include "cors.h"
 #include "http/respond.h"
 #include "http/transport.h"
 #include "repr/etag.h"
@@ -36,7 +37,7 @@ static void revalidate(struct MHD_Connection *c, const srv_exchange *x,
 static void add_headers(struct MHD_Response *r, const srv_reply *rep,
                         const srv_variant *v)
 {
-    if (rep->status != 304) {
+    if (rep->status != 304 && rep->status != 204) {
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE,
                                 v ? v->content_type : rep->content_type);
         if (v && v->encoding)
@@ -90,6 +91,8 @@ enum MHD_Result srv_respond(struct MHD_Connection *c, srv_exchange *x,
     add_headers(r, rep, v);
     x->bytes = rep->status == 304 ? 0 : v ? v->length : b ? b->length : 0;
     x->label = rep->label;
+    x->lookup = rep->lookup;
+    x->preflight = rep->preflight;
     return srv_respond_queue(c, x, rep->status, r, close);
 }
 
@@ -101,10 +104,40 @@ enum MHD_Result srv_respond_refusal(struct MHD_Connection *c, srv_exchange *x,
     return srv_respond(c, x, &rep, 1);
 }
 
+/* Every answer may differ by Origin once origins are listed; a listed one
+ * gets itself allowed, the headers it may read, and for a preflight what
+ * it may send.  An unlisted origin gets no CORS header, so its browser
+ * withholds the answer (docs/RELIABILITY.md, "Cross-origin calls"). */
+static void add_cors(struct MHD_Connection *c, const srv_exchange *x,
+                     struct MHD_Response *r)
+{
+    const srv_config *cfg = &x->http->cfg;
+    if (!cfg->cors_count)
+        return;
+    MHD_add_response_header(r, MHD_HTTP_HEADER_VARY, "Origin");
+    const char *origin =
+        MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Origin");
+    if (!srv_cors_listed(cfg, origin))
+        return;
+    MHD_add_response_header(r, "Access-Control-Allow-Origin", origin);
+    if (!x->preflight) {
+        MHD_add_response_header(r, "Access-Control-Expose-Headers",
+                                SRV_CORS_EXPOSE);
+        return;
+    }
+    MHD_add_response_header(r, "Access-Control-Allow-Methods", x->preflight);
+    MHD_add_response_header(r, "Access-Control-Allow-Headers",
+                            SRV_CORS_ALLOW_HEADERS);
+    MHD_add_response_header(r, "Access-Control-Max-Age", SRV_CORS_MAX_AGE);
+}
+
 enum MHD_Result srv_respond_queue(struct MHD_Connection *c, srv_exchange *x,
                                   int status, struct MHD_Response *r,
                                   int close)
 {
+    if (x->request_id[0])
+        MHD_add_response_header(r, "X-Request-Id", x->request_id);
+    add_cors(c, x, r);
     if (close || srv_service_draining(x->http->service))
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONNECTION, "close");
     enum MHD_Result ok = MHD_queue_response(c, (unsigned)status, r);
