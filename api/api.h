@@ -143,6 +143,17 @@ typedef enum {
 /* The type's URI ("/problems/not-json", ...). */
 const char *fapi_problem_uri(fapi_problem_type type);
 
+/* What a problem type is: its status, URI, title (constant per type) and
+ * when it is answered (Markdown with `code` spans only). */
+typedef struct {
+    int status;
+    const char *type;
+    const char *title;
+    const char *when;
+} fapi_problem_kind;
+
+const fapi_problem_kind *fapi_problem_kind_of(fapi_problem_type type);
+
 /* Fills *out with a problem answer; field (a JSON Pointer) may be NULL. */
 void fapi_problem(fapi_problem_type type, const char *field, const char *detail,
                   fapi_answer *out);

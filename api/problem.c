@@ -6,38 +6,73 @@
 
 #include "problem.h"
 
-typedef struct {
-    int status;
-    const char *type;
-    const char *title;
-} problem_kind;
-
-/* Indexed by fapi_problem_type. */
-static const problem_kind kinds[] = {
-    [FAPI_PROBLEM_NOT_JSON] = {400, "/problems/not-json", "Body is not JSON"},
-    [FAPI_PROBLEM_INVALID_FIELD] = {422, "/problems/invalid-field",
-                                    "Invalid field"},
-    [FAPI_PROBLEM_NO_SOLUTION] = {422, "/problems/no-solution", "No solution"},
-    [FAPI_PROBLEM_UNBOUNDED] = {422, "/problems/unbounded",
-                                "Unbounded response"},
-    [FAPI_PROBLEM_TOO_LARGE] = {422, "/problems/too-large",
-                                "Request exceeds a limit"},
-    [FAPI_PROBLEM_NOT_FOUND] = {404, "/problems/not-found", "No such endpoint"},
-    [FAPI_PROBLEM_INTERNAL] = {500, "/problems/internal", "Internal error"},
-    [FAPI_PROBLEM_OUT_OF_MEMORY] = {503, "/problems/out-of-memory",
-                                    "Out of memory"},
-    [FAPI_PROBLEM_OVER_BUDGET] = {503, "/problems/over-budget",
-                                  "Over the compute budget"},
-    [FAPI_PROBLEM_SHUTTING_DOWN] = {503, "/problems/shutting-down",
-                                    "Shutting down"},
-    [FAPI_PROBLEM_METHOD] = {405, "/problems/method-not-allowed",
-                             "Method not allowed"},
-    [FAPI_PROBLEM_BODY_TOO_LARGE] = {413, "/problems/body-too-large",
-                                     "Body too large"},
-    [FAPI_PROBLEM_CANCELLED] = {503, "/problems/cancelled", "Cancelled"},
-    [FAPI_PROBLEM_BAD_REQUEST] = {400, "/problems/bad-request", "Bad request"},
-    [FAPI_PROBLEM_NOT_IMPLEMENTED] = {501, "/problems/not-implemented",
-                                      "Not implemented"},
+/* Indexed by fapi_problem_type: the one statement of each type, which
+ * problems carry, GET /problems/<type> renders and ftmd-openapi copies
+ * into the OpenAPI document (for docs/api.md's table).  when is Markdown:
+ * `code` only. */
+static const fapi_problem_kind kinds[] = {
+    [FAPI_PROBLEM_NOT_JSON] =
+        {400, "/problems/not-json", "Body is not JSON",
+         "not JSON, empty, duplicate member, number overflow; `detail` "
+         "gives line and column"},
+    [FAPI_PROBLEM_INVALID_FIELD] =
+        {422, "/problems/invalid-field", "Invalid field",
+         "top level not an object; member unknown, missing, null, of the "
+         "wrong type, out of range, not integral"},
+    [FAPI_PROBLEM_NO_SOLUTION] =
+        {422, "/problems/no-solution", "No solution",
+         "the design problem has no solution (e.g. `ya <= 2 fe` "
+         "undamped)"},
+    [FAPI_PROBLEM_UNBOUNDED] =
+        {422, "/problems/unbounded", "Unbounded response",
+         "the amplitude is infinite at a requested frequency"},
+    [FAPI_PROBLEM_TOO_LARGE] =
+        {422, "/problems/too-large", "Request exceeds a limit",
+         "more than 100000 frequencies, more than 2000 time-domain "
+         "frequencies, more than 100000 samples, a simulation that needs "
+         "too many steps; `detail` gives the limit"},
+    [FAPI_PROBLEM_NOT_FOUND] =
+        {404, "/problems/not-found", "No such endpoint",
+         "no route has that path: an unknown endpoint, file or problem "
+         "type"},
+    [FAPI_PROBLEM_INTERNAL] =
+        {500, "/problems/internal", "Internal error",
+         "a computation produced a non-finite number (a bug: please "
+         "report the request)"},
+    [FAPI_PROBLEM_OUT_OF_MEMORY] =
+        {503, "/problems/out-of-memory", "Out of memory",
+         "an allocation failed; HTTP server: the memory budget "
+         "(`--memory-mb`) has no room for the request's body or work; "
+         "`Retry-After: 5`"},
+    [FAPI_PROBLEM_OVER_BUDGET] =
+        {503, "/problems/over-budget", "Over the compute budget",
+         "HTTP server: every computation slot stayed busy for "
+         "`--queue-wait` seconds (10 by default); `Retry-After: 5`"},
+    [FAPI_PROBLEM_SHUTTING_DOWN] =
+        {503, "/problems/shutting-down", "Shutting down",
+         "HTTP server: draining"},
+    [FAPI_PROBLEM_METHOD] =
+        {405, "/problems/method-not-allowed", "Method not allowed",
+         "HTTP only"},
+    [FAPI_PROBLEM_BODY_TOO_LARGE] =
+        {413, "/problems/body-too-large", "Body too large",
+         "over the transport's limit (HTTP: 1 MiB; CLI: 16 MiB)"},
+    [FAPI_PROBLEM_CANCELLED] =
+        {503, "/problems/cancelled", "Cancelled",
+         "the caller's progress callback stopped a long computation "
+         "(`fapi_context.progress`); nothing partial is answered. HTTP: "
+         "a client that shut down its sending side while its computation "
+         "ran"},
+    [FAPI_PROBLEM_BAD_REQUEST] =
+        {400, "/problems/bad-request", "Bad request",
+         "HTTP only: a request line or headers the server will not read "
+         "(a method that is not a token; a control byte, blank or NUL in "
+         "the target or the headers; a folded header line; two "
+         "`Content-Length`s, or one beside `Transfer-Encoding`); "
+         "`detail` says which"},
+    [FAPI_PROBLEM_NOT_IMPLEMENTED] =
+        {501, "/problems/not-implemented", "Not implemented",
+         "HTTP only: a `Transfer-Encoding` other than chunked"},
 };
 
 _Static_assert(sizeof kinds / sizeof *kinds == FAPI_PROBLEM_TYPES,
@@ -46,6 +81,11 @@ _Static_assert(sizeof kinds / sizeof *kinds == FAPI_PROBLEM_TYPES,
 const char *fapi_problem_uri(fapi_problem_type type)
 {
     return kinds[type].type;
+}
+
+const fapi_problem_kind *fapi_problem_kind_of(fapi_problem_type type)
+{
+    return &kinds[type];
 }
 
 int fapi_fault_set(fapi_fault *f, fapi_problem_type type, const char *field,
@@ -83,7 +123,7 @@ fapi_problem_type fapi_fault_type_of(ftmd_status code)
 void fapi_problem(fapi_problem_type type, const char *field, const char *detail,
                   fapi_answer *out)
 {
-    const problem_kind *k = &kinds[type];
+    const fapi_problem_kind *k = &kinds[type];
     json_t *p = json_object();
     if (p) {
         json_object_set_new(p, "type", json_string(k->type));

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ftmd.h"
 #include "metrics.h"
 
 static const double bounds[SRV_METRICS_BUCKETS] = {
@@ -39,6 +40,20 @@ static srv_metrics_series *series_of(srv_metrics *m, const char *path,
     return s;
 }
 
+static srv_metrics_histogram *histogram_of(srv_metrics *m, const char *path)
+{
+    for (size_t i = 0; i < m->npaths; i++)
+        if (strcmp(m->durations[i].path, path) == 0)
+            return &m->durations[i];
+    if (m->npaths == SRV_METRICS_PATHS)
+        return strcmp(path, "other") == 0
+                   ? &m->durations[SRV_METRICS_PATHS - 1] /* full even so */
+                   : histogram_of(m, "other");
+    srv_metrics_histogram *h = &m->durations[m->npaths++];
+    *h = (srv_metrics_histogram){.path = path};
+    return h;
+}
+
 void srv_metrics_observe(srv_metrics *m, const char *path, int status,
                          double seconds)
 {
@@ -47,25 +62,26 @@ void srv_metrics_observe(srv_metrics *m, const char *path, int status,
         b++;
     pthread_mutex_lock(&m->lock);
     series_of(m, path, status)->count++;
+    srv_metrics_histogram *h = histogram_of(m, path);
     if (b < SRV_METRICS_BUCKETS)
-        m->bucket[b]++;
-    m->count++;
-    m->sum += seconds;
+        h->bucket[b]++;
+    h->count++;
+    h->sum += seconds;
     pthread_mutex_unlock(&m->lock);
 }
 
-void srv_metrics_event(srv_metrics *m, const char *family,
-                       const char *label_name, const char *label)
+void srv_metrics_event(srv_metrics *m, const srv_metrics_family *family,
+                       const char *label)
 {
     pthread_mutex_lock(&m->lock);
     size_t i = 0;
-    while (i < m->nevents && (strcmp(m->events[i].family, family) != 0 ||
+    while (i < m->nevents && (m->events[i].family != family ||
                               strcmp(m->events[i].label, label) != 0))
         i++;
     if (i < SRV_METRICS_EVENTS) {
         if (i == m->nevents)
             m->events[m->nevents++] = (srv_metrics_event_count){
-                .family = family, .label_name = label_name, .label = label};
+                .family = family, .label = label};
         m->events[i].count++;
     }
     pthread_mutex_unlock(&m->lock);
@@ -75,17 +91,18 @@ void srv_metrics_render_events(srv_metrics *m, FILE *f)
 {
     pthread_mutex_lock(&m->lock);
     for (size_t i = 0; i < m->nevents; i++) {
-        const char *family = m->events[i].family;
+        const srv_metrics_family *family = m->events[i].family;
         size_t first = 0;
-        while (strcmp(m->events[first].family, family) != 0)
+        while (m->events[first].family != family)
             first++;
         if (first != i)
             continue; /* printed with its family's first pair */
-        fprintf(f, "# TYPE %s counter\n", family);
+        fprintf(f, "# HELP %s %s\n# TYPE %s counter\n", family->name,
+                family->help, family->name);
         for (size_t k = i; k < m->nevents; k++)
-            if (strcmp(m->events[k].family, family) == 0)
-                fprintf(f, "%s{%s=\"%s\"} %llu\n", family,
-                        m->events[k].label_name, m->events[k].label,
+            if (m->events[k].family == family)
+                fprintf(f, "%s{%s=\"%s\"} %llu\n", family->name,
+                        family->label_name, m->events[k].label,
                         (unsigned long long)m->events[k].count);
     }
     pthread_mutex_unlock(&m->lock);
@@ -94,6 +111,10 @@ void srv_metrics_render_events(srv_metrics *m, FILE *f)
 /* Label values are route names: no quote, backslash or newline to escape. */
 static void render_locked(srv_metrics *m, FILE *f)
 {
+    fprintf(f, "# HELP ftmd_build_info The build serving: its version.\n"
+               "# TYPE ftmd_build_info gauge\n"
+               "ftmd_build_info{version=\"%s\"} 1\n",
+            ftmd_version());
     fputs("# HELP ftmd_requests_total HTTP requests answered, by path and "
           "status.\n# TYPE ftmd_requests_total counter\n", f);
     for (size_t i = 0; i < m->nseries; i++)
@@ -101,19 +122,26 @@ static void render_locked(srv_metrics *m, FILE *f)
                 m->series[i].path, m->series[i].status,
                 (unsigned long long)m->series[i].count);
     fputs("# HELP ftmd_request_duration_seconds Time from the request's "
-          "headers to its answer.\n# TYPE ftmd_request_duration_seconds "
-          "histogram\n", f);
-    uint64_t cumulative = 0;
-    for (size_t b = 0; b < SRV_METRICS_BUCKETS; b++) {
-        cumulative += m->bucket[b];
-        fprintf(f, "ftmd_request_duration_seconds_bucket{le=\"%g\"} %llu\n",
-                bounds[b], (unsigned long long)cumulative);
+          "headers to its answer, by path.\n"
+          "# TYPE ftmd_request_duration_seconds histogram\n", f);
+    for (size_t i = 0; i < m->npaths; i++) {
+        const srv_metrics_histogram *h = &m->durations[i];
+        uint64_t cumulative = 0;
+        for (size_t b = 0; b < SRV_METRICS_BUCKETS; b++) {
+            cumulative += h->bucket[b];
+            fprintf(f,
+                    "ftmd_request_duration_seconds_bucket{path=\"%s\","
+                    "le=\"%g\"} %llu\n",
+                    h->path, bounds[b], (unsigned long long)cumulative);
+        }
+        fprintf(f,
+                "ftmd_request_duration_seconds_bucket{path=\"%s\","
+                "le=\"+Inf\"} %llu\n"
+                "ftmd_request_duration_seconds_sum{path=\"%s\"} %.9g\n"
+                "ftmd_request_duration_seconds_count{path=\"%s\"} %llu\n",
+                h->path, (unsigned long long)h->count, h->path, h->sum,
+                h->path, (unsigned long long)h->count);
     }
-    fprintf(f, "ftmd_request_duration_seconds_bucket{le=\"+Inf\"} %llu\n",
-            (unsigned long long)m->count);
-    fprintf(f, "ftmd_request_duration_seconds_sum %.9g\n", m->sum);
-    fprintf(f, "ftmd_request_duration_seconds_count %llu\n",
-            (unsigned long long)m->count);
 }
 
 static void render_cache(srv_cache *cache, FILE *f)

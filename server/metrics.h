@@ -1,6 +1,7 @@
 /* Request metrics in the Prometheus text exposition format 0.0.4:
- * ftmd_requests_total{path,status}, the ftmd_request_duration_seconds
- * histogram, and the cache counters.  Thread-safe (one mutex). */
+ * ftmd_build_info{version}, ftmd_requests_total{path,status}, the
+ * ftmd_request_duration_seconds{path} histograms, and the cache counters.
+ * Thread-safe (one mutex). */
 #ifndef SRV_METRICS_H
 #define SRV_METRICS_H
 
@@ -26,12 +27,29 @@ typedef struct {
     uint64_t count;
 } srv_metrics_series;
 
-/* Labelled event counters (refusals by reason, deadlines by kind): a
- * family and a label, both static strings; at most this many pairs. */
+/* The request-duration histogram of one path. */
+typedef struct {
+    const char *path; /* static storage, as a series' */
+    uint64_t bucket[SRV_METRICS_BUCKETS]; /* not cumulative here */
+    uint64_t count;
+    double sum;
+} srv_metrics_histogram;
+
+/* Paths with a histogram of their own; past it, under path "other". */
+#define SRV_METRICS_PATHS 64
+
+/* A family of labelled event counters (refusals by reason, deadlines by
+ * kind), defined where it is counted: all static strings. */
+typedef struct {
+    const char *name, *label_name, *help;
+} srv_metrics_family;
+
+/* At most this many (family, label) pairs. */
 #define SRV_METRICS_EVENTS 64
 
 typedef struct {
-    const char *family, *label_name, *label;
+    const srv_metrics_family *family;
+    const char *label;
     uint64_t count;
 } srv_metrics_event_count;
 
@@ -41,9 +59,8 @@ typedef struct {
     srv_metrics_event_count events[SRV_METRICS_EVENTS];
     size_t nseries;
     srv_metrics_series series[SRV_METRICS_SERIES];
-    uint64_t bucket[SRV_METRICS_BUCKETS]; /* not cumulative here */
-    uint64_t count;
-    double sum;
+    size_t npaths;
+    srv_metrics_histogram durations[SRV_METRICS_PATHS];
 } srv_metrics;
 
 int srv_metrics_init(srv_metrics *m);
@@ -54,12 +71,12 @@ void srv_metrics_destroy(srv_metrics *m);
 void srv_metrics_observe(srv_metrics *m, const char *path, int status,
                          double seconds);
 
-/* Counts one event: family{label_name="label"} (all static strings), for
- * instance ("ftmd_refusals_total", "reason", "queue-full"). */
-void srv_metrics_event(srv_metrics *m, const char *family,
-                       const char *label_name, const char *label);
+/* Counts one event: family{label_name="label"} (label a static string),
+ * for instance (&refusals, "queue-full"). */
+void srv_metrics_event(srv_metrics *m, const srv_metrics_family *family,
+                       const char *label);
 
-/* The events' exposition lines, grouped by family. */
+/* The events' exposition lines, grouped by family, each with its HELP. */
 void srv_metrics_render_events(srv_metrics *m, FILE *f);
 
 /* The exposition text, malloc'ed, NUL-terminated, length in *length;

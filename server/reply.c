@@ -38,8 +38,10 @@ void srv_reply_problem(srv_service *s, srv_reply *out, fapi_problem_type type,
 void srv_reply_refusal(srv_service *s, srv_reply *out, fapi_problem_type type,
                        const char *reason, const char *detail)
 {
-    srv_metrics_event(srv_service_metrics(s), "ftmd_refusals_total", "reason",
-                      reason);
+    static const srv_metrics_family refusals = {
+        "ftmd_refusals_total", "reason",
+        "Requests the server refused before computing, by reason."};
+    srv_metrics_event(srv_service_metrics(s), &refusals, reason);
     srv_reply_problem(s, out, type, detail);
 }
 

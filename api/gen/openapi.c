@@ -234,6 +234,31 @@ static int complete_paths(json_t *doc)
     return 0;
 }
 
+/* The Problem schema's type: the enum of the api's table, and the table
+ * itself (x-problem-types: status, title, when), which docs/api.md's
+ * table follows (scripts/gen/api-md.mjs). */
+static void problem_types(json_t *doc)
+{
+    json_t *types = json_array(), *kinds = json_array();
+    for (int t = 0; t < FAPI_PROBLEM_TYPES; t++) {
+        const fapi_problem_kind *k = fapi_problem_kind_of(t);
+        json_array_append_new(types, json_string(k->type));
+        json_array_append_new(kinds,
+                              json_pack("{sssissss}", "type", k->type,
+                                        "status", k->status, "title",
+                                        k->title, "when", k->when));
+    }
+    json_t *type = json_object_get(
+        json_object_get(
+            json_object_get(
+                json_object_get(json_object_get(doc, "components"), "schemas"),
+                "Problem"),
+            "properties"),
+        "type");
+    json_object_set_new(type, "enum", types);
+    json_object_set_new(type, "x-problem-types", kinds);
+}
+
 int main(int argc, char **argv)
 {
     json_error_t e;
@@ -248,15 +273,7 @@ int main(int argc, char **argv)
     }
     json_object_set_new(json_object_get(doc, "info"), "version",
                         json_string(ftmd_version()));
-    json_t *types = json_array();
-    for (int t = 0; t < FAPI_PROBLEM_TYPES; t++)
-        json_array_append_new(types, json_string(fapi_problem_uri(t)));
-    json_t *problem = json_object_get(
-        json_object_get(json_object_get(doc, "components"), "schemas"),
-        "Problem");
-    json_object_set_new(
-        json_object_get(json_object_get(problem, "properties"), "type"),
-        "enum", types);
+    problem_types(doc);
     int rc = members_to_schemas(doc) ? -1 : complete_paths(doc);
     if (rc == 0 && (json_dumpf(doc, stdout,
                                JSON_INDENT(1) | JSON_ENSURE_ASCII |

@@ -277,11 +277,22 @@ for (const [path, item] of Object.entries(doc.paths)) {
 }
 
 // -------------------------------------------------------------- problems
+// Each row is the api's table (api/problem.c, as x-problem-types): --fix
+// rewrites a row that differs.
 {
-  const documented = table(section("Problems"), "type").map((r) => r.names[0]).sort();
-  const listed = [...byRef("#/components/schemas/Problem").properties.type.enum].sort();
+  const rows = table(section("Problems"), "type");
+  const documented = rows.map((r) => r.names[0]).sort();
+  const kinds = byRef("#/components/schemas/Problem").properties.type["x-problem-types"];
+  const listed = kinds.map((k) => k.type).sort();
   check(documented.join() === listed.join(), "the same problem types in both",
         `api.md ${documented.join(" ")}; openapi ${listed.join(" ")}`);
+  for (const k of kinds) {
+    const row = rows.find((r) => r.names[0] === k.type);
+    const line = `| \`${k.type}\` | ${k.status} | ${k.title} | ${k.when} |`;
+    if (row && row.line !== line) fixes.set(row.line, line);
+    check(!row || row.line === line || FIX, `problem ${k.type}: status, title and when as in the code`,
+          `api.md: ${row?.line}`);
+  }
 }
 
 // --------------------------------------------------------------- version

@@ -140,9 +140,11 @@ static void task_run(srv_job *j, srv_job_event e)
     fapi_context ctx = context_begin(t);
     fapi_request_run(t->parsed, &ctx, &a);
     atomic_fetch_sub(&t->c->computing, 1);
+    static const srv_metrics_family cancelled = {
+        "ftmd_computations_cancelled_total", "endpoint",
+        "Computations stopped before their answer, by endpoint."};
     if (atomic_load(&t->stopped) && a.status != 200)
-        srv_metrics_event(srv_service_metrics(t->s),
-                          "ftmd_computations_cancelled_total", "endpoint",
+        srv_metrics_event(srv_service_metrics(t->s), &cancelled,
                           t->r->endpoint);
     srv_reply_answer(t->s, &t->reply, &a);
     if (t->reply.status == 200) {

@@ -14,6 +14,7 @@ extern const srv_handler srv_batch_handler;   /* POST /batch */
 extern const srv_handler srv_health_handler;  /* GET /healthz, /readyz */
 extern const srv_handler srv_metrics_handler; /* GET /metrics */
 extern const srv_handler srv_assets_handler;  /* GET /, the embedded files */
+extern const srv_handler srv_problems_handler; /* GET /problems/<type> */
 
 extern const srv_handler *const srv_handlers[];
 extern const size_t srv_handler_count;

@@ -73,10 +73,12 @@ int srv_exchange_computing(const srv_exchange *x)
 
 void srv_exchange_stop(srv_exchange *x, const char *reason)
 {
+    static const srv_metrics_family stops = {
+        "ftmd_stop_requests_total", "reason",
+        "Computations told to stop, nobody left to hear them, by reason."};
     if (atomic_exchange(&x->stop, 1))
         return;
-    srv_metrics_event(srv_service_metrics(x->http->service),
-                      "ftmd_stop_requests_total", "reason", reason);
+    srv_metrics_event(srv_service_metrics(x->http->service), &stops, reason);
 }
 
 /* An exchange whose answer is still to come (a client gone from its event

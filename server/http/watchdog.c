@@ -17,8 +17,10 @@
 
 void srv_deadline_hit(srv_http *h, const char *kind)
 {
-    srv_metrics_event(srv_service_metrics(h->service), "ftmd_deadlines_total",
-                      "kind", kind);
+    static const srv_metrics_family deadlines = {
+        "ftmd_deadlines_total", "kind",
+        "Connections closed for missing a deadline, by kind."};
+    srv_metrics_event(srv_service_metrics(h->service), &deadlines, kind);
 }
 
 void srv_conn_phase(srv_http *h, srv_conn *k, srv_phase p)

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ftmd.h"
 #include "metrics.h"
 #include "support.h"
 
@@ -36,15 +37,29 @@ static void counts_and_buckets_are_rendered(void **state)
     expect_line(text, "ftmd_requests_total{path=\"/design\",status=\"200\"} 2");
     expect_line(text, "ftmd_requests_total{path=\"/design\",status=\"422\"} 1");
     expect_line(text, "ftmd_requests_total{path=\"/response\",status=\"200\"} 1");
+    /* One histogram a path, its buckets cumulative: /design's three
+     * durations fall at 0.0005, 0.0005 and 5; /response's past 30. */
     expect_line(text, "# TYPE ftmd_request_duration_seconds histogram");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"0.0001\"} 0");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"0.0005\"} 2");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"1\"} 2");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"5\"} 3");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"30\"} 3");
-    expect_line(text, "ftmd_request_duration_seconds_bucket{le=\"+Inf\"} 4");
-    expect_line(text, "ftmd_request_duration_seconds_sum 102.0005");
-    expect_line(text, "ftmd_request_duration_seconds_count 4");
+#define DESIGN "ftmd_request_duration_seconds_bucket{path=\"/design\","
+    expect_line(text, DESIGN "le=\"0.0001\"} 0");
+    expect_line(text, DESIGN "le=\"0.0005\"} 2");
+    expect_line(text, DESIGN "le=\"1\"} 2");
+    expect_line(text, DESIGN "le=\"5\"} 3");
+    expect_line(text, DESIGN "le=\"30\"} 3");
+    expect_line(text, DESIGN "le=\"+Inf\"} 3");
+    expect_line(text,
+                "ftmd_request_duration_seconds_sum{path=\"/design\"} 2.0005");
+    expect_line(text,
+                "ftmd_request_duration_seconds_count{path=\"/design\"} 3");
+#define RESPONSE "ftmd_request_duration_seconds_bucket{path=\"/response\","
+    expect_line(text, RESPONSE "le=\"30\"} 0");
+    expect_line(text, RESPONSE "le=\"+Inf\"} 1");
+    expect_line(text,
+                "ftmd_request_duration_seconds_sum{path=\"/response\"} 100");
+    expect_line(text,
+                "ftmd_request_duration_seconds_count{path=\"/response\"} 1");
+    expect_line(text, "ftmd_build_info{version=\"" FTMD_VERSION_STRING
+                      "\"} 1");
     expect_line(text, "ftmd_cache_hits_total 0");
     expect_line(text, "ftmd_cache_misses_total 0");
     char bytes[64];
@@ -56,10 +71,45 @@ static void counts_and_buckets_are_rendered(void **state)
     srv_metrics_destroy(&m);
 }
 
+/* Every family of events has its HELP and TYPE once, before its samples
+ * (promtool refuses a family without HELP); none before its first event. */
+static void event_families_have_help(void **state)
+{
+    (void)state;
+    static const srv_metrics_family a = {"ftmd_a_total", "reason", "As."},
+                                    b = {"ftmd_b_total", "kind", "Bs."};
+    srv_metrics m;
+    assert_int_equal(srv_metrics_init(&m), 0);
+    char *text = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&text, &n);
+    srv_metrics_render_events(&m, f);
+    fclose(f);
+    assert_int_equal(n, 0);
+    free(text);
+    srv_metrics_event(&m, &a, "x");
+    srv_metrics_event(&m, &b, "y");
+    srv_metrics_event(&m, &a, "z");
+    srv_metrics_event(&m, &a, "x");
+    f = open_memstream(&text, &n);
+    srv_metrics_render_events(&m, f);
+    fclose(f);
+    assert_string_equal(text, "# HELP ftmd_a_total As.\n"
+                              "# TYPE ftmd_a_total counter\n"
+                              "ftmd_a_total{reason=\"x\"} 2\n"
+                              "ftmd_a_total{reason=\"z\"} 1\n"
+                              "# HELP ftmd_b_total Bs.\n"
+                              "# TYPE ftmd_b_total counter\n"
+                              "ftmd_b_total{kind=\"y\"} 1\n");
+    free(text);
+    srv_metrics_destroy(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(counts_and_buckets_are_rendered),
+        cmocka_unit_test(event_families_have_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
