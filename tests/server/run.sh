@@ -140,11 +140,14 @@ check "/metrics is Prometheus text 0.0.4" \
     grep -q '^text/plain; version=0.0.4' <(header "$TMP/h" Content-Type)
 check "/metrics counts requests by path and status" \
     grep -q '^ftmd_requests_total{path="/design",status="422"} 1$' "$TMP/m"
-check "/metrics has the duration histogram" \
-    grep -q '^ftmd_request_duration_seconds_bucket{le="+Inf"} [1-9]' "$TMP/m"
+check "/metrics has the duration histogram of /design" \
+    grep -q '^ftmd_request_duration_seconds_bucket{path="/design",le="+Inf"} [1-9]' "$TMP/m"
 check "/metrics has the cache misses" grep -q '^ftmd_cache_misses_total [1-9]' "$TMP/m"
-check "the access log has method, path, status, bytes, microseconds" \
-    grep -Eq '^POST /design 200 [0-9]+ [0-9]+$' "$TMP/log"
+check "the access log has method, path, status, bytes, microseconds, request id" \
+    grep -Eq '^POST /design 200 [0-9]+ [0-9]+ [0-9a-f]{16}-[0-9a-f]+$' "$TMP/log"
+c -o /dev/null -H 'X-Request-Id: plain-1' "$URL/readyz"
+for _ in $(seq 100); do grep -q ' plain-1$' "$TMP/log" && break; sleep 0.05; done
+check "  the request id it was sent" grep -Eq '^GET /readyz 200 [0-9]+ [0-9]+ plain-1$' "$TMP/log"
 
 # ------------------------------------------------------------ event stream
 # Accept: text/event-stream (issue 12 item 6; the format of the WHATWG HTML
@@ -303,6 +306,9 @@ check "the request in flight is answered 200" \
 check "with the CLI's answer" cmp -s "$TMP/cli" <(sed '1,/^$/d' "$TMP/inflight")
 wait_exit
 check "the drained server exits 0" test "$RC" -eq 0
+
+# shellcheck source=tests/server/ops.sh
+. tests/server/ops.sh
 
 echo
 summary
