@@ -39,6 +39,12 @@ done
 check "an out-of-range --port is a usage error (exit 2)" test $? -eq 2
 FTMD_THREADS=zero "$SERVER" >/dev/null 2>&1
 check "a bad FTMD_THREADS is a usage error (exit 2)" test $? -eq 2
+# The man pages against the options and endpoints (tests/server/man_pages.py).
+python3 tests/server/man_pages.py "$BUILD" >"$TMP/man" 2>&1
+cat "$TMP/man"
+passed=$((passed + $(grep -c '^ok - ' "$TMP/man")))
+failed=$((failed + $(grep -c '^not ok - ' "$TMP/man")))
+check "the man page checks ran" grep -q "renders with no groff warning" "$TMP/man"
 
 start_server || bail "the server starts and prints its port"
 ok "the server starts on a free port ($PORT) and prints it"
