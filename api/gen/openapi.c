@@ -4,7 +4,11 @@
  *   - info.version from ftmd_version();
  *   - the POST paths checked against the api's endpoint list (a path the
  *     api does not serve, or an endpoint without a path, fails);
- *   - the problem types' list from the api's table (fapi_problem_uri);
+ *   - the problem types from the api's table (fapi_problem_kind_of): the
+ *     Problem schema's enum and x-problem-types, GET /problems/{type};
+ *   - each endpoint's 200 headers (ETag, Vary, Cache-Control,
+ *     Content-Encoding) and its text/csv form where the api has one;
+ *   - X-Request-Id on every operation and every response;
  *   - the properties and required list of every request object, from the
  *     api's member table (members.c: kind, default, choices, doc);
  *   - in every schema a request reaches, the range of each number member
@@ -21,6 +25,7 @@
 #include <jansson.h>
 
 #include "api.h"
+#include "csv.h"
 #include "fields.h"
 #include "members.h"
 #include "request.h"
@@ -60,10 +65,11 @@ static void set_range(json_t *prop, const ftmd_range *r)
                             json_real(r->hi));
 }
 
-static json_t *ref_to(const char *schema)
+/* {"$ref": "#/components/KIND/NAME"} */
+static json_t *ref_of(const char *kind, const char *name)
 {
     char ref[128];
-    snprintf(ref, sizeof ref, "#/components/schemas/%s", schema);
+    snprintf(ref, sizeof ref, "#/components/%s/%s", kind, name);
     return json_pack("{ss}", "$ref", ref);
 }
 
@@ -101,8 +107,8 @@ static json_t *property(const fapi_member *m)
                       "enum", choice_list(m->choices));
         break;
     }
-    case FAPI_KIND_OBJECT: p = ref_to(m->schema); break;
-    case FAPI_KIND_FREQUENCIES: p = ref_to("Frequencies"); break;
+    case FAPI_KIND_OBJECT: p = ref_of("schemas", m->schema); break;
+    case FAPI_KIND_FREQUENCIES: p = ref_of("schemas", "Frequencies"); break;
     }
     int numeric = m->kind == FAPI_KIND_NUMBER || m->kind == FAPI_KIND_INTEGER ||
                   m->kind == FAPI_KIND_NUMBER_OR_CHOICE;
@@ -198,6 +204,65 @@ static int check_forms(json_t *doc, const fapi_endpoint *e, json_t *request)
                        e->name);
 }
 
+/* What every endpoint's 200 carries (server/repr/): its caching headers,
+ * and the CSV form of an endpoint that has one (the api's table). */
+static void endpoint_answer(json_t *post, const char *endpoint)
+{
+    json_t *ok = json_object_get(json_object_get(post, "responses"), "200");
+    json_t *headers = json_object();
+    static const char *const names[][2] = {
+        {"ETag", "ETag"},
+        {"Vary", "Vary"},
+        {"Cache-Control", "CacheControl"},
+        {"Content-Encoding", "ContentEncoding"},
+    };
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++)
+        json_object_set_new(headers, names[k][0],
+                            ref_of("headers", names[k][1]));
+    json_object_set_new(ok, "headers", headers);
+    if (fapi_csv_supported(endpoint))
+        json_object_set_new(json_object_get(ok, "content"), "text/csv",
+                            json_pack("{s{ss}}", "schema", "type", "string"));
+}
+
+/* Every operation takes X-Request-Id and every answer echoes it: the
+ * responses of each operation written in place, and those of
+ * components.responses (which the operations' $refs name). */
+static void request_ids(json_t *doc)
+{
+    json_t *item, *op, *rsp;
+    const char *path, *method, *status;
+    json_object_foreach(json_object_get(doc, "paths"), path, item)
+    {
+        json_object_foreach(item, method, op)
+        {
+            json_t *params = json_object_get(op, "parameters");
+            if (!params)
+                json_object_set_new(op, "parameters", params = json_array());
+            json_array_append_new(params, ref_of("parameters", "RequestId"));
+            json_object_foreach(json_object_get(op, "responses"), status, rsp)
+            {
+                if (json_object_get(rsp, "$ref"))
+                    continue;
+                if (!json_object_get(rsp, "headers"))
+                    json_object_set_new(rsp, "headers", json_object());
+                json_object_set_new(json_object_get(rsp, "headers"),
+                                    "X-Request-Id",
+                                    ref_of("headers", "RequestId"));
+            }
+        }
+    }
+    json_object_foreach(
+        json_object_get(json_object_get(doc, "components"), "responses"),
+        status, rsp)
+    {
+        if (!json_object_get(rsp, "headers"))
+            json_object_set_new(rsp, "headers", json_object());
+        json_object_set_new(json_object_get(rsp, "headers"), "X-Request-Id",
+                            ref_of("headers", "RequestId"));
+    }
+}
+
 /* Checks the POST paths against the endpoints and completes their request
  * schemas. */
 static int complete_paths(json_t *doc)
@@ -219,8 +284,11 @@ static int complete_paths(json_t *doc)
         while (i < fapi_endpoint_count() &&
                strcmp(path + 1, fapi_endpoint_name(i)))
             i++;
+        if (i == fapi_endpoint_count() && !strcmp(path, "/batch"))
+            continue; /* the lines of api/batch_line.h: NDJSON, by hand */
         if (i == fapi_endpoint_count())
             return fail("the api has no endpoint for POST", path);
+        endpoint_answer(post, fapi_endpoint_name(i));
         json_t *request = json_object_get(
             json_object_get(
                 json_object_get(json_object_get(post, "requestBody"),
@@ -257,6 +325,20 @@ static void problem_types(json_t *doc)
         "type");
     json_object_set_new(type, "enum", types);
     json_object_set_new(type, "x-problem-types", kinds);
+    /* GET /problems/{type}: the same types, by their last segment. */
+    json_t *names = json_array();
+    for (int t = 0; t < FAPI_PROBLEM_TYPES; t++)
+        json_array_append_new(
+            names, json_string(strrchr(fapi_problem_uri(t), '/') + 1));
+    json_t *param = json_array_get(
+        json_object_get(
+            json_object_get(
+                json_object_get(json_object_get(doc, "paths"),
+                                "/problems/{type}"),
+                "get"),
+            "parameters"),
+        0);
+    json_object_set_new(json_object_get(param, "schema"), "enum", names);
 }
 
 int main(int argc, char **argv)
@@ -275,6 +357,7 @@ int main(int argc, char **argv)
                         json_string(ftmd_version()));
     problem_types(doc);
     int rc = members_to_schemas(doc) ? -1 : complete_paths(doc);
+    request_ids(doc);
     if (rc == 0 && (json_dumpf(doc, stdout,
                                JSON_INDENT(1) | JSON_ENSURE_ASCII |
                                    JSON_REAL_PRECISION(12)) ||

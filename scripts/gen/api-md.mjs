@@ -157,7 +157,7 @@ const proseMembers = (text) => {
 };
 
 for (const [path, item] of Object.entries(doc.paths)) {
-  if (!item.post) continue;
+  if (!item.post?.requestBody.content["application/json"]) continue; // /batch: "Batches"
   const endpoint = path.slice(1);
   const text = section(endpoint);
   check(text !== null, `${endpoint}: api.md has a section "## ${endpoint}"`);

@@ -41,4 +41,33 @@ refused "a request schema other than the endpoint's forms" \
         {"$ref": "#/components/schemas/DesignParameters"}'
 # and every object of the member table must have its schema.
 refused "a request object without a template schema" 'del(.components.schemas.ForceRange)'
+
+# What the transport adds is described (issue 24): has NAME JQ-PREDICATE on
+# the generated document.
+has() {
+    if jq -e "$2" "$TMP/openapi.json" >/dev/null; then ok "$1"; else not_ok "$1"; fi
+}
+# The CSV endpoints, as the CLI's refusal of --csv elsewhere names them.
+csv_list=$("$BUILD/ftmd" design --csv </dev/null 2>&1 |
+    sed -n 's/^ftmd: --csv is for //p' | sed 's/ and /, /; s/, / /g')
+check "the CLI names the CSV endpoints ($csv_list)" test -n "$csv_list"
+for e in $csv_list; do
+    has "POST /$e answers text/csv" ".paths[\"/$e\"].post.responses[\"200\"].content[\"text/csv\"]"
+done
+has "only those answer text/csv" \
+    "[.paths | to_entries[] | select(.value.post.responses[\"200\"].content[\"text/csv\"]) | .key] | length == $(echo "$csv_list" | wc -w)"
+has "every endpoint answers text/event-stream" \
+    '[.paths | to_entries[] | select(.key != "/batch") | .value.post // empty | .responses["200"].content["text/event-stream"]] | all'
+has "every endpoint's 200 has ETag, Vary, Cache-Control and Content-Encoding (gzip)" \
+    '[.paths[] | .post // empty | select(.operationId != "batch") | .responses["200"].headers | has("ETag") and has("Vary") and has("Cache-Control") and has("Content-Encoding")] | all'
+has "POST /batch takes and answers application/x-ndjson" \
+    '.paths["/batch"].post | (.requestBody.content["application/x-ndjson"] and .responses["200"].content["application/x-ndjson"])'
+has "the GET files (/, /openapi.json, /problems/{type}) take If-None-Match and answer 304" \
+    '[.paths["/", "/openapi.json", "/problems/{type}"].get | (.responses["304"] != null) and any(.parameters[]; ."$ref" == "#/components/parameters/IfNoneMatch")] | all'
+has "GET /problems/{type} takes every problem type" \
+    '(.paths["/problems/{type}"].get.parameters[0].schema.enum | map("/problems/" + .)) == .components.schemas.Problem.properties.type.enum'
+has "every operation takes X-Request-Id and every response declares it" \
+    '([.paths[][] | any(.parameters[]; ."$ref" == "#/components/parameters/RequestId")] | all) and
+     ([.paths[][].responses[] | select(has("$ref") | not) | .headers["X-Request-Id"]] | all) and
+     ([.components.responses[] | .headers["X-Request-Id"]] | all)'
 summary

@@ -29,8 +29,8 @@ const check = (schema) => ajv.compile({ $ref: `openapi${schema.$ref}` });
 
 for (const [path, item] of Object.entries(doc.paths)) {
   const op = item.post;
-  if (!op) continue;
-  const body = op.requestBody.content["application/json"];
+  const body = op?.requestBody.content["application/json"];
+  if (!body) continue; // /batch: NDJSON, tests/batch
   const answer = op.responses["200"].content["application/json"].schema;
   const requestValid = check(body.schema), answerValid = check(answer);
   for (const [name, example] of Object.entries(body.examples ?? {})) {
@@ -50,5 +50,25 @@ for (const [path, item] of Object.entries(doc.paths)) {
     report(fits, `${what} answer fits the documented 200 schema`);
     if (!fits) console.log(JSON.stringify(answerValid.errors ?? text).slice(0, 2000));
   }
+}
+// The GET paths answer as documented: a status the operation lists, and
+// X-Request-Id, which every response of the document declares; each path
+// parameter's every value (the problem types) resolves.
+const declared = (r) => (r.$ref ? doc.components.responses[r.$ref.split("/").pop()] : r)
+  .headers?.["X-Request-Id"] !== undefined;
+for (const [path, item] of Object.entries(doc.paths)) {
+  for (const [method, op] of Object.entries(item)) {
+    report(Object.values(op.responses).every(declared), `${method.toUpperCase()} ${path}: every response declares X-Request-Id`);
+  }
+  if (!item.get) continue;
+  const param = (item.get.parameters ?? []).find((p) => p.in === "path");
+  const urls = param ? param.schema.enum.map((v) => path.replace(`{${param.name}}`, v)) : [path];
+  const bad = [];
+  for (const url of urls) {
+    const res = await fetch(`${base}${url}`, { signal: AbortSignal.timeout(10000) });
+    await res.arrayBuffer();
+    if (!(String(res.status) in item.get.responses) || !res.headers.get("x-request-id")) bad.push(`${url} ${res.status}`);
+  }
+  report(bad.length === 0, `GET ${path} (${urls.length} URL(s)): a documented status, with X-Request-Id ${bad.join(", ")}`);
 }
 process.exit(failed ? 1 : 0);
