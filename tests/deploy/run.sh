@@ -5,8 +5,9 @@
 # instances on loopback ports.  Shows the same bytes as a direct request, a
 # cache hit for an answer another instance computed, every request answered
 # after one instance is killed, a retry past an upstream answering 503;
-# then checks deploy/k8s/*.yaml (python3-yaml)
-# against the README's probes and limits.
+# then checks deploy/k8s/*.yaml offline (python3-yaml; tests/deploy/check_k8s.py
+# says what: required keys, Pod Security "restricted", the study Job's shard
+# script run here) and against the README's probes and limits.
 # Usage: tests/deploy/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
@@ -47,6 +48,8 @@ configure() {
         -e "s|/var/cache/nginx/ftmd|$ng/cache|" deploy/nginx/ftmd.conf >"$ng/ftmd.conf"
 }
 configure "$A_PORT" "$B_PORT"
+check "the upstream sends each request to the instance with the fewest (least_conn)" \
+    grep -Eq '^    least_conn;' <(sed -n '/^upstream ftmd {/,/^}/p' deploy/nginx/ftmd.conf)
 check "the test's copy differs from deploy/nginx/ftmd.conf only in ports and paths" \
     test "$(diff deploy/nginx/ftmd.conf "$ng/ftmd.conf" | grep -c '^>')" -eq 3
 
@@ -216,7 +219,8 @@ kill "$STUB_PID"
 wait "$STUB_PID" 2>/dev/null
 
 # ------------------------------------------------------------ kubernetes
-"$PY" tests/deploy/check_k8s.py deploy/k8s README.md --url "${!other_url}" >"$TMP/k8s.out" 2>&1
+"$PY" tests/deploy/check_k8s.py deploy/k8s README.md --url "${!other_url}" --cli "$CLI" \
+    >"$TMP/k8s.out" 2>&1
 k8s_rc=$?
 cat "$TMP/k8s.out"
 counts=$(tail -1 "$TMP/k8s.out")
