@@ -1,6 +1,6 @@
 # shellcheck shell=bash
 # Operations conventions (issue 24, item 6), sourced by tests/server/run.sh
-# with its harness (c, status, header, metric, check): the new options'
+# with its harness (c, status, header, metric, part, check): the new options'
 # refusals, X-Request-Id on every kind of answer, the JSON access log,
 # CORS (curl here; a real browser in tests/server/cors.mjs), promtool on
 # /metrics before and after requests and a cancellation, GET /problems/<type>.
@@ -128,11 +128,7 @@ check "a preflight of an unknown path is 404" test "$(preflight "$ORIGIN" /nope)
 check "OPTIONS that is no preflight keeps its 405" \
     test "$(status "$URL/design" -X OPTIONS)" = 405
 if [ -x /usr/bin/chromium ] && [ -d node_modules/playwright-core ]; then
-    timeout 300 node tests/server/cors.mjs "$BUILD" >"$TMP/cors" 2>&1
-    cat "$TMP/cors"
-    passed=$((passed + $(grep -c '^ok - ' "$TMP/cors")))
-    failed=$((failed + $(grep -c '^not ok - ' "$TMP/cors")))
-    check "the browser's CORS checks ran" grep -q 'unlisted origin cannot' "$TMP/cors"
+    part "browser's CORS" 'unlisted origin cannot' timeout 300 node tests/server/cors.mjs "$BUILD"
 else
     not_ok "chromium or playwright-core is absent: CORS untested in a browser (scripts/install-deps, npm ci)"
 fi

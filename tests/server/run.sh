@@ -16,6 +16,17 @@ c() { curl -s --max-time 30 "$@"; }
 status() { local u=$1; shift; c -o /dev/null -w '%{http_code}' "$@" "$u"; }
 
 metric() { c "$URL/metrics" | sed -n "s/^$1 //p"; }
+# part NAME MARKER COMMAND...: a part in another language whose "ok - " and
+# "not ok - " lines count here, and which must print MARKER (it ran).
+part() {
+    local name=$1 marker=$2
+    shift 2
+    "$@" >"$TMP/part" 2>&1
+    cat "$TMP/part"
+    passed=$((passed + $(grep -c '^ok - ' "$TMP/part")))
+    failed=$((failed + $(grep -c '^not ok - ' "$TMP/part")))
+    check "the $name checks ran" grep -q "$marker" "$TMP/part"
+}
 header() { tr -d '\r' <"$1" | sed -n "s/^$2: //Ip" | head -1; }
 
 # endpoint_of FILE: the endpoint an example is for (design-physical.json ->
@@ -40,11 +51,7 @@ check "an out-of-range --port is a usage error (exit 2)" test $? -eq 2
 FTMD_THREADS=zero "$SERVER" >/dev/null 2>&1
 check "a bad FTMD_THREADS is a usage error (exit 2)" test $? -eq 2
 # The man pages against the options and endpoints (tests/server/man_pages.py).
-python3 tests/server/man_pages.py "$BUILD" >"$TMP/man" 2>&1
-cat "$TMP/man"
-passed=$((passed + $(grep -c '^ok - ' "$TMP/man")))
-failed=$((failed + $(grep -c '^not ok - ' "$TMP/man")))
-check "the man page checks ran" grep -q "renders with no groff warning" "$TMP/man"
+part "man page" "renders with no groff warning" python3 tests/server/man_pages.py "$BUILD"
 
 start_server || bail "the server starts and prints its port"
 ok "the server starts on a free port ($PORT) and prints it"
@@ -209,11 +216,7 @@ if command -v node >/dev/null; then
     if [ ! -d node_modules/@seriousme/openapi-schema-validator ]; then
         npm ci --no-audit --no-fund >"$TMP/npm" 2>&1 || cat "$TMP/npm"
     fi
-    node tests/server/openapi.mjs "$URL" >"$TMP/oa" 2>&1
-    cat "$TMP/oa"
-    passed=$((passed + $(grep -c '^ok - ' "$TMP/oa")))
-    failed=$((failed + $(grep -c '^not ok - ' "$TMP/oa")))
-    check "the OpenAPI checks ran and passed" grep -q '^ok - openapi.json is a valid' "$TMP/oa"
+    part OpenAPI '^ok - openapi.json is a valid' node tests/server/openapi.mjs "$URL"
 else
     echo "skip - node is absent: the OpenAPI document is not validated (scripts/install-deps installs nodejs)"
 fi

@@ -16,6 +16,23 @@ static void expect_line(const char *text, const char *line)
         fail_msg("missing line \"%s\" in:\n%s", line, text);
 }
 
+/* A histogram's +Inf bucket and count (both count), and its sum. */
+static void expect_totals(const char *text, const char *path, int count,
+                          const char *sum)
+{
+    char line[160];
+    snprintf(line, sizeof line,
+             "ftmd_request_duration_seconds_bucket{path=\"%s\",le=\"+Inf\"} %d",
+             path, count);
+    expect_line(text, line);
+    snprintf(line, sizeof line,
+             "ftmd_request_duration_seconds_count{path=\"%s\"} %d", path, count);
+    expect_line(text, line);
+    snprintf(line, sizeof line, "ftmd_request_duration_seconds_sum{path=\"%s\"} %s",
+             path, sum);
+    expect_line(text, line);
+}
+
 static void counts_and_buckets_are_rendered(void **state)
 {
     (void)state;
@@ -46,18 +63,10 @@ static void counts_and_buckets_are_rendered(void **state)
     expect_line(text, DESIGN "le=\"1\"} 2");
     expect_line(text, DESIGN "le=\"5\"} 3");
     expect_line(text, DESIGN "le=\"30\"} 3");
-    expect_line(text, DESIGN "le=\"+Inf\"} 3");
-    expect_line(text,
-                "ftmd_request_duration_seconds_sum{path=\"/design\"} 2.0005");
-    expect_line(text,
-                "ftmd_request_duration_seconds_count{path=\"/design\"} 3");
-#define RESPONSE "ftmd_request_duration_seconds_bucket{path=\"/response\","
-    expect_line(text, RESPONSE "le=\"30\"} 0");
-    expect_line(text, RESPONSE "le=\"+Inf\"} 1");
-    expect_line(text,
-                "ftmd_request_duration_seconds_sum{path=\"/response\"} 100");
-    expect_line(text,
-                "ftmd_request_duration_seconds_count{path=\"/response\"} 1");
+    expect_totals(text, "/design", 3, "2.0005");
+    expect_line(text, "ftmd_request_duration_seconds_bucket{path=\"/response\","
+                      "le=\"30\"} 0");
+    expect_totals(text, "/response", 1, "100");
     expect_line(text, "ftmd_build_info{version=\"" FTMD_VERSION_STRING
                       "\"} 1");
     expect_line(text, "ftmd_cache_hits_total 0");
