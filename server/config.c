@@ -132,8 +132,12 @@ static int add_cors_origins(srv_config *c, const char *value,
                         "not an origin: scheme://host[:port], the scheme "
                         "http or https, the host in lower case, no path",
                         from, value);
-        if (c->cors_count == SRV_CORS_ORIGINS)
-            return fail(err, errlen, "more than 16 origins", from, value);
+        if (c->cors_count == SRV_CORS_ORIGINS) {
+            char what[48];
+            snprintf(what, sizeof what, "more than %u origins",
+                     SRV_CORS_ORIGINS);
+            return fail(err, errlen, what, from, value);
+        }
         strcpy(c->cors_origins[c->cors_count++], one);
         p += n;
     }
