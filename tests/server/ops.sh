@@ -79,6 +79,15 @@ timeout 30 cat <&5 | tr -d '\r' >"$TMP/h400"
 exec 5<&-
 check "  on a 400 framing refusal" \
     test "$(head -n 1 "$TMP/h400" | cut -d' ' -f2) $(id_of "$TMP/h400")" = "400 r-400"
+# A target with a quote, a backslash and a byte over 0x7f: its record must
+# still be JSON, the target as the log escapes it (server/log.h: "\" and
+# bytes outside 0x21..0x7e as \xHH).
+exec 5<>"/dev/tcp/127.0.0.1/$PORT"
+printf 'GET /q"uote\\back\xe9 HTTP/1.1\r\nHost: t\r\nX-Request-Id: r-esc\r\nConnection: close\r\n\r\n' >&5
+timeout 30 cat <&5 | tr -d '\r' >"$TMP/hesc"
+exec 5<&-
+check "a target with a quote, a backslash and byte 0xe9 is answered ($(head -n 1 "$TMP/hesc"))" \
+    test "$(id_of "$TMP/hesc")" = r-esc
 generated='^[0-9a-f]{16}-[0-9a-f]+$'
 long=$(printf 'x%.0s' $(seq 129))
 for given in "$long" 'has space' 'quote"d' ''; do
@@ -226,6 +235,7 @@ by_id = {o["request_id"]: o for o in records}
 want = {"abc-123": ("GET", "/healthz", 200, "none"), "r-422": ("POST", "/design", 422, "none"),
         "r-404": ("GET", "/nope", 404, "none"), "r-304": ("GET", "/openapi.json", 304, "none"),
         "r-400": ("POST", "/design", 400, "none"),
+        "r-esc": ("GET", '/q"uote\\x5cback\\xe9', 404, "none"),
         # one request twice: computed, then from the cache
         "cors-listed": ("POST", "/design", 200, "miss"),
         "cors-unlisted": ("POST", "/design", 200, "hit")}
