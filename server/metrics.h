@@ -35,8 +35,9 @@ typedef struct {
     double sum;
 } srv_metrics_histogram;
 
-/* Paths with a histogram of their own; past it, under path "other". */
-#define SRV_METRICS_PATHS 64
+/* Paths with a histogram of their own (routes, assets and problem pages
+ * number about 50); past it, under path "other". */
+#define SRV_METRICS_PATHS 128
 
 /* A family of labelled event counters (refusals by reason, deadlines by
  * kind), defined where it is counted: all static strings. */
