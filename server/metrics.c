@@ -45,10 +45,9 @@ static srv_metrics_histogram *histogram_of(srv_metrics *m, const char *path)
     for (size_t i = 0; i < m->npaths; i++)
         if (strcmp(m->durations[i].path, path) == 0)
             return &m->durations[i];
-    if (m->npaths == SRV_METRICS_PATHS)
-        return strcmp(path, "other") == 0
-                   ? &m->durations[SRV_METRICS_PATHS - 1] /* full even so */
-                   : histogram_of(m, "other");
+    /* The last slot is kept for "other". */
+    if (m->npaths == SRV_METRICS_PATHS - 1 && strcmp(path, "other") != 0)
+        return histogram_of(m, "other");
     srv_metrics_histogram *h = &m->durations[m->npaths++];
     *h = (srv_metrics_histogram){.path = path};
     return h;

@@ -114,11 +114,38 @@ static void event_families_have_help(void **state)
     srv_metrics_destroy(&m);
 }
 
+/* Past SRV_METRICS_PATHS paths, the durations of the rest are counted
+ * under "other" (the label set stays bounded). */
+static void histograms_past_the_bound_go_to_other(void **state)
+{
+    (void)state;
+    static char paths[SRV_METRICS_PATHS + 3][16];
+    srv_metrics m;
+    assert_int_equal(srv_metrics_init(&m), 0);
+    for (int i = 0; i < SRV_METRICS_PATHS + 3; i++) {
+        snprintf(paths[i], sizeof paths[i], "/p%d", i);
+        srv_metrics_observe(&m, paths[i], 200, 0.001);
+    }
+    size_t n;
+    char *text = srv_metrics_render(&m, NULL, &n);
+    assert_non_null(text);
+    /* The first SRV_METRICS_PATHS - 1 paths, then "other" takes the last
+     * slot and the four paths left. */
+    expect_totals(text, "/p0", 1, "0.001");
+    expect_totals(text, "other", 4, "0.004");
+    char past[64];
+    snprintf(past, sizeof past, "path=\"/p%d\",le", SRV_METRICS_PATHS - 1);
+    assert_null(strstr(text, past));
+    free(text);
+    srv_metrics_destroy(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(counts_and_buckets_are_rendered),
         cmocka_unit_test(event_families_have_help),
+        cmocka_unit_test(histograms_past_the_bound_go_to_other),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
