@@ -46,7 +46,7 @@ static srv_metrics_histogram *histogram_of(srv_metrics *m, const char *path)
         if (strcmp(m->durations[i].path, path) == 0)
             return &m->durations[i];
     /* The last slot is kept for "other". */
-    if (m->npaths == SRV_METRICS_PATHS - 1 && strcmp(path, "other") != 0)
+    if (m->npaths >= SRV_METRICS_PATHS - 1 && strcmp(path, "other") != 0)
         return histogram_of(m, "other");
     srv_metrics_histogram *h = &m->durations[m->npaths++];
     *h = (srv_metrics_histogram){.path = path};
