@@ -1,7 +1,7 @@
 /* Origins (cors.h).  Matching is by exact string: a browser sends the
- * serialised origin, lower-case and without a default port's absence
- * undone, so a listed origin must be written the way the browser writes
- * it (srv_cors_origin_valid refuses what it never sends). */
+ * serialised origin, the host in lower case and no port when it is the
+ * scheme's default, so a listed origin must be written that way
+ * (srv_cors_origin_valid refuses the forms a browser never sends). */
 #include <string.h>
 
 #include "cors.h"

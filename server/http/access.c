@@ -185,7 +185,7 @@ enum MHD_Result srv_access_handler(void *cls, struct MHD_Connection *c,
 
 /* The access record, both strings from the client escaped (server/log.h):
  * plain "method target status bytes microseconds request-id", or one JSON
- * object (docs/RELIABILITY.md, "Logs"). */
+ * object (docs/operations.md, "Logs"). */
 static void log_access(const srv_exchange *x, double seconds, int json)
 {
     static const char *const lookups[] = {"none", "hit", "miss"};

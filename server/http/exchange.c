@@ -16,15 +16,11 @@ static void client_of(struct MHD_Connection *c, char *out, size_t size)
     const union MHD_ConnectionInfo *i =
         MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
     const struct sockaddr *a = i ? i->client_addr : NULL;
-    const void *bytes =
-        !a                        ? NULL
-        : a->sa_family == AF_INET ? (const void *)&((const struct sockaddr_in *)
-                                                        (const void *)a)
-                                        ->sin_addr
-        : a->sa_family == AF_INET6
-            ? (const void *)&((const struct sockaddr_in6 *)(const void *)a)
-                  ->sin6_addr
-            : NULL;
+    const void *bytes = NULL;
+    if (a && a->sa_family == AF_INET)
+        bytes = &((const struct sockaddr_in *)(const void *)a)->sin_addr;
+    else if (a && a->sa_family == AF_INET6)
+        bytes = &((const struct sockaddr_in6 *)(const void *)a)->sin6_addr;
     if (!bytes || !inet_ntop(a->sa_family, bytes, out, (socklen_t)size))
         snprintf(out, size, "-");
 }

@@ -107,7 +107,7 @@ enum MHD_Result srv_respond_refusal(struct MHD_Connection *c, srv_exchange *x,
 /* Every answer may differ by Origin once origins are listed; a listed one
  * gets itself allowed, the headers it may read, and for a preflight what
  * it may send.  An unlisted origin gets no CORS header, so its browser
- * withholds the answer (docs/RELIABILITY.md, "Cross-origin calls"). */
+ * withholds the answer (docs/operations.md, "Cross-origin calls"). */
 static void add_cors(struct MHD_Connection *c, const srv_exchange *x,
                      struct MHD_Response *r)
 {
