@@ -140,9 +140,11 @@ static void task_run(srv_job *j, srv_job_event e)
     fapi_context ctx = context_begin(t);
     fapi_request_run(t->parsed, &ctx, &a);
     atomic_fetch_sub(&t->c->computing, 1);
+    static const srv_metrics_family cancelled = {
+        "ftmd_computations_cancelled_total", "endpoint",
+        "Computations stopped before their answer, by endpoint."};
     if (atomic_load(&t->stopped) && a.status != 200)
-        srv_metrics_event(srv_service_metrics(t->s),
-                          "ftmd_computations_cancelled_total", "endpoint",
+        srv_metrics_event(srv_service_metrics(t->s), &cancelled,
                           t->r->endpoint);
     srv_reply_answer(t->s, &t->reply, &a);
     if (t->reply.status == 200) {
@@ -222,9 +224,11 @@ static void task_decode(srv_job *j, srv_job_event e)
         t->reply.status = 200;
         t->reply.content_type = "application/json";
         t->reply.body = hit;
+        t->reply.lookup = SRV_LOOKUP_HIT;
         task_finish(t);
         return;
     }
+    t->reply.lookup = SRV_LOOKUP_MISS;
     task_dispatch(t);
 }
 
@@ -249,6 +253,7 @@ int srv_computation_answer(const srv_route *r, srv_service *s,
         out->status = 200;
         out->content_type = "application/json";
         out->body = hit;
+        out->lookup = SRV_LOOKUP_HIT;
         return 1;
     }
     task *t = calloc(1, sizeof *t);

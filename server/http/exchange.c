@@ -1,4 +1,6 @@
 /* The exchanges (exchange.h). */
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,6 +9,21 @@
 #include "http/transport.h"
 #include "log.h"
 #include "monotonic.h"
+
+/* The numeric address of c's peer, or "-". */
+static void client_of(struct MHD_Connection *c, char *out, size_t size)
+{
+    const union MHD_ConnectionInfo *i =
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+    const struct sockaddr *a = i ? i->client_addr : NULL;
+    const void *bytes = NULL;
+    if (a && a->sa_family == AF_INET)
+        bytes = &((const struct sockaddr_in *)(const void *)a)->sin_addr;
+    else if (a && a->sa_family == AF_INET6)
+        bytes = &((const struct sockaddr_in6 *)(const void *)a)->sin6_addr;
+    if (!bytes || !inet_ntop(a->sa_family, bytes, out, (socklen_t)size))
+        snprintf(out, size, "-");
+}
 
 srv_exchange *srv_exchange_new(srv_http *h, struct MHD_Connection *c,
                                const char *uri)
@@ -25,6 +42,7 @@ srv_exchange *srv_exchange_new(srv_http *h, struct MHD_Connection *c,
         x->conn->x = x;
         pthread_mutex_unlock(&h->lock);
     }
+    client_of(c, x->client, sizeof x->client);
     srv_log_escape(x->target, sizeof x->target, uri, strlen(uri));
     /* The method is judged with the headers. */
     srv_hygiene_start(&x->hygiene, uri);
@@ -51,10 +69,12 @@ int srv_exchange_computing(const srv_exchange *x)
 
 void srv_exchange_stop(srv_exchange *x, const char *reason)
 {
+    static const srv_metrics_family stops = {
+        "ftmd_stop_requests_total", "reason",
+        "Computations told to stop, nobody left to hear them, by reason."};
     if (atomic_exchange(&x->stop, 1))
         return;
-    srv_metrics_event(srv_service_metrics(x->http->service),
-                      "ftmd_stop_requests_total", "reason", reason);
+    srv_metrics_event(srv_service_metrics(x->http->service), &stops, reason);
 }
 
 /* An exchange whose answer is still to come (a client gone from its event
@@ -114,6 +134,7 @@ void srv_exchange_wake(void *arg)
  * of its stream or as its answer. */
 static void settle(srv_exchange *x, srv_reply *rep)
 {
+    x->lookup = rep->lookup;
     if (x->events) {
         srv_events_finish(x->events, rep->status, rep->body);
     } else {

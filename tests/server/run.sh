@@ -16,6 +16,17 @@ c() { curl -s --max-time 30 "$@"; }
 status() { local u=$1; shift; c -o /dev/null -w '%{http_code}' "$@" "$u"; }
 
 metric() { c "$URL/metrics" | sed -n "s/^$1 //p"; }
+# part NAME MARKER COMMAND...: a part in another language whose "ok - " and
+# "not ok - " lines count here, and which must print MARKER (it ran).
+part() {
+    local name=$1 marker=$2
+    shift 2
+    "$@" >"$TMP/part" 2>&1
+    cat "$TMP/part"
+    passed=$((passed + $(grep -c '^ok - ' "$TMP/part")))
+    failed=$((failed + $(grep -c '^not ok - ' "$TMP/part")))
+    check "the $name checks ran" grep -q "$marker" "$TMP/part"
+}
 header() { tr -d '\r' <"$1" | sed -n "s/^$2: //Ip" | head -1; }
 
 # endpoint_of FILE: the endpoint an example is for (design-physical.json ->
@@ -39,6 +50,8 @@ done
 check "an out-of-range --port is a usage error (exit 2)" test $? -eq 2
 FTMD_THREADS=zero "$SERVER" >/dev/null 2>&1
 check "a bad FTMD_THREADS is a usage error (exit 2)" test $? -eq 2
+# The man pages against the options and endpoints (tests/server/man_pages.py).
+part "man page" "renders with no groff warning" python3 tests/server/man_pages.py "$BUILD"
 
 start_server || bail "the server starts and prints its port"
 ok "the server starts on a free port ($PORT) and prints it"
@@ -140,11 +153,14 @@ check "/metrics is Prometheus text 0.0.4" \
     grep -q '^text/plain; version=0.0.4' <(header "$TMP/h" Content-Type)
 check "/metrics counts requests by path and status" \
     grep -q '^ftmd_requests_total{path="/design",status="422"} 1$' "$TMP/m"
-check "/metrics has the duration histogram" \
-    grep -q '^ftmd_request_duration_seconds_bucket{le="+Inf"} [1-9]' "$TMP/m"
+check "/metrics has the duration histogram of /design" \
+    grep -q '^ftmd_request_duration_seconds_bucket{path="/design",le="+Inf"} [1-9]' "$TMP/m"
 check "/metrics has the cache misses" grep -q '^ftmd_cache_misses_total [1-9]' "$TMP/m"
-check "the access log has method, path, status, bytes, microseconds" \
-    grep -Eq '^POST /design 200 [0-9]+ [0-9]+$' "$TMP/log"
+check "the access log has method, path, status, bytes, microseconds, request id" \
+    grep -Eq '^POST /design 200 [0-9]+ [0-9]+ [0-9a-f]{16}-[0-9a-f]+$' "$TMP/log"
+c -o /dev/null -H 'X-Request-Id: plain-1' "$URL/readyz"
+for _ in $(seq 100); do grep -q ' plain-1$' "$TMP/log" && break; sleep 0.05; done
+check "  the request id it was sent" grep -Eq '^GET /readyz 200 [0-9]+ [0-9]+ plain-1$' "$TMP/log"
 
 # ------------------------------------------------------------ event stream
 # Accept: text/event-stream (issue 12 item 6; the format of the WHATWG HTML
@@ -200,11 +216,7 @@ if command -v node >/dev/null; then
     if [ ! -d node_modules/@seriousme/openapi-schema-validator ]; then
         npm ci --no-audit --no-fund >"$TMP/npm" 2>&1 || cat "$TMP/npm"
     fi
-    node tests/server/openapi.mjs "$URL" >"$TMP/oa" 2>&1
-    cat "$TMP/oa"
-    passed=$((passed + $(grep -c '^ok - ' "$TMP/oa")))
-    failed=$((failed + $(grep -c '^not ok - ' "$TMP/oa")))
-    check "the OpenAPI checks ran and passed" grep -q '^ok - openapi.json is a valid' "$TMP/oa"
+    part OpenAPI '^ok - openapi.json is a valid' node tests/server/openapi.mjs "$URL"
 else
     echo "skip - node is absent: the OpenAPI document is not validated (scripts/install-deps installs nodejs)"
 fi
@@ -303,6 +315,9 @@ check "the request in flight is answered 200" \
 check "with the CLI's answer" cmp -s "$TMP/cli" <(sed '1,/^$/d' "$TMP/inflight")
 wait_exit
 check "the drained server exits 0" test "$RC" -eq 0
+
+# shellcheck source=tests/server/ops.sh
+. tests/server/ops.sh
 
 echo
 summary
