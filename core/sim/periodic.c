@@ -34,6 +34,7 @@
 #define PER_TRANSIENT_CHUNK 60  /* periods iterated between Newton attempts */
 #define PER_STABLE_MAX (1 + 1e-6) /* neutral (undamped) motion is stable */
 #define PER_AMP_SETTLED 1e-7    /* amplitude spread over a chunk: settled */
+#define PER_RATE_PERIODS 20     /* periods a wandering motion's rates span */
 
 typedef struct {
     ftmdi_sim_model md;
@@ -291,15 +292,21 @@ static int transient(shooter *sh, double *x, ftmd_periodic *out)
 }
 
 /* The velocity and acceleration of the answer's period, run again with
- * their extremes tracked. */
-static void orbit_rates(shooter *sh, ftmd_periodic *out)
+ * their extremes tracked.  A motion that is not periodic (micro-slip at the
+ * edge of sticking, converged on its amplitude alone) changes from period to
+ * period, and a short stick phase in one of them makes the acceleration
+ * jump: the largest over PER_RATE_PERIODS periods is answered. */
+static void orbit_rates(shooter *sh, int periodic, ftmd_periodic *out)
 {
     ftmdi_orbit o = {.dp = NULL};
     memcpy(o.x, sh->orbit.from, sizeof o.x);
     sh->md.track_rates = 1;
-    ftmdi_sim_period(&sh->md, &o);
-    out->velocity = o.velocity;
-    out->acceleration = o.acceleration;
+    out->velocity = out->acceleration = 0;
+    for (int k = 0; k < (periodic ? 1 : PER_RATE_PERIODS); k++) {
+        ftmdi_sim_period(&sh->md, &o);
+        out->velocity = fmax(out->velocity, o.velocity);
+        out->acceleration = fmax(out->acceleration, o.acceleration);
+    }
 }
 
 ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
@@ -341,7 +348,7 @@ ftmd_status ftmdi_periodic_solve(const ftmd_system *s, double omega,
                          "the response diverged at omega = %g", omega);
     out->velocity = out->acceleration = 0;
     if (rates)
-        orbit_rates(&sh, out);
+        orbit_rates(&sh, ok == 1, out);
     if (hint) {
         memcpy(hint->x, x, sizeof x);
         hint->have = ok == 1;

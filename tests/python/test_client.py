@@ -253,7 +253,9 @@ class Methods(unittest.TestCase):
 
     def test_every_endpoint_has_a_method_with_every_member(self):
         import inspect
-        endpoints = [p[1:] for p, item in self.doc["paths"].items() if "post" in item]
+        # /batch takes NDJSON lines of the others, not members (Client.batch)
+        endpoints = [p[1:] for p, item in self.doc["paths"].items()
+                     if "post" in item and p != "/batch"]
         from ftmd_client.client import ENDPOINTS
         self.assertEqual(sorted(endpoints), sorted(ENDPOINTS))
         for endpoint in endpoints:
