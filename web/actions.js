@@ -3,10 +3,10 @@
  * store's state and has a view draw it.  A card's key says when the form
  * no longer matches it (store.js). */
 import {parseNumber} from './format.js';
-import {appliedRequest, designSystem, model, shown, stillApplied} from './model.js';
+import {appliedRequest, designSystem, forceRange, model, shown, stillApplied} from './model.js';
 import * as store from './store.js';
 import {view} from './units.js';
-import {$, busy, showStale} from './view-cards.js';
+import {$, busy, say, sayStale, showStale} from './view-cards.js';
 import {clearErrors, markField, showError, showLocalErrors} from './view-errors.js';
 import {readValues, saveUrl, showDerived, si} from './view-form.js';
 import {remove} from './view-plots.js';
@@ -21,12 +21,14 @@ export const current = () => model(readValues());
 
 export function markStale() {
     const m = current();
-    for (const name of store.CARDS) showStale(name, store.isStale(name, m));
+    const stale = store.CARDS.filter((name) => store.isStale(name, m));
+    for (const name of store.CARDS) showStale(name, stale.includes(name));
+    sayStale(stale);
 }
 function fresh(name, m) { store.setFresh(name, m); markStale(); }
 export const keepUrl = () => saveUrl(state.atUser, state.designs && state.designs.kind, state.pins);
-const setStatus = (text) => { $('status').textContent = text; };
-const REFUSED = 'Refused: see the marked field. The cards still show the last computation, marked out of date.';
+const setStatus = (text) => say('response', text);
+const REFUSED = 'Response refused: see the marked field. The cards still show the last computation, marked out of date.';
 
 /* The response and the time history again (the acceleration box). */
 export function renderMotion() {
@@ -64,7 +66,7 @@ export async function compute(values = readValues(), follow = true) {
     const run = ++computeRun;
     $('compute').disabled = true;
     busy(['response', 'mulim'], true);
-    setStatus('Computing…');
+    setStatus('Response computing…');
     try {
         const a = await store.response(m);
         if (run !== computeRun) return null;
@@ -76,7 +78,8 @@ export async function compute(values = readValues(), follow = true) {
         const notes = [];
         if (a.ambiguous) notes.push(`${a.ambiguous.length} frequencies with two slip roots (check with time domain)`);
         if (a.converged && a.converged.includes(false)) notes.push('some frequencies did not converge');
-        setStatus(`${a.omega.length} points, ${a.method} method.` + (notes.length ? ' ' + notes.join('; ') + '.' : ''));
+        setStatus(`Response: ${a.omega.length} points, ${a.method} method (${m.si ? 'SI' : 'nondimensional'}).` +
+                  (notes.length ? ' ' + notes.join('; ') + '.' : ''));
         keepUrl();
         if (follow) {
             if (!state.atUser) $('sim-at').value = shown(Number(view(m.si, a).of(a.peak, 'omega').toPrecision(6)));
@@ -85,7 +88,7 @@ export async function compute(values = readValues(), follow = true) {
         return a;
     } catch (e) {
         setStatus(REFUSED);
-        showError(e, [$('system-form')], $('system-error'));
+        showError(e, [$('system-form')], $('system-error'), m);
         return null;
     } finally {
         if (run === computeRun) {
@@ -141,7 +144,7 @@ export async function simulate(values = readValues()) {
          * there is a matter of the frequency. */
         if (e.problem && e.problem.field === '/periods')
             markField($('sim-at'), 'too many integration steps for the server at this frequency: choose a higher one');
-        else showError(e, [$('sim-form'), $('system-form')], $('sim-error'));
+        else showError(e, [$('sim-form'), $('system-form')], $('sim-error'), m);
     } finally {
         if (run === simRun) { busy(['sim'], false); $('simulate').disabled = false; }
     }
@@ -156,9 +159,9 @@ export async function robustness(m, values, source) {
     busy(['robust'], true);
     try {
         const src = source || (await store.convert(m)).answer;
-        /* a robust design applied is studied over its own force range */
-        const range = (stillApplied(src.system, state.appliedDesign) || {}).range;
-        const study = await store.robustnessStudy(src, range && Math.max(range.to, 1 / range.from, 1));
+        /* over the force range of the robust design applied, else of the form */
+        const range = (stillApplied(src.system, state.appliedDesign) || {}).range || m.forceRange;
+        const study = await store.robustnessStudy(src, range);
         if (run !== robustRun) return;
         state.robust = {study, source: src, model: m, values};
         renderRobust(state.robust, state.appliedDesign, si());
@@ -183,8 +186,7 @@ function applyDesign(d, name) {
     if (!v) return null;
     state.applied = name;
     /* the force range (fractions of the design force) it was designed for */
-    const range = d.robustness && ds.values['des-robust'] &&
-        {from: parseNumber(ds.values['des-range-from']) / 100, to: parseNumber(ds.values['des-range-to']) / 100};
+    const range = d.robustness && forceRange(ds.values);
     state.appliedDesign = {system: designSystem(d, ds.first), robustness: d.robustness, range};
     /* six digits: a relative change of 1e-6 moves no peak visibly */
     const set = (id, val) => { $(id).value = String(Number(val.toPrecision(6))); };
@@ -202,7 +204,13 @@ function applyDesign(d, name) {
     }
     showDerived(current());
     markStale();
-    return compute().then(() => $('h-response').scrollIntoView());
+    return compute().then((a) => {
+        /* focus follows the keyboard user to what changed, and is told */
+        $('h-response').focus();
+        const what = a ? `Applied the ${name} design.` : `The ${name} design was refused: see the marked field.`;
+        $('announce').textContent = a ? `${what} ${$('peak').textContent}` : what;
+        say('apply', what);
+    });
 }
 
 /* Pins the system REQUEST under LABEL, with the exact peak of its design

@@ -20,7 +20,7 @@ import {clearErrors} from './view-errors.js';
 import {loadPins, loadUrl, readValues, setRobust, setUnits, showDerived, si, syncMass, writeValues} from './view-form.js';
 import {followWidth, plots, redrawAmplitudes, renderDataTable} from './view-plots.js';
 import {buildReport} from './view-report.js';
-import {compareCsv, designsCsv, png, responseCsv} from './view-export.js';
+import {compareCsv, designsCsv, png, responseCsv, simCsv} from './view-export.js';
 
 const {state} = store;
 
@@ -114,6 +114,7 @@ async function start() {
     on('accel', 'change', () => { renderMotion(); keepUrl(); });
     on('csv', 'click', () => responseCsv(state, si()));
     on('designs-csv', 'click', () => designsCsv(state, si()));
+    on('sim-csv', 'click', () => simCsv(state, si()));
     on('compare-csv', 'click', () => compareCsv(state, si()));
     on('exact-check', 'click', exactCheck);
     on('widen', 'click', widen);

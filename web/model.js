@@ -12,7 +12,7 @@ export const CRITERIA = {
     'equal-resonance': {name: 'equal resonance', body: () => ({criterion: 'equal-resonance'})},
     'minmax': {name: 'min-max', body: (xi2) => ({criterion: 'minmax', xi2})},
     'exact-minmax': {name: 'exact min-max', body: (xi2) => ({criterion: 'exact-minmax', xi2})},
-    'hybrid': {name: 'hybrid (ξ2 optimised)', body: () => ({criterion: 'exact-minmax', xi2: 'optimize'})},
+    'hybrid': {name: 'hybrid (damping optimised)', body: () => ({criterion: 'exact-minmax', xi2: 'optimize'})},
 };
 const BOXES = {design: ['des-c-er', 'des-c-mm', 'des-c-ex', 'des-c-hy'], inverse: ['inv-c-er', 'inv-c-mm', 'inv-c-ex']};
 
@@ -121,7 +121,7 @@ export function model(v) {
     const errors = [];
     questions(v, errors);
     const points = sent(v.points);
-    const base = {errors, method: v.method};
+    const base = {errors, method: v.method, values: v};
     let m;
     if (!v['units-si']) {
         const range = {from: sent(v['nd-from']), to: sent(v['nd-to']), points};
@@ -138,7 +138,15 @@ export function model(v) {
                                  ratios: {r: n.m2 / n.m1, omega_a: n.f2 / n.f1}});
     }
     m.designs = {design: designRuns('design', v, m), inverse: designRuns('inverse', v, m)};
+    m.forceRange = forceRange(v);
     return m;
+}
+
+/* The force range of a robust design, as fractions of the design force;
+ * null unless asked for and both ends are numbers. */
+export function forceRange(v) {
+    const from = parseNumber(v['des-range-from']) / 100, to = parseNumber(v['des-range-to']) / 100;
+    return v['des-robust'] && from > 0 && to >= from ? {from, to} : null;
 }
 
 /* A design panel's criteria and the request of each. */

@@ -30,7 +30,7 @@ const keys = {
     sim: (m) => roundAll({request: m.request, at: m.atRequest}),
     designs: (m) => (state.designs ? designKey(state.designs.kind, m) : null),
     compare: (m) => roundAll({range: m.rangeRequest, pins: state.pins.map((p) => p.request)}),
-    robust: (m) => roundAll({request: m.request}),
+    robust: (m) => roundAll({request: m.request, range: m.forceRange}),
 };
 keys.mulim = keys.response;
 const designKey = (kind, m) => roundAll({kind, runs: m.designs[kind].bodies});
@@ -68,14 +68,23 @@ export const version = () => fetch('/openapi.json').then((r) => r.json()).then((
 
 /* The server's robustness study (POST /robustness) of the system of
  * SOURCE, an answer: SI when it was (its physical echo), else its system.
- * The amplification peak x1 / (F0/k1) at 9 force levels fe/SPREAD ..
- * SPREAD fe (4 unless given) and 9 detunings of ωa within ±10 %;
- * unbounded (null) is Infinity. */
-export async function robustnessStudy(source, spread) {
-    const a = await post('robustness', Object.assign(source.physical ? {physical: source.physical} : {system: source.system},
-                                                     spread ? {force_spread: spread} : {}));
+ * The amplification peak x1 / (F0/k1) at force levels fe/4 .. 4 fe, or
+ * over RANGE ({from, to}, fractions of fe) when given: one study a side
+ * whose spread reaches that end exactly (so that an asymmetric range has
+ * both its ends), the levels outside it left out; and at 9 detunings of
+ * ωa within ±10 %.  Unbounded (null) is Infinity. */
+export async function robustnessStudy(source, range) {
+    const sys = source.physical ? {physical: source.physical} : {system: source.system};
+    const spreads = range ? [...new Set([1 / range.from, range.to].filter((x) => x > 1))] : [];
+    const answers = await Promise.all((spreads.length ? spreads : [null]).map((spread) =>
+        post('robustness', Object.assign({}, sys, spread ? {force_spread: spread, levels: 17} : {}))));
     const unbounded = (x) => (x === null ? Infinity : x);
-    return {levels: a.force.fe, force: a.force.amplification.map(unbounded),
-            detunings: a.detuning.change, detune: a.detuning.amplification.map(unbounded),
-            design: (a.force.fe.length - 1) / 2}; /* the middle level is the system sent */
+    const fe = source.system.fe, inside = (l) => !range || (l >= fe * range.from * (1 - 1e-9) && l <= fe * range.to * (1 + 1e-9));
+    const byLevel = new Map();
+    for (const a of answers) a.force.fe.forEach((l, i) => { if (inside(l)) byLevel.set(l, unbounded(a.force.amplification[i])); });
+    const levels = [...byLevel.keys()].sort((x, y) => x - y);
+    const d = answers[0].detuning;
+    return {levels, force: levels.map((l) => byLevel.get(l)), detunings: d.change, detune: d.amplification.map(unbounded),
+            design: levels.indexOf(answers[0].force.fe[(answers[0].force.fe.length - 1) / 2]), /* the middle level is the system sent */
+            detuneDesign: (d.change.length - 1) / 2, range};
 }

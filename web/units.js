@@ -31,7 +31,10 @@ export function unitsOf(a) {
     return {freq: ratio(p.frequency_hz, p.omega), len: ratio(p.x1, p.y1), force: a.physical.normal_force};
 }
 
-const scaled = (x, k) => (x == null ? null : x * k);
+/* A product of two doubles to the 15 digits it carries: no float noise
+ * (1.2000000000000002) in a table or a CSV. */
+export const tidy = (x) => Number(x.toPrecision(15));
+const scaled = (x, k) => (x == null ? null : tidy(x * k));
 
 /* How answer A is shown when the page is in SI (SI true) or not; null when
  * the page is in SI and A, an answer to a nondimensional request, has no SI

@@ -48,3 +48,22 @@ export function headedRow(table, text) {
     tr.appendChild(th);
     return tr;
 }
+
+/* The status line: what ran last of each kind (the response, a design
+ * run, ...), the latest first, then the cards out of date. */
+const said = new Map();
+let staleCards = [];
+export function say(kind, text) {
+    said.delete(kind);
+    said.set(kind, text);
+    statusLine();
+}
+export function sayStale(names) {
+    staleCards = names.map((n) => $('h-' + n).textContent);
+    statusLine();
+}
+function statusLine() {
+    const parts = [...said.values()].reverse();
+    if (staleCards.length) parts.push(`Out of date (the inputs changed): ${staleCards.join(', ')}.`);
+    $('status').textContent = parts.join(' ');
+}

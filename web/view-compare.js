@@ -1,6 +1,6 @@
 /* The pinned designs side by side: a table and the overlay of their
  * primary responses, each read from its own /response answer. */
-import {view} from './units.js';
+import {tidy, view} from './units.js';
 import {$, button, headedRow, setHead} from './view-cards.js';
 import {curveStyle, draw} from './view-plots.js';
 import {cellText} from './view-designs.js';
@@ -14,7 +14,7 @@ const COLUMNS = [
     ['largest stroke (equiv.)', (a, v) => [Math.max(...v.of(a, 'stroke')), v.u.len]],
     ['mass m2', (a, v) => (v.si ? [a.physical.m2, 'kg'] : [a.system.r, ''])],
     ['f2', (a, v) => (v.si ? [v.freq(a.system.omega_a), 'Hz'] : [a.system.omega_a, ''])],
-    ['ζ2', (a, v) => (v.si ? [a.system.xi2 * 100, '%'] : [a.system.xi2, ''])],
+    ['ζ2', (a, v) => (v.si ? [tidy(a.system.xi2 * 100), '%'] : [a.system.xi2, ''])],
     ['slip force μN', (a, v) => [v.force(a.system.mu), v.u.force]],
     ['k2', (a, v) => [v.si ? a.physical.k2 : null, 'N/m'], true],
     ['c2', (a, v) => [v.si ? a.physical.c2 : null, 'N s/m'], true],

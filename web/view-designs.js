@@ -1,7 +1,7 @@
 /* The designs card: the table of a design or inverse design run (one row a
  * criterion, then the viscous baseline), and its designs' curves. */
 import {eng} from './format.js';
-import {view} from './units.js';
+import {tidy, view} from './units.js';
 import {$, button, headedRow, setHead} from './view-cards.js';
 import {COLORS, curveStyle, draw} from './view-plots.js';
 
@@ -49,7 +49,8 @@ function verdict(ds, d, v, baseline) {
 
 /* The table's columns, deciding ones first: [name, cell(d, entry)], each
  * cell a raw value with its unit, for the screen, the CSV and the report
- * alike.  STROKE(entry): the largest stroke of its curve, or null. */
+ * alike.  STROKE(entry, method): the largest stroke of its curve by that
+ * method, or null. */
 function columns(ds, v, stroke) {
     const first = ds.first, len = v.u.len;
     const baseline = (ds.entries.find((e) => e.key === 'baseline') || {}).d;
@@ -62,10 +63,11 @@ function columns(ds, v, stroke) {
                    (d) => [worst(d) ? v.len(worst(d).amplification * worst(d).fe) : null, len]],
                   [v.si ? 'worst at force F0' : 'worst at fe', (d) => [worst(d) ? v.force(worst(d).fe) : null, v.u.force]]);
     }
-    cols.push([`largest stroke (${ds.curvesMethod === 'time-domain' ? 'exact' : 'equivalent'})`, (d, e) => [stroke(e), len]]);
+    cols.push(['largest stroke (equivalent)', (d, e) => [stroke(e, 'equivalent'), len]],
+              ['largest stroke (exact)', (d, e) => [stroke(e, 'exact'), len]]);
     if (ds.kind === 'inverse') cols.push([v.si ? 'm2 (kg)' : 'r', (d) => (v.si ? [d.m2, 'kg'] : [d.r, ''])]);
     cols.push([v.si ? 'f2 (Hz)' : 'ωa', (d) => (v.si ? [v.freq(d.omega_a), 'Hz'] : [d.omega_a, ''])],
-              [v.si ? 'ζ2 (%)' : 'ξ2', (d) => (v.si ? [d.xi2 * 100, '%'] : [d.xi2, ''])],
+              [v.si ? 'ζ2 (%)' : 'ξ2', (d) => (v.si ? [tidy(d.xi2 * 100), '%'] : [d.xi2, ''])],
               [v.si ? 'slip force μN' : 'μ', (d) => [v.force(d.mu || 0), v.si ? 'N' : '']]);
     if (v.si) cols.push(['k2', (d) => [d.k2, 'N/m']], ['c2', (d) => [d.c2, 'N s/m']]);
     cols.push([v.si ? 'peak x1, equivalent' : 'peak |Y1|, equivalent', (d) => [v.of(d.peak, 'y1'), len]],
@@ -85,8 +87,8 @@ export function designTable(ds, si) {
     const v = view(si, ds.first);
     if (!v) return null;
     const drawn = ds.entries.filter((e) => e.d);
-    const stroke = (e) => {
-        const a = ds.curves && ds.curves[drawn.indexOf(e)];
+    const stroke = (e, method) => {
+        const a = ds.curves && ds.curves[method] && ds.curves[method][drawn.indexOf(e)];
         const s = a && v.of(a, 'stroke').filter(Number.isFinite);
         return s && s.length ? Math.max(...s) : null;
     };
@@ -145,7 +147,8 @@ export function renderDesigns(ds, si, actions) {
  * them), each design's certified exact peak marked in its colour. */
 export function drawCurves(ds, si) {
     if (!ds.curves) return;
-    const entries = ds.entries.filter((e) => e.d), answers = ds.curves;
+    const entries = ds.entries.filter((e) => e.d);
+    const answers = ds.curves[ds.curvesMethod === 'time-domain' ? 'exact' : 'equivalent'];
     const v = view(si, answers[0]);
     if (!v) return;
     const x = v.of(answers[0], 'omega');

@@ -1,6 +1,7 @@
 /* Refusals next to their field: the API's (a Problem's JSON Pointer
  * `field` names the input) and the page's own. */
 import {parseNumber} from './format.js';
+import {inUserTerms} from './refusals.js';
 import {$} from './view-cards.js';
 
 export function clearErrors(scope) {
@@ -33,7 +34,10 @@ export function inputFor(pointer, scopes) {
 export function markField(input, text) {
     const id = input.id + '-error';
     const old = document.getElementById(id);
-    if (old) { old.textContent += '; ' + text; return; }
+    if (old) {
+        if (!old.textContent.split('; ').includes(text)) old.textContent += '; ' + text;
+        return;
+    }
     const msg = document.createElement('span');
     msg.className = 'field-error';
     msg.id = id;
@@ -56,14 +60,23 @@ function budgetAdvice(p) {
     return {input: $('points'), text: `too much computation for the time-domain method: use at most ${fit} points ` +
             `(or the equivalent method)`};
 }
-/* ERR next to the input its pointer names in SCOPES, else in FALLBACK. */
-export function showError(err, scopes, fallback) {
+/* The input of SCOPES that Problem P of a request made from model M
+ * blames, and the words: the user's (refusals.js) where the page has
+ * them.  XI2: the ξ2 input of the form sent. */
+export function placeProblem(p, scopes, m, xi2) {
+    const said = m && inUserTerms(p, m, xi2);
+    const own = said && said.id && $(said.id);
+    const input = own && !own.disabled ? own : p.field ? inputFor(p.field, scopes) : null;
+    return {input, text: said ? said.text : p.detail || p.title};
+}
+/* ERR of a request made from model M next to the input it blames in
+ * SCOPES, else in FALLBACK. */
+export function showError(err, scopes, fallback, m) {
     if (err.name === 'AbortError') return;
     const p = err.problem || {detail: String(err.message || err)};
     const advice = budgetAdvice(p);
     if (advice) { markField(advice.input, advice.text); return; }
-    const text = p.detail || p.title;
-    const input = p.field ? inputFor(p.field, scopes) : null;
+    const {input, text} = placeProblem(p, scopes, m);
     if (!input) {
         fallback.textContent = text + (p.field ? ' (' + p.field + ')' : '');
         return;

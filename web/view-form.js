@@ -39,6 +39,8 @@ export function setUnits() {
     $('sim-at-label').textContent = on ? 'at f (Hz)' : 'at ω';
     $('des-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
     $('inv-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
+    /* one name a unit system: ξ (the paper's) nondimensional, ζ in SI */
+    for (const el of document.querySelectorAll('.damp')) el.textContent = on ? 'ζ2' : 'ξ2';
     setRobust();
 }
 export function setRobust() {

@@ -21,11 +21,22 @@ export const showValue = (v, unit) => eng(v, unit);
 function plotWidth(el) { return printing ? PRINT_WIDTH : Math.max(240, el.clientWidth); }
 function plotHeight() { return window.innerWidth < 600 ? 240 : 300; }
 
+/* A vertical axis's width from its longest tick label, measured in the
+ * axis's font, so that its title never overlaps its ticks (a phone's
+ * "54.7 mm/s²"); the title has its own room beside (labelSize). */
+const ruler = document.createElement('canvas').getContext('2d');
+function tickRoom(u, values, axisIdx) {
+    const ax = u.axes[axisIdx];
+    if (!values) return 40;
+    ruler.font = ax.font[0];
+    const widest = Math.max(0, ...values.map((v) => ruler.measureText(v == null ? '' : String(v)).width)) / devicePixelRatio;
+    return Math.ceil(ax.ticks.size + ax.gap + widest + 4);
+}
 /* An axis whose ticks carry the unit with a prefix (10 µm, 20 µm) and
  * never repeat. */
 function axis(label, unit, extra) {
     return Object.assign({
-        label, size: window.innerWidth < 600 ? 58 : 76, labelSize: 22,
+        label, size: tickRoom, labelSize: 22,
         values: (u, splits, axisIdx, space, step) => {
             const scale = u.scales[u.axes[axisIdx].scale];
             return scale.distr === 3 ? logTicks(splits, unit) : ticks(splits, step, unit);
@@ -41,7 +52,8 @@ export function draw(name, x, series, data, extra) {
     if (plots[name]) plots[name].destroy();
     const e = extra || {};
     const scales = {x: {time: false}, y: {}};
-    if (e.logX) scales.x.distr = 3;
+    /* a log axis spans the data, not the decades around it */
+    if (e.logX) Object.assign(scales.x, {distr: 3, range: (u, min, max) => [min, max]});
     if (e.amplitude && $('logy').checked) scales.y.distr = 3;
     else if (e.yMax) scales.y.range = (u, min, max) => [Math.min(0, min), Math.min(max, e.yMax)];
     const logY = scales.y.distr === 3;
@@ -99,7 +111,8 @@ export function renderDataTable(name) {
         table.createCaption().textContent = title;
         table.createTHead();
         const body = table.createTBody();
-        setHead(table, [{label: d.x.label, unit: d.x.unit}].concat(d.series).map((s) => s.label + (s.unit ? ` (${s.unit})` : '')));
+        /* the unit once: in the cells, with their prefix (12.3 µm) */
+        setHead(table, [d.x.label].concat(d.series.map((s) => s.label)));
         d.data[0].forEach((xv, i) => {
             const tr = body.insertRow();
             tr.insertCell().textContent = showValue(xv, d.x.unit);
@@ -122,15 +135,23 @@ export function splitByRegime(ys, regime) {
     return {stick, slip};
 }
 
-/* A uPlot hook: a click (not the end of a drag-to-zoom) calls ONPICK with
- * the x under the cursor. */
+/* A uPlot hook: a click calls ONPICK with the x under the cursor once a
+ * double-click (which resets the zoom) can no longer follow; neither the
+ * end of a drag-to-zoom nor a double-click picks.  The plot's data-pick
+ * says how the last click ended: pending, picked or dropped. */
+const DOUBLE_CLICK_MS = 400;
 export function clickPicks(onPick) {
     return (u) => {
-        let down = null;
+        let down = null, timer = null;
+        const box = u.root.parentElement;
         u.over.addEventListener('mousedown', (e) => { down = e.clientX; });
         u.over.addEventListener('click', (e) => {
             if (down === null || Math.abs(e.clientX - down) > 3) return;
-            onPick(u.posToVal(e.clientX - u.over.getBoundingClientRect().left, 'x'));
+            clearTimeout(timer);
+            if (e.detail > 1) { box.dataset.pick = 'dropped'; return; }
+            const at = u.posToVal(e.clientX - u.over.getBoundingClientRect().left, 'x');
+            box.dataset.pick = 'pending';
+            timer = setTimeout(() => { box.dataset.pick = 'picked'; onPick(at); }, DOUBLE_CLICK_MS);
         });
         u.over.style.cursor = 'crosshair';
     };

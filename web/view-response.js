@@ -27,17 +27,24 @@ export function renderResponse(response, exact, si, onPick) {
     const data = [x, v.of(a, 'y2'), v.of(a, 'y1_uncontrolled'), split.stick, split.slip,
                   v.of(a, 'stroke'), v.of(a, 'friction_force')];
     const scales = [{key: 'F', label: 'friction force', unit: v.u.force}];
-    if ($('accel').checked) {
+    const acc = $('accel').checked ? x.map((f, i) => harmonic(v.angular(f), y1[i])) : null;
+    if (acc) {
         series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], width: 2, scale: 'A', unit: v.u.acc});
-        data.push(x.map((f, i) => harmonic(v.angular(f), y1[i])));
+        data.push(acc);
         scales.push({key: 'A', label: 'acceleration', unit: v.u.acc});
     }
     if (exact) {
-        const pts = x.map(() => null), ex = v.of(exact.answer, 'y1');
-        exact.indices.forEach((idx, j) => { pts[idx] = ex[j]; });
+        /* the exact x1 and stroke at the points checked */
+        const at = (name) => {
+            const pts = x.map(() => null), ex = v.of(exact.answer, name);
+            exact.indices.forEach((idx, j) => { pts[idx] = ex[j]; });
+            return pts;
+        };
         series.push({label: `${L(1)} exact (time domain)`, stroke: COLORS.exact, width: 0, unit: v.u.len,
-                     paths: () => null, points: {show: true, size: 7, fill: COLORS.exact}});
-        data.push(pts);
+                     paths: () => null, points: {show: true, size: 7, fill: COLORS.exact}},
+                    {label: 'stroke exact (time domain)', stroke: COLORS.stroke, width: 0, unit: v.u.len,
+                     paths: () => null, points: {show: true, size: 6, fill: '#fff'}});
+        data.push(at('y1'), at('stroke'));
     }
     /* The uncontrolled resonance is ~1/(2 ξ1) times higher: clip it
      * above the curves with the absorber so that those stay readable. */
@@ -48,23 +55,31 @@ export function renderResponse(response, exact, si, onPick) {
     $('peak').textContent = `Peak ${L(1)} = ${showValue(v.of(pk, 'y1'), v.u.len)} at ${v.freqName} = ` +
         `${showValue(v.of(pk, 'omega'), v.u.freq)} (${a.method} method)` +
         (v.si ? `; |Y1| = ${eng(pk.y1, '')}, ω = ${eng(pk.omega, '')}.` : '.') +
-        ` Largest stroke ${showValue(Math.max(...v.of(a, 'stroke')), v.u.len)}` +
-        (v.si ? `; slip force μN = ${showValue(v.force(a.system.mu), 'N')}.` : `; slip force μ = ${eng(a.system.mu, '')}.`);
+        largestStroke(Math.max(...v.of(a, 'stroke')), v) +
+        (v.si ? `; slip force μN = ${showValue(v.force(a.system.mu), 'N')}.` : `; slip force μ = ${eng(a.system.mu, '')}.`) +
+        (acc ? ` Peak acceleration ${showValue(Math.max(...acc), v.u.acc)} (${a.method}, (2π f)² x1).` : '');
     renderExactReadout(response, exact, si);
     rangeGuard(a, v);
     renderMulim(a, v);
 }
 
+/* " Largest stroke S", or that there is none: stuck at every frequency. */
+const largestStroke = (s, v) => (s > 0 ? ` Largest stroke ${showValue(s, v.u.len)} (${v.si ? 'equivalent' : 'equivalent, in x_s'})`
+                                        : ' No stroke: the absorber sticks at every frequency of the range');
+
 function renderExactReadout(response, exact, si) {
     if (!exact || !response) { $('exact-readout').textContent = ''; return; }
     const a = response.answer, ex = exact.answer, v = view(si, ex);
     if (!v) return;
-    const diff = (ex.peak.y1 / a.peak.y1 - 1) * 100;
+    const signed = (x, y) => { const d = (x / y - 1) * 100; return `${d >= 0 ? '+' : ''}${d.toFixed(1)} %`; };
     const bad = ex.converged.filter((c) => !c).length;
+    /* the stroke compared at the same points (the equivalent one at them) */
+    const strokeEx = Math.max(...v.of(ex, 'stroke')), strokeEq = Math.max(...exact.indices.map((i) => v.of(a, 'stroke')[i]));
     $('exact-readout').textContent = `Exact check (time domain, ${exact.indices.length} points): largest sampled ` +
         `${v.lenName(1)} = ${showValue(v.of(ex.peak, 'y1'), v.u.len)} at ${v.freqName} = ` +
-        `${showValue(v.of(ex.peak, 'omega'), v.u.freq)}, ${diff >= 0 ? '+' : ''}${diff.toFixed(1)} % ` +
-        `against the ${a.method} peak` + (bad ? `; ${bad} points did not converge.` : '.');
+        `${showValue(v.of(ex.peak, 'omega'), v.u.freq)}, ${signed(ex.peak.y1, a.peak.y1)} against the ${a.method} peak; ` +
+        `largest stroke ${showValue(strokeEx, v.u.len)} exact against ${showValue(strokeEq, v.u.len)} ${a.method} at the same points` +
+        (strokeEq > 0 ? ` (${signed(strokeEx, strokeEq)})` : '') + (bad ? `; ${bad} points did not converge.` : '.');
 }
 
 /* Range guard: a sampled maximum on the first or last point means the
@@ -81,11 +96,15 @@ function rangeGuard(a, v) {
     $('widen').dataset.edge = edge;
 }
 
+/* In SI as forces: the slip force needed to stick (μlim N) against the
+ * one chosen (μN), the normal force being the answer's. */
 function renderMulim(a, v) {
-    const lim = splitByRegime(a.mu_limit, a.regime);
+    const lim = splitByRegime(v.force(a.mu_limit), a.regime);
+    const [chosen, needed, unit] = v.si ? ['slip force μN (chosen)', 'slip force to stick μlim N', 'N'] : ['μ (chosen)', 'μlim', ''];
     draw('mulim', {label: v.xLabel, unit: v.u.freq}, [
-        {label: 'μ (chosen)', stroke: COLORS.mu, dash: [6, 4], unit: ''},
-        {label: 'μlim, stick (solid)', stroke: COLORS.stick, unit: ''},
-        {label: 'μlim, slip (dashed)', stroke: COLORS.slip, dash: [8, 4], unit: ''},
-    ], [v.of(a, 'omega'), a.omega.map(() => a.system.mu), lim.stick, lim.slip], {yLabel: 'μ'});
+        {label: chosen, stroke: COLORS.mu, dash: [6, 4], unit},
+        {label: `${needed}, stick (solid)`, stroke: COLORS.stick, unit},
+        {label: `${needed}, slip (dashed)`, stroke: COLORS.slip, dash: [8, 4], unit},
+    ], [v.of(a, 'omega'), a.omega.map(() => v.force(a.system.mu)), lim.stick, lim.slip],
+    {yLabel: v.si ? 'slip force' : 'μ', yUnit: unit});
 }

@@ -40,22 +40,16 @@ export function renderRobust(robust, applied, si) {
     draw('detune', {label: 'absorber detuning', unit: '%'}, [
         {label: 'amplification (equivalent)', stroke: COLORS.slip, dash: [8, 4], unit: ''},
         marker('as designed'),
-    ], [s.detunings.map((d) => d * 100), s.detune, s.detunings.map((d, i) => (i === s.design ? s.detune[i] : null))],
+    ], [s.detunings.map((d) => d * 100), s.detune, s.detunings.map((d, i) => (i === s.detuneDesign ? s.detune[i] : null))],
     {yLabel: 'peak x1 / (F0/k1)', yUnit: ''});
     const worstD = Math.max(...s.detune);
     const span = (a, b) => `${showValue(a, v.u.force)}–${showValue(b, v.u.force)}`;
     const parts = [`At the design force the amplification is ${eng(s.force[s.design], '')}`];
-    const range = (stillApplied(source.system, applied) || {}).range;
-    if (range) {
-        /* the study spans the user's range; its worst is read inside it */
-        const fe = s.levels[s.design], inside = s.levels.map((l, i) => i).filter((i) => s.levels[i] >= fe * range.from * (1 - 1e-9) && s.levels[i] <= fe * range.to * (1 + 1e-9));
-        const worst = inside.reduce((w, i) => (s.force[i] > s.force[w] ? i : w), inside[0]);
-        parts.push(`over the design's force range ${span(v.force(fe * range.from), v.force(fe * range.to))} the worst (equivalent) is ` +
-                   `${eng(s.force[worst], '')} at ${showValue(levels[worst], v.u.force)}`);
-        if (exact && exact.worst) parts.push(`exact (the design answer): ${eng(exact.worst.amplification, '')} at ${showValue(v.force(exact.worst.fe), v.u.force)}`);
-    } else {
-        const worstF = Math.max(...s.force);
-        parts.push(`the worst over ${span(levels[0], levels[levels.length - 1])} is ${eng(worstF, '')}`);
-    }
+    /* the study spans the user's range (its levels only) */
+    const worst = s.force.reduce((w, f, i) => (f > s.force[w] ? i : w), 0);
+    const over = s.range ? `the force range ${span(levels[0], levels[levels.length - 1])} ` +
+        `(${eng(s.range.from * 100, '%')}–${eng(s.range.to * 100, '%')} of F0)` : span(levels[0], levels[levels.length - 1]);
+    parts.push(`over ${over} the worst (equivalent) is ${eng(s.force[worst], '')} at ${showValue(levels[worst], v.u.force)}`);
+    if (exact && exact.worst) parts.push(`exact (the design answer): ${eng(exact.worst.amplification, '')} at ${showValue(v.force(exact.worst.fe), v.u.force)}`);
     $('robust-readout').textContent = parts.join('; ') + `, and over ±10 % detuning ${eng(worstD, '')}.`;
 }

@@ -349,7 +349,9 @@ await check("an invalid μ shows the API's refusal next to the μ field", async 
   const msg = await page.waitForSelector("#nd-mu-error");
   const refusal = await api("response", { system: { ...FIG2, mu: -1 }, omega: RANGE });
   expect(refusal.field === "/system/mu", `API field ${refusal.field}`);
-  expect(await msg.textContent() === refusal.detail, `"${await msg.textContent()}" vs "${refusal.detail}"`);
+  // The API's words, its member named as the field's label names it (issue 23 item 5).
+  const said = refusal.detail.replace(/^mu\b/, "μ");
+  expect(said !== refusal.detail && await msg.textContent() === said, `"${await msg.textContent()}" vs "${said}"`);
   const sameField = await page.$eval("#nd-mu-error", (e) => e.closest(".field").contains(document.getElementById("nd-mu")));
   expect(sameField, "the message is not in μ's field");
   expect(await page.getAttribute("#nd-mu", "aria-invalid") === "true", "μ not marked invalid");
@@ -392,7 +394,7 @@ await check("an unreachable inverse-design target is shown next to its field", a
 // What the API says for each criterion of the panel (its answer or its refusal).
 const CRIT = { "equal resonance": { criterion: "equal-resonance" }, "min-max": { criterion: "minmax", xi2: 0 },
                "exact min-max": { criterion: "exact-minmax", xi2: 0 },
-               "hybrid (ξ2 optimised)": { criterion: "exact-minmax", xi2: "optimize" } };
+               "hybrid (damping optimised)": { criterion: "exact-minmax", xi2: "optimize" } };
 const designs = {};
 for (const [name, c] of Object.entries(CRIT)) designs[name] = await api("design", { r: 0.1, fe: 1, xi1: 0.01, ...c });
 const er = designs["equal resonance"];
@@ -468,7 +470,7 @@ await check("item 4: the server's event stream (progress, then result) drives th
   });
   await redraw(page, "designs", () => page.click("#run-design"));
   await page.unroute("**/design");
-  expect(/50 %, best peak so far 7 \(\|Y1\|, in x_s = N\/k1\)/.test(await text(page, "#design-progress-text")),
+  expect(/: 50 %; best peak so far \([^)]+\) 7 \(\|Y1\|, in x_s = N\/k1\)$/.test(await text(page, "#design-progress-text")),
          await text(page, "#design-progress-text"));
   const row = (await named(page, "#design-table")).find((r) => r.design === "min-max");
   expect(row["ωa"] === p5(mm.omega_a), `row ${JSON.stringify(row)} vs API ${mm.omega_a}`);
@@ -1083,6 +1085,266 @@ await check("issue 23 item 5: the printed report: project fields from the link, 
   writeFileSync(`${shots}/report-foundation.pdf`, pdf);
   expect(pdf.subarray(0, 4).toString() === "%PDF", "not a PDF");
   await p.emulateMedia({ media: "screen" });
+  await p.context().close();
+});
+
+// ---- issue 23, the remaining items: the footbridge of the issue --------
+
+// A 45 t footbridge deck at 1.9 Hz, 1 % damping, 1 kN, with a 2 % absorber.
+const FOOTBRIDGE = { m1: 45000, f1: 1.9, zeta1: 1, force: 1000, ratio: 2, f2: 1.85, zeta2: 1, slip: 200 };
+const FOOTBRIDGE_URL = "?units=si&si-m1=45000&si-f1=1.9&si-force=1000&si-ratio=2&si-m2=900&si-f2=1.85&si-slip=200&si-from=1.4&si-to=2.4";
+const fieldErrors = (p) => p.$$eval(".field-error", (els) => els.map((e) => [e.id, e.textContent]));
+// Every POST body to ENDPOINT the page sends while it is recorded.
+function recordPosts(p, endpoint) {
+  const bodies = [];
+  const on = (r) => { if (r.method() === "POST" && r.url().endsWith("/" + endpoint)) bodies.push(JSON.parse(r.postData())); };
+  p.on("request", on);
+  return { bodies, stop: () => p.off("request", on) };
+}
+
+await check("issue 23 item 5: each refusal once, at the input typed, in its unit; a target above the deck's own peak says no absorber is needed", async () => {
+  const p = await newPage(1440, 900);
+  await open(p, FOOTBRIDGE_URL);
+  // [input, typed, the input the API's pointer names, what the message must say]: the
+  // ranges are the contract's (docs/api.md: ξ1 in [0, 1), μ in [0, 1e6], ω in [1e-3, 1e3])
+  // read through the page's own translation (ζ1 = 100 ξ1 %, μN = μ N with N = F0 = 1 kN, f = ω f1).
+  const cases = [
+    ["si-force", "0", "/physical/mu", /^F0 must be a force above 0 N .*not 0 N$/],
+    ["si-force", "-5", "/physical/mu", /^F0 must be a force above 0 N .*not -5 N$/],
+    ["si-zeta1", "150", "/physical/c1", /^ζ1 must be in \[0 %, 100 %\), not 150 %$/],
+    ["si-slip", "-100", "/physical/mu", /^the slip force μN must be in \[0 N, 1 GN\], not -100 N$/],
+    ["si-f1", "1e6", "/frequency_hz/from", /^f from must be in \[1 kHz, 1 GHz\] for this structure \(its natural frequency f1 = 1 MHz sets the range: check f1\), not 1.4 Hz$/],
+  ];
+  const marked = { "si-f1": "si-from" };
+  for (const [id, typed, pointer, want] of cases) {
+    const old = await p.inputValue(`#${id}`);
+    await p.fill(`#${id}`, typed);
+    const body = await sentBody(p, "response", () => p.click("#compute"));
+    await idle(p);
+    const refusal = await api("response", body);
+    expect(refusal.field === pointer, `${id} = ${typed}: the API blames ${refusal.field}, not ${pointer}`);
+    const errs = await fieldErrors(p);
+    const at = marked[id] || id;
+    expect(errs.length === 1 && errs[0][0] === `${at}-error` && want.test(errs[0][1]),
+           `${id} = ${typed}: ${JSON.stringify(errs)}`);
+    expect(!/\b(mu|c1|k1|normal_force|N s\/m|N\/m)\b/.test(errs[0][1]), `API terms in "${errs[0][1]}"`);
+    if (id === "si-zeta1") await axeClean(p, "a damping ratio refused");
+    await p.fill(`#${id}`, old);
+  }
+  await redraw(p, "response", () => p.click("#compute"));
+  // A 100 mm target on a deck that peaks at a few mm: no absorber is needed, said once.
+  await p.fill("#inv-max", "100");
+  const body = await sentBody(p, "inverse-design", () => p.click("#run-inverse"));
+  await p.waitForSelector("#inv-max-error");
+  await idle(p);
+  const refusal = await api("inverse-design", body);
+  expect(refusal.type === "/problems/no-solution" && /^no absorber is needed/.test(refusal.detail), refusal.detail);
+  const errs = await fieldErrors(p);
+  const t = errs.length === 1 && errs[0][0] === "inv-max-error" ? errs[0][1] : JSON.stringify(errs);
+  expect(/^equal resonance, min-max, exact min-max: no absorber is needed: /.test(t) && t.split("no absorber").length === 2 &&
+         !/allow a larger amplitude/.test(t), t);
+  // The deck's own peak: the server's y1_uncontrolled_peak times x_s = N/k1 (docs/api.md).
+  const { m1, k1, c1, normal_force, force } = body.physical;
+  const d = await api("design", { physical: { m1, k1, c1, normal_force, force, m2: 900 } });
+  expect(close(siValue(t, "m"), d.y1_uncontrolled_peak * normal_force / k1, 1e-4), `"${t}" vs ${d.y1_uncontrolled_peak * normal_force / k1} m`);
+  await axeClean(p, "no absorber is needed");
+  await p.context().close();
+});
+
+await check("issue 23 items 6, 8, 2: the footbridge's CSVs (exact check, acceleration, each design's absorber, the time history), keyboard Apply with focus and announcement, stroke both ways", async () => {
+  const p = await newPage(1440, 900);
+  await open(p, FOOTBRIDGE_URL + "&accel=1&des-c-ex=0&des-c-hy=0");
+  const body = await sentBody(p, "response", () => p.click("#compute"));
+  await idle(p);
+  await p.click("#exact-check");
+  await p.waitForFunction(() => /^Exact check \(/.test(document.getElementById("exact-readout").textContent));
+  const eq = await api("response", body);
+  const csv = parseCsv((await downloadText(p, () => p.click("#csv"))).body.toString());
+  const idx = csv.cols.x1_exact.map((c, i) => (c === "" ? -1 : i)).filter((i) => i >= 0);
+  expect(idx.length > 40 && idx.includes(0) && idx.includes(eq.x1.length - 1), `${idx.length} exact points`);
+  const ex = await api("response", { physical: body.physical, frequency_hz: idx.map((i) => eq.frequency_hz[i]), method: "time-domain" });
+  idx.forEach((i, j) => expect(Number(csv.cols.x1_exact[i]) === ex.x1[j] && Number(csv.cols.stroke_exact[i]) === ex.stroke_m[j],
+                               `point ${i}: ${csv.cols.x1_exact[i]} ${csv.cols.stroke_exact[i]} vs API ${ex.x1[j]} ${ex.stroke_m[j]}`));
+  eq.x1.forEach((x, i) => { const w = 2 * Math.PI * eq.frequency_hz[i];
+    expect(close(Number(csv.cols.acceleration_1[i]), w * w * x, 1e-12), `acceleration[${i}] ${csv.cols.acceleration_1[i]} vs ${w * w * x}`); });
+  expect(csv.head.every((h) => h === "regime" || / \((Hz|m|N|-|m\/s²)\)$/.test(h)), csv.head.join(","));
+  // The exact check compares the stroke too, at the points it checked.
+  const readout = await text(p, "#exact-readout");
+  const strokes = /largest stroke (\S+ \S*m) exact against (\S+ \S*m) equivalent/.exec(readout);
+  expect(strokes && close(siValue(strokes[1], "m"), Math.max(...ex.stroke_m), 1e-4) &&
+         close(siValue(strokes[2], "m"), Math.max(...idx.map((i) => eq.stroke_m[i])), 1e-4), readout);
+
+  // The designs: stroke equivalent and exact, as the API's responses of each design.
+  const runs = recordPosts(p, "design");
+  await redraw(p, "designs", () => p.click("#run-design"));
+  runs.stop();
+  const table = await named(p, "#design-table");
+  const answers = {};
+  for (const b of runs.bodies) answers[b.criterion === "minmax" ? "min-max" : "equal resonance"] = await api("design", b);
+  for (const [name, d] of Object.entries(answers)) {
+    const row = table.find((r) => r.design === name);
+    const system = { ...body.physical, k2: d.k2, c2: d.c2, mu: d.mu };
+    const [e, x] = await Promise.all(["equivalent", "time-domain"].map((method) =>
+      api("response", { physical: system, frequency_hz: body.frequency_hz, method })));
+    expect(close(siValue(row["largest stroke (equivalent)"], "m"), Math.max(...e.stroke_m), 1e-4) &&
+           close(siValue(row["largest stroke (exact)"], "m"), Math.max(...x.stroke_m), 1e-4),
+           `${name}: ${row["largest stroke (equivalent)"]} / ${row["largest stroke (exact)"]} vs API ${Math.max(...e.stroke_m)} / ${Math.max(...x.stroke_m)}`);
+  }
+  // Its CSV: the structure alone in the comments, each design's absorber in its row,
+  // every column with its unit, numbers in their shortest round-trip form without float noise.
+  const dcsv = parseCsv((await downloadText(p, () => p.click("#designs-csv"))).body.toString());
+  expect(dcsv.comments.some((c) => /^# structure: m1=45000 kg/.test(c)) && !dcsv.comments.some((c) => /k2=|mu=/.test(c)),
+         dcsv.comments.join(" / "));
+  expect(dcsv.head.every((h) => /^(design|verdict)$/.test(h) || / \(.+\)$/.test(h)), dcsv.head.join(","));
+  const mm = dcsv.cols.design.indexOf("min-max");
+  expect(Number(dcsv.cols.k2[mm]) === answers["min-max"].k2 && Number(dcsv.cols.c2[mm]) === answers["min-max"].c2,
+         `k2 ${dcsv.cols.k2[mm]}, c2 ${dcsv.cols.c2[mm]} vs API ${answers["min-max"].k2}, ${answers["min-max"].c2}`);
+  for (const [h, cells] of Object.entries(dcsv.cols))
+    for (const c of cells.filter((c) => /^-?[0-9]/.test(c)))
+      expect(String(Number(c)) === c && Number(Number(c).toPrecision(15)) === Number(c), `${h}: "${c}"`);
+
+  // Keyboard Apply: focus moves to the response, which is announced; the status says so.
+  await p.focus("#design-table tbody tr:nth-child(2) button.apply");
+  await p.keyboard.press("Enter");
+  await p.waitForFunction(() => /^Applied the min-max design\./.test(document.getElementById("announce").textContent));
+  await idle(p);
+  expect(await p.evaluate(() => document.activeElement.id) === "h-response", "focus is not on the response");
+  expect((await text(p, "#announce")).endsWith(await text(p, "#peak")), await text(p, "#announce"));
+  expect(/^Applied the min-max design\. Response: 401 points/.test(await text(p, "#status")), await text(p, "#status"));
+  await axeClean(p, "applied by keyboard");
+  // Pinned: the pin's own parameters in the pinned CSV.
+  await redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(2) button.pin"));
+  const pcsv = parseCsv((await downloadText(p, () => p.click("#compare-csv"))).body.toString());
+  const line = pcsv.comments.find((c) => c.startsWith("# min-max: "));
+  expect(line && line.includes(`k2=${answers["min-max"].k2}`) && line.includes(`m1=${body.physical.m1}`), pcsv.comments.join(" / "));
+  // The time history: the API's /simulate answer, column by column.
+  const simBody = await sentBody(p, "simulate", () => p.click("#simulate"));
+  await idle(p);
+  const sim = await api("simulate", simBody);
+  const scsv = parseCsv((await downloadText(p, () => p.click("#sim-csv"))).body.toString());
+  for (const k of ["time_s", "x1", "x2", "friction_force_n"])
+    sim[k].forEach((v, i) => expect(Number(scsv.cols[k][i]) === v, `${k}[${i}] = ${scsv.cols[k][i]}, API ${v}`));
+  expect(scsv.cols.regime.join() === sim.regime.join() && scsv.cols.acceleration_1.length === sim.x1.length, "regime or acceleration");
+  expect(close(Number(scsv.cols["stroke x2 − x1"][7]), sim.x2[7] - sim.x1[7], 1e-12), "stroke column");
+  // An edit: the status names every card out of date, and only those.
+  await p.fill("#si-m1", "46000");
+  const stale = await p.$$eval(".card .stale:not([hidden])", (els) => els.map((e) => e.closest(".card").querySelector("h2").textContent));
+  const said = /Out of date \(the inputs changed\): (.*)\.$/.exec(await text(p, "#status"));
+  expect(stale.length >= 3 && said && said[1] === stale.join(", "), `${await text(p, "#status")} vs ${stale}`);
+  await p.context().close();
+});
+
+await check("issue 23 item 8: the best peak so far never rises across the criteria, in metres", async () => {
+  const p = await newPage(1440, 900);
+  await open(p, "?units=si&des-c-ex=0&des-c-hy=0");
+  // Two streams: equal resonance reports 7, min-max 9 then 8 (x_s units).
+  const bests = { "equal-resonance": [7], minmax: [9, 8] };
+  await p.route("**/design", async (route) => {
+    const req = JSON.parse(route.request().postData());
+    const answer = await api("design", req);
+    const ev = (name, data) => `event: ${name}\ndata: ${JSON.stringify(data)}\n\n`;
+    await route.fulfill({ status: 200, contentType: "text/event-stream",
+      body: bests[req.criterion].map((b, i) => ev("progress", { fraction: (i + 1) / 3, best_peak: b })).join("") + ev("result", answer) });
+  });
+  await p.evaluate(() => {
+    window.progressTexts = [];
+    const el = document.getElementById("design-progress-text");
+    new MutationObserver(() => window.progressTexts.push(el.textContent)).observe(el, { childList: true, characterData: true, subtree: true });
+  });
+  await redraw(p, "designs", () => p.click("#run-design"));
+  await p.unroute("**/design");
+  await p.waitForFunction(() => / [µm]?m$/.test(document.getElementById("design-progress-text").textContent));
+  const xs = phys.normal_force / phys.k1;
+  const seen = (await p.evaluate(() => window.progressTexts)).filter((t) => / [µm]?m$/.test(t)).map((t) => siValue(t.split("so far")[1], "m"));
+  expect(seen.length && seen.every((y, i) => i === 0 || y <= seen[i - 1] * (1 + 1e-9)), `best peaks ${seen}`);
+  const last = await text(p, "#design-progress-text");
+  expect(/best peak so far \(equal resonance\) /.test(last) && close(siValue(last.split("so far")[1], "m"), 7 * xs, 1e-4), last);
+  await p.context().close();
+});
+
+await check("issue 23 item 2: the Robustness card studies the user's asymmetric 50–150 % range, both its ends", async () => {
+  const p = await newPage(1440, 900);
+  await open(p, FOOTBRIDGE_URL);
+  await p.check("#des-robust");
+  await p.fill("#des-range-from", "50");
+  await p.fill("#des-range-to", "150");
+  expect((await staleCards(p)).includes("card-robust"), "the Robustness card is not out of date");
+  const studies = recordPosts(p, "robustness");
+  await redraw(p, "robust", () => p.click("#card-robust .refresh"));
+  studies.stop();
+  const spreads = studies.bodies.map((b) => b.force_spread).sort();
+  expect(spreads.join() === "1.5,2", `force_spread ${spreads}`);
+  const answers = await Promise.all(studies.bodies.map((b) => api("robustness", b)));
+  const inside = answers.flatMap((a) => a.force.force_n.map((f, i) => [f, a.force.amplification[i]]))
+    .filter(([f]) => f >= 500 * (1 - 1e-9) && f <= 1500 * (1 + 1e-9));
+  const [x, amp] = await p.evaluate(() => window.ftmdPlots.robust.data.slice(0, 2).map((a) => Array.from(a)));
+  expect(close(x[0], 500, 1e-9) && close(x[x.length - 1], 1500, 1e-9), `levels ${x[0]} .. ${x[x.length - 1]} N`);
+  const worst = Math.max(...inside.map(([, a]) => a));
+  expect(Math.max(...amp) === worst, `plotted worst ${Math.max(...amp)} vs API ${worst}`);
+  const readout = await text(p, "#robust-readout");
+  expect(readout.includes("500 N–1.5 kN (50 %–150 % of F0)") && readout.includes(`worst (equivalent) is ${Number(worst.toPrecision(5))} at`), readout);
+  await p.context().close();
+});
+
+await check("issue 23 item 9: no simulation on a double-click; the normalisation, ξ/ζ, a stuck absorber's stroke, single units in tables, forces in the limit friction plot", async () => {
+  const p = await newPage(1440, 900);
+  await open(p);
+  expect(/x_s = N\/k1/.test(await text(p, "#nd")), "the normalisation is not stated");
+  expect((await text(p, "label[for=des-c-hy]")).includes("ξ2"), "ξ2 in the nondimensional hybrid label");
+  const box = await p.$eval("#plot-response .u-over", (el) => { const b = el.getBoundingClientRect(); return { x: b.x + b.width / 2, y: b.y + b.height / 2 }; });
+  const sims = recordPosts(p, "simulate");
+  await p.mouse.dblclick(box.x, box.y);
+  await p.waitForSelector("#plot-response[data-pick=dropped]");
+  expect(sims.bodies.length === 0, `a double-click simulated ${sims.bodies.length} times`);
+  await redraw(p, "sim", () => p.mouse.click(box.x, box.y));
+  sims.stop();
+  expect(sims.bodies.length === 1, `${sims.bodies.length} simulations for one click`);
+  // A friction so high that the absorber sticks at every frequency: no stroke, not "0 m".
+  const stuck = await api("response", { system: { ...FIG2, mu: 1000 }, omega: RANGE });
+  expect(Math.max(...stuck.stroke) === 0, `the API's stroke reaches ${Math.max(...stuck.stroke)}`);
+  await p.fill("#nd-mu", "1000");
+  await redraw(p, "response", () => p.click("#compute"));
+  expect(/No stroke: the absorber sticks at every frequency/.test(await text(p, "#peak")), await text(p, "#peak"));
+  await p.context().close();
+  // SI: ζ, one unit per table cell, and forces in N in the limit friction plot.
+  const q = await newPage(1440, 900);
+  await open(q, "?units=si");
+  expect((await text(q, "label[for=des-c-hy]")).includes("ζ2"), "ζ2 in the SI hybrid label");
+  await q.click("button.as-table[data-plot=response]");
+  const heads = await q.$$eval("#table-response thead th", (ths) => ths.map((t) => t.textContent));
+  const cell = await q.$eval("#table-response tbody tr td:nth-child(2)", (td) => td.textContent);
+  expect(/ [µm]?m$/.test(cell) && !heads.some((h) => /\((m|N|Hz)\)$/.test(h)), `${heads.join("|")} over "${cell}"`);
+  const a = await api("response", { physical: phys, frequency_hz: designerRange });
+  const [chosen, stick] = await q.evaluate(() => window.ftmdPlots.mulim.data.slice(1, 3).map((d) => Array.from(d)));
+  const N = a.physical.normal_force;
+  expect(close(chosen[0], a.system.mu * N, 1e-12) && close(chosen[0], DESIGNER.slip, 1e-9), `chosen ${chosen[0]} N`);
+  a.mu_limit.forEach((m, i) => { if (stick[i] != null) expect(close(stick[i], m * N, 1e-12), `μlim N[${i}] ${stick[i]} vs ${m * N}`); });
+  expect((await q.evaluate(() => window.ftmdPlots.mulim.series.map((s) => s.label).join("|"))).includes("slip force to stick"), "not in forces");
+  await q.context().close();
+});
+
+await check("issue 23 item 9: on a phone the plots come right after the system's inputs, and no axis title overlaps its ticks", async () => {
+  const p = await newPage(375, 800);
+  await open(p, "?units=si&accel=1");
+  const [plotTop, systemBottom, designTop] = await p.evaluate(() => [
+    document.getElementById("plot-response").getBoundingClientRect().top,
+    document.getElementById("system-form").getBoundingClientRect().bottom,
+    document.getElementById("design-form").getBoundingClientRect().top]);
+  expect(plotTop > systemBottom && plotTop < designTop, `plot at ${plotTop}, system form ends ${systemBottom}, design form at ${designTop}`);
+  // Each vertical axis is wider than its widest tick label with its tick and gap.
+  const tight = await p.evaluate(() => {
+    const c = document.createElement("canvas").getContext("2d"), out = [];
+    for (const [name, u] of Object.entries(window.ftmdPlots))
+      u.axes.forEach((ax, i) => {
+        if (i === 0 || !ax._values) return;
+        c.font = ax.font[0];
+        const widest = Math.max(...ax._values.map((v) => c.measureText(String(v || "")).width)) / devicePixelRatio;
+        if (ax._size < ax.ticks.size + ax.gap + widest) out.push(`${name} axis ${i}: ${ax._size} < ${ax.ticks.size + ax.gap + widest}`);
+      });
+    return out;
+  });
+  expect(tight.length === 0, tight.join("; "));
+  await p.locator("#card-response").screenshot({ path: `${shots}/phone-response-375.png` });
   await p.context().close();
 });
 
