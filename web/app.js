@@ -112,6 +112,7 @@ async function start() {
     on('sim-at', 'input', markStale);
     on('logy', 'change', () => { redrawAmplitudes(); keepUrl(); });
     on('accel', 'change', () => { renderMotion(); keepUrl(); });
+    on('accel-unit', 'change', () => { renderMotion(); keepUrl(); });
     on('csv', 'click', () => responseCsv(state, si()));
     on('designs-csv', 'click', () => designsCsv(state, si()));
     on('sim-csv', 'click', () => simCsv(state, si()));

@@ -7,6 +7,9 @@ import {$} from './view-cards.js';
 
 const INPUTS = 'aside input, aside select, #sim-at';
 export const si = () => $('units-si').checked;
+/* The acceleration as view V shows it: in SI the unit chosen and its size
+ * in m/s² (g is standard gravity, a definition). */
+export const accelUnit = (v) => (v.si && $('accel-unit').value === 'g' ? {unit: 'g', size: 9.80665} : {unit: v.u.acc, size: 1});
 
 /* Every input by id: its text, or for a box its value when checked (else
  * null). */

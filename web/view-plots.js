@@ -32,6 +32,9 @@ function tickRoom(u, values, axisIdx) {
     const widest = Math.max(0, ...values.map((v) => ruler.measureText(v == null ? '' : String(v)).width)) / devicePixelRatio;
     return Math.ceil(ax.ticks.size + ax.gap + widest + 4);
 }
+/* On a phone a vertical axis goes without its title, which would take
+ * the plot's room: its ticks carry the unit, the legend names each curve. */
+const yTitle = (label) => (window.innerWidth < 600 ? null : label);
 /* An axis whose ticks carry the unit with a prefix (10 µm, 20 µm) and
  * never repeat. */
 function axis(label, unit, extra) {
@@ -59,10 +62,10 @@ export function draw(name, x, series, data, extra) {
     const logY = scales.y.distr === 3;
     if (logY) data = data.map((col, j) => (j === 0 || (series[j - 1].scale || 'y') !== 'y' ? col
                                                  : col.map((y) => (y != null && y > 0 ? y : null))));
-    const axes = [axis(x.label, x.unit, {size: 40}), axis(e.yLabel || '', e.yUnit || '')];
+    const axes = [axis(x.label, x.unit, {size: 40}), axis(yTitle(e.yLabel || ''), e.yUnit || '')];
     for (const s of e.scales || []) {
         scales[s.key] = {};
-        axes.push(axis(s.label, s.unit, {scale: s.key, side: 1, grid: {show: false}}));
+        axes.push(axis(yTitle(s.label), s.unit, {scale: s.key, side: 1, grid: {show: false}}));
     }
     const opts = {
         width: plotWidth(el), height: plotHeight(),

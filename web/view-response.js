@@ -4,6 +4,7 @@ import {eng} from './format.js';
 import {harmonic} from './derive.js';
 import {view} from './units.js';
 import {$} from './view-cards.js';
+import {accelUnit} from './view-form.js';
 import {COLORS, clickPicks, draw, showValue, splitByRegime} from './view-plots.js';
 
 /* RESPONSE {answer, model} and the EXACT check {answer, indices} (or
@@ -27,11 +28,12 @@ export function renderResponse(response, exact, si, onPick) {
     const data = [x, v.of(a, 'y2'), v.of(a, 'y1_uncontrolled'), split.stick, split.slip,
                   v.of(a, 'stroke'), v.of(a, 'friction_force')];
     const scales = [{key: 'F', label: 'friction force', unit: v.u.force}];
-    const acc = $('accel').checked ? x.map((f, i) => harmonic(v.angular(f), y1[i])) : null;
+    const au = accelUnit(v);
+    const acc = $('accel').checked ? x.map((f, i) => harmonic(v.angular(f), y1[i]) / au.size) : null;
     if (acc) {
-        series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], width: 2, scale: 'A', unit: v.u.acc});
+        series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], width: 2, scale: 'A', unit: au.unit});
         data.push(acc);
-        scales.push({key: 'A', label: 'acceleration', unit: v.u.acc});
+        scales.push({key: 'A', label: 'acceleration', unit: au.unit});
     }
     if (exact) {
         /* the exact x1 and stroke at the points checked */
@@ -57,7 +59,7 @@ export function renderResponse(response, exact, si, onPick) {
         (v.si ? `; |Y1| = ${eng(pk.y1, '')}, ω = ${eng(pk.omega, '')}.` : '.') +
         largestStroke(Math.max(...v.of(a, 'stroke')), v) +
         (v.si ? `; slip force μN = ${showValue(v.force(a.system.mu), 'N')}.` : `; slip force μ = ${eng(a.system.mu, '')}.`) +
-        (acc ? ` Peak acceleration ${showValue(Math.max(...acc), v.u.acc)} (${a.method}, (2π f)² x1).` : '');
+        (acc ? ` Peak acceleration ${showValue(Math.max(...acc), au.unit)} (${a.method}, (2π f)² x1).` : '');
     renderExactReadout(response, exact, si);
     rangeGuard(a, v);
     renderMulim(a, v);

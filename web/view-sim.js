@@ -2,6 +2,7 @@
 import {relative, second} from './derive.js';
 import {view} from './units.js';
 import {$} from './view-cards.js';
+import {accelUnit} from './view-form.js';
 import {COLORS, draw, showValue, splitByRegime} from './view-plots.js';
 
 export function renderSim(sim, si) {
@@ -22,9 +23,10 @@ export function renderSim(sim, si) {
     const data = [t, v.of(a, 'friction_force')];
     const scales = [];
     if ($('accel').checked) {
-        series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], scale: 'A', unit: v.u.acc});
-        data.push(second(t, y1));
-        scales.push({key: 'A', label: 'acceleration', unit: v.u.acc});
+        const au = accelUnit(v);
+        series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], scale: 'A', unit: au.unit});
+        data.push(second(t, y1).map((x) => (x == null ? null : x / au.size)));
+        scales.push({key: 'A', label: 'acceleration', unit: au.unit});
     }
     draw('simforce', {label: v.timeLabel, unit: v.u.time}, series, data, {yLabel: 'force', yUnit: v.u.force, scales});
     const st = a.steady;

@@ -10,6 +10,7 @@
 // per check and "N passed, N failed"; exits 1 if any failed.
 import { chromium } from "playwright-core";
 import { readFileSync, writeFileSync, existsSync } from "node:fs";
+import { execFileSync } from "node:child_process";
 
 const [base, shots] = process.argv.slice(2);
 let passed = 0, failed = 0;
@@ -98,11 +99,14 @@ async function downloadText(p, click) {
   const [dl] = await Promise.all([p.waitForEvent("download"), click()]);
   return { name: dl.suggestedFilename(), body: readFileSync(await dl.path()) };
 }
+// One CSV line's cells, a quoted cell (with a comma or a doubled quote) as one.
+const csvCells = (line) => [...line.matchAll(/(?:^|,)("(?:[^"]|"")*"|[^,]*)/g)]
+  .map((m) => (m[1].startsWith('"') ? m[1].slice(1, -1).replace(/""/g, '"') : m[1]));
 // CSV: leading "# " comment lines, then a header "name (unit)", then rows.
 function parseCsv(s) {
   const lines = s.trim().split("\n");
   const comments = lines.filter((l) => l.startsWith("#"));
-  const [head, ...rows] = lines.filter((l) => !l.startsWith("#")).map((l) => l.split(","));
+  const [head, ...rows] = lines.filter((l) => !l.startsWith("#")).map(csvCells);
   const cols = {};
   head.forEach((h, j) => { cols[h.replace(/ \(.*\)$/, "")] = rows.map((r) => r[j]); });
   return { cols, comments, head };
@@ -846,8 +850,10 @@ await check("SI refusals in the designer's terms: time-domain budget at points, 
   await page.click("#run-inverse");
   const inv = await page.waitForSelector("#inv-max-error");
   await idle(page);
+  // Under the static deflection F0/k1 (the server's verdict), said in mm.
   const t = await inv.textContent();
-  expect(/x1 under 1 mm/.test(t) && /F0 = 5 kN/.test(t), t);
+  expect(/^equal resonance, min-max, exact min-max: 1 mm is under the static deflection F0\/k1 = /.test(t) &&
+         close(siValue(t.split("F0/k1 = ")[1], "m"), phys.force / phys.k1, 1e-4), t);
   await page.fill("#inv-max", "5");
 });
 
@@ -1084,6 +1090,15 @@ await check("issue 23 item 5: the printed report: project fields from the link, 
   const pdf = await p.pdf({ format: "A4", printBackground: true });
   writeFileSync(`${shots}/report-foundation.pdf`, pdf);
   expect(pdf.subarray(0, 4).toString() === "%PDF", "not a PDF");
+  // Its pages as printed (poppler's pdftotext and pdftoppm): none blank, the report on page 1.
+  const pdfPath = `${shots}/report-foundation.pdf`;
+  const pages = Number(/Pages:\s+(\d+)/.exec(execFileSync("pdfinfo", [pdfPath]).toString())[1]);
+  const texts = Array.from({ length: pages }, (_, i) =>
+    execFileSync("pdftotext", ["-f", String(i + 1), "-l", String(i + 1), "-layout", pdfPath, "-"]).toString());
+  const blank = texts.map((t, i) => (t.trim().length < 40 ? i + 1 : 0)).filter(Boolean);
+  expect(pages >= 2 && blank.length === 0, `${pages} pages, blank: ${blank.join(", ")}`);
+  expect(/FTMD design report/.test(texts[0]) && /Recommended: the exact min-max design/.test(texts[0]), texts[0].slice(0, 300));
+  execFileSync("pdftoppm", ["-png", "-r", "80", pdfPath, `${shots}/report-foundation-page`]);
   await p.emulateMedia({ media: "screen" });
   await p.context().close();
 });
@@ -1320,6 +1335,18 @@ await check("issue 23 item 9: no simulation on a double-click; the normalisation
   expect(close(chosen[0], a.system.mu * N, 1e-12) && close(chosen[0], DESIGNER.slip, 1e-9), `chosen ${chosen[0]} N`);
   a.mu_limit.forEach((m, i) => { if (stick[i] != null) expect(close(stick[i], m * N, 1e-12), `μlim N[${i}] ${stick[i]} vs ${m * N}`); });
   expect((await q.evaluate(() => window.ftmdPlots.mulim.series.map((s) => s.label).join("|"))).includes("slip force to stick"), "not in forces");
+  // The acceleration in g: (2π f)² x1 of the API's answer over standard gravity, kept in the link.
+  await redraw(q, "response", () => q.check("#accel"));
+  await redraw(q, "response", () => q.selectOption("#accel-unit", "g"));
+  const accel = await q.evaluate(() => { const u = window.ftmdPlots.response;
+    const j = u.series.findIndex((s) => s.label === "primary acceleration"); return [u.series[j].unit, Array.from(u.data[j])]; });
+  const G = 9.80665;
+  expect(accel[0] === "g", `unit ${accel[0]}`);
+  a.x1.forEach((x, i) => { const w = 2 * Math.PI * a.frequency_hz[i];
+    expect(close(accel[1][i], w * w * x / G, 1e-12), `acceleration[${i}] ${accel[1][i]} g vs ${w * w * x / G}`); });
+  const peakG = Math.max(...a.x1.map((x, i) => (2 * Math.PI * a.frequency_hz[i]) ** 2 * x / G));
+  expect(close(siValue(/Peak acceleration (.*)/.exec(await text(q, "#peak"))[1], "g"), peakG, 1e-4) && /accel-unit=g/.test(q.url()),
+         `${await text(q, "#peak")} vs ${peakG} g; ${q.url()}`);
   await q.context().close();
 });
 

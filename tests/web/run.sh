@@ -2,8 +2,9 @@
 # The browser suite: starts the real BUILD/ftmd-server on a free loopback
 # port and drives the page at / in Debian's Chromium through playwright-core
 # (tests/web/page.mjs).  Screenshots go to BUILD/screenshots/ (the ones in
-# docs/ are copied from there).  A missing chromium, node, playwright-core
-# or axe-core is a failure, not a skip: the page is part of the product.
+# docs/ are copied from there).  A missing chromium, node, playwright-core,
+# axe-core or poppler (pdftoppm, pdftotext: the printed report's pages) is a
+# failure, not a skip: the page is part of the product.
 # Usage: tests/web/run.sh BUILD.  Ends with "N passed, N failed".
 set -u
 BUILD=${1:-build}
@@ -16,6 +17,7 @@ fail() { echo "not ok - $1"; echo; echo "0 passed, 1 failed"; exit 1; }
 command -v node >/dev/null || fail "node is absent (scripts/install-deps installs nodejs)"
 [ -d node_modules/playwright-core ] || fail "node_modules/playwright-core is absent (run npm ci)"
 [ -x "$BUILD/ftmd-server" ] || fail "$BUILD/ftmd-server is not built"
+command -v pdftoppm >/dev/null || fail "pdftoppm is absent (scripts/install-deps installs poppler-utils)"
 
 start_server --quiet || fail "the server did not start: $(cat "$TMP/log")"
 
