@@ -10,7 +10,7 @@ import {$, busy, say} from './view-cards.js';
 import {clearErrors, markField, placeProblem, showError, showLocalErrors} from './view-errors.js';
 import {readValues, si} from './view-form.js';
 import {showValue} from './view-plots.js';
-import {drawCurves, entriesOf, renderDesigns} from './view-designs.js';
+import {entriesOf, renderDesigns} from './view-designs.js';
 
 const {state} = store;
 const running = {design: null, inverse: null};   /* AbortController of each */

@@ -72,6 +72,7 @@ export async function compute(values = readValues(), follow = true) {
         if (run !== computeRun) return null;
         state.response = {answer: a, model: m, values};
         state.exact = null;
+        say('exact', null);
         renderResponse(state.response, null, si(), pickFrequency);
         store.setFresh('response', m);
         store.setFresh('mulim', m);
@@ -116,8 +117,10 @@ export async function exactCheck() {
         if (state.response.answer !== a) return;
         state.exact = {answer: ex, indices};
         renderResponse(state.response, state.exact, si(), pickFrequency);
+        say('exact', `Exact check: ${indices.length} points, time domain.`);
     } catch (e) {
         $('exact-readout').textContent = 'Exact check refused: ' + (e.message || e);
+        say('exact', 'Exact check refused.');
     } finally {
         busy(['response'], false);
         $('exact-check').disabled = false;

@@ -16,7 +16,7 @@ import {compute, current, drawCompare, exactCheck, keepUrl, markStale, pin, rend
         simulate, widen} from './actions.js';
 import {cancelDesign, runDesign} from './actions-design.js';
 import {$} from './view-cards.js';
-import {clearErrors} from './view-errors.js';
+import {clearErrors, clearField} from './view-errors.js';
 import {loadPins, loadUrl, readValues, setRobust, setUnits, showDerived, si, syncMass, writeValues} from './view-form.js';
 import {followWidth, plots, redrawAmplitudes, renderDataTable} from './view-plots.js';
 import {buildReport} from './view-report.js';
@@ -107,6 +107,7 @@ async function start() {
     /* (a unit switch converts first, then marks: switchUnits) */
     const edited = (handler) => (e) => { if (e.target.name !== 'units') handler(); };
     const aside = document.querySelector('aside');
+    aside.addEventListener('input', (e) => { if (e.target.id) clearField(e.target); });
     aside.addEventListener('input', edited(() => { showDerived(current()); markStale(); }));
     aside.addEventListener('change', edited(markStale));
     on('sim-at', 'input', markStale);

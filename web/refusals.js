@@ -36,9 +36,9 @@ function interval(detail) {
 const bound = (x, unit) => (unit === 'mm' ? eng(x / 1000, 'm') : eng(x, unit));
 
 /* Problem P of a request made from model M, in the user's terms:
- * {id, text} (the input to mark: null for the one the pointer names),
- * or null when the page has no better
- * words than the server's.  XI2: the ξ2 input of the form sent. */
+ * {id, text} (the input to mark: null for the one the pointer names), or
+ * null when the page has no better words than the server's.  XI2: the ξ2
+ * input of the form sent. */
 export function inUserTerms(p, m, xi2) {
     if (!p || !p.field) return null;
     if (!m.si) {
@@ -55,8 +55,10 @@ export function inUserTerms(p, m, xi2) {
     const known = SI[p.field];
     if (!known) return null;
     const [id, name, unit, back] = known;
-    const field = p.field === '/physical/normal_force' && !typed('si-normal') ? 'si-force' : id;
-    return inRange(p, m, field, name, unit, (x) => back(x, ph), typed(field));
+    /* a normal force not given is F0's */
+    const [field, said] = p.field === '/physical/normal_force' && !typed('si-normal')
+        ? ['si-force', 'F0 (the normal force N unless given)'] : [id, name];
+    return inRange(p, m, field, said, unit, (x) => back(x, ph), typed(field));
 }
 /* "NAME must be in [a, b] UNIT here, not TYPED": the server's range read
  * back through BACK; the server's own words when it states none. */

@@ -50,12 +50,13 @@ export function headedRow(table, text) {
 }
 
 /* The status line: what ran last of each kind (the response, a design
- * run, ...), the latest first, then the cards out of date. */
+ * run, ...), the latest first, then the cards out of date.  A null TEXT
+ * forgets the kind (an exact check of a response no longer shown). */
 const said = new Map();
 let staleCards = [];
 export function say(kind, text) {
     said.delete(kind);
-    said.set(kind, text);
+    if (text) said.set(kind, text);
     statusLine();
 }
 export function sayStale(names) {

@@ -4,11 +4,19 @@ import {parseNumber} from './format.js';
 import {inUserTerms} from './refusals.js';
 import {$} from './view-cards.js';
 
+/* INPUT described (ON) or no longer by the element ID, among its others
+ * (a hint, a note, a refusal). */
+function describe(input, id, on) {
+    const ids = (input.getAttribute('aria-describedby') || '').split(' ').filter((x) => x && x !== id);
+    if (on) ids.push(id);
+    if (ids.length) input.setAttribute('aria-describedby', ids.join(' '));
+    else input.removeAttribute('aria-describedby');
+}
 export function clearErrors(scope) {
     for (const el of scope.querySelectorAll('.field-error')) el.remove();
     for (const el of scope.querySelectorAll('[aria-invalid]')) {
         el.removeAttribute('aria-invalid');
-        el.removeAttribute('aria-describedby');
+        describe(el, el.id + '-error', false);
     }
     for (const el of scope.querySelectorAll('p.error')) el.textContent = '';
 }
@@ -31,6 +39,14 @@ export function inputFor(pointer, scopes) {
     }
     return null;
 }
+/* An input edited: its refusal was of the old value. */
+export function clearField(input) {
+    const msg = document.getElementById(input.id + '-error');
+    if (!msg) return;
+    msg.remove();
+    input.removeAttribute('aria-invalid');
+    describe(input, msg.id, false);
+}
 export function markField(input, text) {
     const id = input.id + '-error';
     const old = document.getElementById(id);
@@ -44,7 +60,7 @@ export function markField(input, text) {
     msg.setAttribute('role', 'alert');
     msg.textContent = text;
     input.setAttribute('aria-invalid', 'true');
-    input.setAttribute('aria-describedby', id);
+    describe(input, id, true);
     input.closest('.field').appendChild(msg);
 }
 /* A time-domain request over the server's budget is a matter of the
@@ -92,7 +108,7 @@ export function showLocalErrors(errors) {
 export function showNotes(notes) {
     for (const el of document.querySelectorAll('.field-note')) {
         const input = $(el.id.replace(/-note$/, ''));
-        if (input.getAttribute('aria-describedby') === el.id) input.removeAttribute('aria-describedby');
+        describe(input, el.id, false);
         el.remove();
     }
     for (const [id, text] of notes) {
@@ -101,7 +117,7 @@ export function showNotes(notes) {
         note.className = 'field-note';
         note.id = id + '-note';
         note.textContent = 'Check: ' + text;
-        if (!input.hasAttribute('aria-describedby')) input.setAttribute('aria-describedby', note.id);
+        describe(input, note.id, true);
         input.closest('.field').appendChild(note);
     }
 }

@@ -55,8 +55,7 @@ export function draw(name, x, series, data, extra) {
     if (plots[name]) plots[name].destroy();
     const e = extra || {};
     const scales = {x: {time: false}, y: {}};
-    /* a log axis spans the data, not the decades around it */
-    if (e.logX) Object.assign(scales.x, {distr: 3, range: (u, min, max) => [min, max]});
+    if (e.logX) scales.x.distr = 3;
     if (e.amplitude && $('logy').checked) scales.y.distr = 3;
     else if (e.yMax) scales.y.range = (u, min, max) => [Math.min(0, min), Math.min(max, e.yMax)];
     const logY = scales.y.distr === 3;

@@ -68,7 +68,8 @@ export function buildReport(state, si) {
     const inputs = element('table');
     inputs.createCaption().textContent = 'The system as entered';
     const tb = inputs.createTBody();
-    for (const input of document.querySelectorAll('#system-form input:enabled:not([type=radio]):not([type=checkbox]), #system-form select')) {
+    /* the inputs of the computation, not the display's (the acceleration's unit) */
+    for (const input of document.querySelectorAll('#system-form input:enabled:not([type=radio]):not([type=checkbox]), #system-form select:not(#accel-unit)')) {
         const tr = tb.insertRow();
         const th = element('th', document.querySelector(`label[for="${input.id}"]`).textContent);
         th.scope = 'row';

@@ -36,7 +36,8 @@ export function renderRobust(robust, applied, si) {
                      points: {show: true, size: 8}, unit: ''});
     }
     draw('robust', {label: v.si ? 'force amplitude F0' : 'force ratio fe', unit: v.u.force}, series, data,
-         {logX: true, yLabel: 'peak x1 / (F0/k1)', yUnit: ''});
+         /* in log over a decade or more (F0/4 to 4 F0); a narrower range fills the axis linearly */
+         {logX: levels[levels.length - 1] / levels[0] >= 10, yLabel: 'peak x1 / (F0/k1)', yUnit: ''});
     draw('detune', {label: 'absorber detuning', unit: '%'}, [
         {label: 'amplification (equivalent)', stroke: COLORS.slip, dash: [8, 4], unit: ''},
         marker('as designed'),

@@ -1143,8 +1143,14 @@ await check("issue 23 item 5: each refusal once, at the input typed, in its unit
     expect(errs.length === 1 && errs[0][0] === `${at}-error` && want.test(errs[0][1]),
            `${id} = ${typed}: ${JSON.stringify(errs)}`);
     expect(!/\b(mu|c1|k1|normal_force|N s\/m|N\/m)\b/.test(errs[0][1]), `API terms in "${errs[0][1]}"`);
-    if (id === "si-zeta1") await axeClean(p, "a damping ratio refused");
+    if (id === "si-zeta1") {
+      await axeClean(p, "a damping ratio refused");
+      await p.locator("#si").screenshot({ path: `${shots}/refusal-zeta1.png` });
+    }
     await p.fill(`#${id}`, old);
+    // Edited, the input loses the refusal of its old value at once.
+    if (at === id) expect(await p.$(`#${id}-error`) === null && await p.getAttribute(`#${id}`, "aria-invalid") === null,
+                          `${id}: the refusal of ${typed} stays after the edit`);
   }
   await redraw(p, "response", () => p.click("#compute"));
   // A 100 mm target on a deck that peaks at a few mm: no absorber is needed, said once.
