@@ -51,7 +51,7 @@ export function markField(input, text) {
     const id = input.id + '-error';
     const old = document.getElementById(id);
     if (old) {
-        if (!old.textContent.split('; ').includes(text)) old.textContent += '; ' + text;
+        if (!old.textContent.includes(text)) old.textContent += '; ' + text;
         return;
     }
     const msg = document.createElement('span');

@@ -854,6 +854,17 @@ await check("SI refusals in the designer's terms: time-domain budget at points, 
   const t = await inv.textContent();
   expect(/^equal resonance, min-max, exact min-max: 1 mm is under the static deflection F0\/k1 = /.test(t) &&
          close(siValue(t.split("F0/k1 = ")[1], "m"), phys.force / phys.k1, 1e-4), t);
+  // Above it but out of reach (the server: even r = 10 is not enough): in mm and kN, each
+  // criterion's own reason once, min-max and exact min-max sharing theirs.
+  await page.fill("#inv-max", "4");
+  const body = await sentBody(page, "inverse-design", () => page.click("#run-inverse"));
+  await page.waitForSelector("#inv-max-error");
+  await idle(page);
+  const refusal = await api("inverse-design", body);
+  expect(refusal.type === "/problems/no-solution", JSON.stringify(refusal));
+  const far = await text(page, "#inv-max-error");
+  expect(/^equal resonance: no absorber of this kind keeps x1 under 4 mm with F0 = 5 kN/.test(far) && /allow a larger amplitude/.test(far) &&
+         far.split("no absorber of this kind").length === 3 && far.includes("; min-max, exact min-max: no absorber of this kind"), far);
   await page.fill("#inv-max", "5");
 });
 
