@@ -170,8 +170,7 @@ async function drawDesigns(ds) {
     if (!entries.length) return;
     const requests = entries.map((e) => appliedRequest(e.d, ds));
     try {
-        const [equivalent, exact] = await Promise.all([store.curves(requests, ds.model),
-            store.curves(requests, ds.model, 'time-domain').catch((e) => { if (!e.problem) throw e; return null; })]);
+        const [equivalent, exact] = await Promise.all([store.curves(requests, ds.model), store.exactCurves(requests, ds.model)]);
         ds.curves = {equivalent, exact};
         ds.curvesMethod = ds.kind === 'inverse' && exact ? 'time-domain' : 'equivalent';
         renderDesigns(ds, si(), designActions);

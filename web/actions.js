@@ -244,8 +244,9 @@ export async function drawCompare(values = readValues()) {
     if (m.errors.length) return;
     busy(['compare'], true);
     try {
-        const answers = await store.curves(state.pins.map((p) => p.request), m);
-        state.compare = {answers, model: m, values, reading: store.readingOf(m)};
+        const requests = state.pins.map((p) => p.request);
+        const [answers, exact] = await Promise.all([store.curves(requests, m), store.exactCurves(requests, m)]);
+        state.compare = {answers, exact, model: m, values, reading: store.readingOf(m)};
         renderCompare(state.pins, state.compare, si(), unpin);
         fresh('compare', m);
     } catch (e) {

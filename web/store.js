@@ -59,6 +59,12 @@ export const design = (kind, body, opts) => post(kind === 'design' ? 'design' : 
  * (equivalent unless given). */
 export const curves = (requests, m, method) => Promise.all(requests.map((r) => post('response',
     Object.assign({}, r, m.rangeRequest, {method: method || 'equivalent'}))));
+/* The same by the time-domain method, or null when the server refuses
+ * that much computation (a budget): the exact curves are a bonus. */
+export const exactCurves = (requests, m) => curves(requests, m, 'time-domain').catch((e) => {
+    if (!e.problem) throw e;
+    return null;
+});
 /* The server's reading of the model's system: {answer, ids} (model.js, conversion). */
 export async function convert(m) {
     const c = conversion(m);

@@ -5,13 +5,15 @@ import {$, button, headedRow, setHead} from './view-cards.js';
 import {curveStyle, draw} from './view-plots.js';
 import {cellText} from './view-designs.js';
 
-/* The columns, deciding ones first: [name, cell(answer, view, pin)]. */
+/* The columns, deciding ones first: [name, cell(answer, view, pin, its
+ * exact answer or null)]. */
 const COLUMNS = [
     ['exact peak (its design)', (a, v, p) => [p.exact ? v.of(p.exact, 'y1') : null, v.u.len]],
     ['worst over its force range (exact)', (a, v, p) => [p.worst ? v.len(p.worst.amplification * p.worst.fe) : null, v.u.len]],
     ['worst at force', (a, v, p) => [p.worst ? v.force(p.worst.fe) : null, v.u.force]],
     ['peak in range (equiv.)', (a, v) => [v.of(a.peak, 'y1'), v.u.len]],
     ['largest stroke (equiv.)', (a, v) => [Math.max(...v.of(a, 'stroke')), v.u.len]],
+    ['largest stroke (exact)', (a, v, p, x) => [x ? Math.max(...v.of(x, 'stroke')) : null, v.u.len]],
     ['mass m2', (a, v) => (v.si ? [a.physical.m2, 'kg'] : [a.system.r, ''])],
     ['f2', (a, v) => (v.si ? [v.freq(a.system.omega_a), 'Hz'] : [a.system.omega_a, ''])],
     ['ζ2', (a, v) => (v.si ? [tidy(a.system.xi2 * 100), '%'] : [a.system.xi2, ''])],
@@ -21,23 +23,23 @@ const COLUMNS = [
 ];
 const ND_NAMES = {'mass m2': 'r', f2: 'ωa', 'ζ2': 'ξ2', 'slip force μN': 'slip force μ'};
 
-/* The comparison of PINS ([{label, exact, worst}]) from their ANSWERS, in
- * SI or not: column names and named rows of cells; null while an answer
- * has no SI members to show. */
-export function compareTable(pins, answers, si) {
+/* The comparison of PINS ([{label, exact, worst}]) from their ANSWERS
+ * (and their EXACT answers, or null), in SI or not: column names and named
+ * rows of cells; null while an answer has no SI members to show. */
+export function compareTable(pins, answers, si, exact) {
     const views = answers.map((a) => view(si, a));
     if (views.some((v) => !v)) return null;
     /* the worst case over a force range only when a pin has one */
     const robust = pins.some((p) => p.worst);
     const cols = COLUMNS.filter((c) => (si || !c[2]) && (robust || !c[0].startsWith('worst')));
     return {columns: ['design'].concat(cols.map(([name]) => (si ? name : ND_NAMES[name] || name))),
-            rows: pins.map((p, i) => ({name: p.label, cells: cols.map((c) => c[1](answers[i], views[i], p))}))};
+            rows: pins.map((p, i) => ({name: p.label, cells: cols.map((c) => c[1](answers[i], views[i], p, exact && exact[i]))}))};
 }
 
 /* ONUNPIN(i) unpins the I-th. */
 export function renderCompare(pins, compare, si, onUnpin) {
     if (!compare || compare.answers.length !== pins.length) return;
-    const t = compareTable(pins, compare.answers, si);
+    const t = compareTable(pins, compare.answers, si, compare.exact);
     if (!t) return;
     const table = $('compare-table');
     setHead(table, t.columns.concat(['actions']));

@@ -118,7 +118,7 @@ export function designsCsv(state, si) {
 }
 export function compareCsv(state, si) {
     const c = state.compare;
-    const table = c && state.pins.length && compareTable(state.pins, c.answers, si);
+    const table = c && state.pins.length && compareTable(state.pins, c.answers, si, c.exact);
     /* each pin is a whole system of its own: its parameters as sent */
     const own = state.pins.map((p) => `# ${p.label}: ` + Object.entries(p.request.physical || p.request.system)
         .map(([k, x]) => `${k}=${x}`).join(', ') + (p.request.physical ? ' (SI: kg, N/m, N s/m, N)' : ' (nondimensional)'));

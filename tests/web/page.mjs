@@ -1211,7 +1211,7 @@ await check("issue 23 items 6, 8, 2: the footbridge's CSVs (exact check, acceler
   await redraw(p, "designs", () => p.click("#run-design"));
   runs.stop();
   const table = await named(p, "#design-table");
-  const answers = {};
+  const answers = {}, exactStroke = {};
   for (const b of runs.bodies) answers[b.criterion === "minmax" ? "min-max" : "equal resonance"] = await api("design", b);
   for (const [name, d] of Object.entries(answers)) {
     const row = table.find((r) => r.design === name);
@@ -1221,6 +1221,7 @@ await check("issue 23 items 6, 8, 2: the footbridge's CSVs (exact check, acceler
     expect(close(siValue(row["largest stroke (equivalent)"], "m"), Math.max(...e.stroke_m), 1e-4) &&
            close(siValue(row["largest stroke (exact)"], "m"), Math.max(...x.stroke_m), 1e-4),
            `${name}: ${row["largest stroke (equivalent)"]} / ${row["largest stroke (exact)"]} vs API ${Math.max(...e.stroke_m)} / ${Math.max(...x.stroke_m)}`);
+    exactStroke[name] = Math.max(...x.stroke_m);
   }
   // Its CSV: the structure alone in the comments, each design's absorber in its row,
   // every column with its unit, numbers in their shortest round-trip form without float noise.
@@ -1244,8 +1245,11 @@ await check("issue 23 items 6, 8, 2: the footbridge's CSVs (exact check, acceler
   expect((await text(p, "#announce")).endsWith(await text(p, "#peak")), await text(p, "#announce"));
   expect(/^Applied the min-max design\. Response: 401 points/.test(await text(p, "#status")), await text(p, "#status"));
   await axeClean(p, "applied by keyboard");
-  // Pinned: the pin's own parameters in the pinned CSV.
+  // Pinned: its exact stroke in the table, the pin's own parameters in the pinned CSV.
   await redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(2) button.pin"));
+  const pinRow = (await named(p, "#compare-table")).find((r) => r.design === "min-max");
+  expect(close(siValue(pinRow["largest stroke (exact)"], "m"), exactStroke["min-max"], 1e-4),
+         `pinned exact stroke ${pinRow["largest stroke (exact)"]} vs API ${exactStroke["min-max"]} m`);
   const pcsv = parseCsv((await downloadText(p, () => p.click("#compare-csv"))).body.toString());
   const line = pcsv.comments.find((c) => c.startsWith("# min-max: "));
   expect(line && line.includes(`k2=${answers["min-max"].k2}`) && line.includes(`m1=${body.physical.m1}`), pcsv.comments.join(" / "));
