@@ -1,13 +1,22 @@
 /* Refusals next to their field: the API's (a Problem's JSON Pointer
  * `field` names the input) and the page's own. */
 import {parseNumber} from './format.js';
+import {inUserTerms} from './refusals.js';
 import {$} from './view-cards.js';
 
+/* INPUT described (ON) or no longer by the element ID, among its others
+ * (a hint, a note, a refusal). */
+function describe(input, id, on) {
+    const ids = (input.getAttribute('aria-describedby') || '').split(' ').filter((x) => x && x !== id);
+    if (on) ids.push(id);
+    if (ids.length) input.setAttribute('aria-describedby', ids.join(' '));
+    else input.removeAttribute('aria-describedby');
+}
 export function clearErrors(scope) {
     for (const el of scope.querySelectorAll('.field-error')) el.remove();
     for (const el of scope.querySelectorAll('[aria-invalid]')) {
         el.removeAttribute('aria-invalid');
-        el.removeAttribute('aria-describedby');
+        describe(el, el.id + '-error', false);
     }
     for (const el of scope.querySelectorAll('p.error')) el.textContent = '';
 }
@@ -30,17 +39,28 @@ export function inputFor(pointer, scopes) {
     }
     return null;
 }
+/* An input edited: its refusal was of the old value. */
+export function clearField(input) {
+    const msg = document.getElementById(input.id + '-error');
+    if (!msg) return;
+    msg.remove();
+    input.removeAttribute('aria-invalid');
+    describe(input, msg.id, false);
+}
 export function markField(input, text) {
     const id = input.id + '-error';
     const old = document.getElementById(id);
-    if (old) { old.textContent += '; ' + text; return; }
+    if (old) {
+        if (!old.textContent.includes(text)) old.textContent += '; ' + text;
+        return;
+    }
     const msg = document.createElement('span');
     msg.className = 'field-error';
     msg.id = id;
     msg.setAttribute('role', 'alert');
     msg.textContent = text;
     input.setAttribute('aria-invalid', 'true');
-    input.setAttribute('aria-describedby', id);
+    describe(input, id, true);
     input.closest('.field').appendChild(msg);
 }
 /* A time-domain request over the server's budget is a matter of the
@@ -56,14 +76,23 @@ function budgetAdvice(p) {
     return {input: $('points'), text: `too much computation for the time-domain method: use at most ${fit} points ` +
             `(or the equivalent method)`};
 }
-/* ERR next to the input its pointer names in SCOPES, else in FALLBACK. */
-export function showError(err, scopes, fallback) {
+/* The input of SCOPES that Problem P of a request made from model M
+ * blames, and the words: the user's (refusals.js) where the page has
+ * them.  XI2: the ξ2 input of the form sent. */
+export function placeProblem(p, scopes, m, xi2) {
+    const said = m && inUserTerms(p, m, xi2);
+    const own = said && said.id && $(said.id);
+    const input = own && !own.disabled ? own : p.field ? inputFor(p.field, scopes) : null;
+    return {input, text: said ? said.text : p.detail || p.title};
+}
+/* ERR of a request made from model M next to the input it blames in
+ * SCOPES, else in FALLBACK. */
+export function showError(err, scopes, fallback, m) {
     if (err.name === 'AbortError') return;
     const p = err.problem || {detail: String(err.message || err)};
     const advice = budgetAdvice(p);
     if (advice) { markField(advice.input, advice.text); return; }
-    const text = p.detail || p.title;
-    const input = p.field ? inputFor(p.field, scopes) : null;
+    const {input, text} = placeProblem(p, scopes, m);
     if (!input) {
         fallback.textContent = text + (p.field ? ' (' + p.field + ')' : '');
         return;
@@ -79,7 +108,7 @@ export function showLocalErrors(errors) {
 export function showNotes(notes) {
     for (const el of document.querySelectorAll('.field-note')) {
         const input = $(el.id.replace(/-note$/, ''));
-        if (input.getAttribute('aria-describedby') === el.id) input.removeAttribute('aria-describedby');
+        describe(input, el.id, false);
         el.remove();
     }
     for (const [id, text] of notes) {
@@ -88,7 +117,7 @@ export function showNotes(notes) {
         note.className = 'field-note';
         note.id = id + '-note';
         note.textContent = 'Check: ' + text;
-        if (!input.hasAttribute('aria-describedby')) input.setAttribute('aria-describedby', note.id);
+        describe(input, note.id, true);
         input.closest('.field').appendChild(note);
     }
 }

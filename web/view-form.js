@@ -7,6 +7,9 @@ import {$} from './view-cards.js';
 
 const INPUTS = 'aside input, aside select, #sim-at';
 export const si = () => $('units-si').checked;
+/* The acceleration as view V shows it: in SI the unit chosen and its size
+ * in m/s² (g is standard gravity, a definition). */
+export const accelUnit = (v) => (v.si && $('accel-unit').value === 'g' ? {unit: 'g', size: 9.80665} : {unit: v.u.acc, size: 1});
 
 /* Every input by id: its text, or for a box its value when checked (else
  * null). */
@@ -39,6 +42,8 @@ export function setUnits() {
     $('sim-at-label').textContent = on ? 'at f (Hz)' : 'at ω';
     $('des-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
     $('inv-xi2-label').textContent = on ? 'ζ2 for min-max (%)' : 'ξ2 for min-max';
+    /* one name a unit system: ξ (the paper's) nondimensional, ζ in SI */
+    for (const el of document.querySelectorAll('.damp')) el.textContent = on ? 'ζ2' : 'ξ2';
     setRobust();
 }
 export function setRobust() {
