@@ -1,10 +1,6 @@
 /* What the page still derives from an answer, because no answer carries it
- * yet: the primary's acceleration, and the stroke of a sampled motion.
- * Pure functions, no DOM. */
-
-/* The acceleration amplitude of a harmonic amplitude X at angular
- * frequency W (the response's points): W² X. */
-export const harmonic = (w, x) => w * w * x;
+ * yet: the acceleration and the stroke of a sampled motion (the response's
+ * acceleration is the server's).  Pure functions, no DOM. */
 
 /* Second differences of a uniformly sampled signal (null at the ends): the
  * acceleration of a time history. */

@@ -47,12 +47,14 @@ export function readingOf(m) {
 
 /* ---- requests ---------------------------------------------------------- */
 
-export const response = (m) => post('response', Object.assign({}, m.request, m.rangeRequest, {method: m.method}));
+/* With an explicit load the server answers the primary's acceleration too. */
+const FORCE = {load: {kind: 'force'}};
+export const response = (m) => post('response', Object.assign({}, m.request, m.rangeRequest, {method: m.method}, FORCE));
 export const simulate = (m) => post('simulate', Object.assign({}, m.request, m.atRequest));
 /* The time-domain response at the chosen frequencies of an answer A. */
 export function exact(m, a, indices) {
     const freqs = m.si ? {frequency_hz: indices.map((i) => a.frequency_hz[i])} : {omega: indices.map((i) => a.omega[i])};
-    return post('response', Object.assign({}, m.request, freqs, {method: 'time-domain'}));
+    return post('response', Object.assign({}, m.request, freqs, {method: 'time-domain'}, FORCE));
 }
 export const design = (kind, body, opts) => post(kind === 'design' ? 'design' : 'inverse-design', body, opts);
 /* The responses of the systems REQUESTS over the model's range, by METHOD

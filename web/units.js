@@ -18,6 +18,7 @@ const SI_LABELS = {
 const TWINS = {
     omega: ['frequency_hz', 'freq'], y1: ['x1', 'len'], y2: ['x2', 'len'], stroke: ['stroke_m', 'len'],
     friction_force: ['friction_force_n', 'force'], t: ['time_s'],
+    acceleration: ['acceleration_m_s2'],
     y1_uncontrolled: [null, 'len'], y1_uncontrolled_peak: [null, 'len'],
 };
 
@@ -45,7 +46,7 @@ const scaled = (x, k) => (x == null ? null : tidy(x * k));
 export function view(si, a) {
     if (!si) {
         const id = (x) => x;
-        return Object.assign({of: (obj, name) => obj[name], freq: id, len: id, force: id, angular: id}, ND_LABELS);
+        return Object.assign({of: (obj, name) => obj[name], freq: id, len: id, force: id}, ND_LABELS);
     }
     if (!a) return Object.assign({}, SI_LABELS);
     if (!a.physical) return null;
@@ -57,7 +58,5 @@ export function view(si, a) {
             return twin && obj[twin] !== undefined ? obj[twin] : to(kind)(obj[name]);
         },
         freq: to('freq'), len: to('len'), force: to('force'),
-        /* Hz as the angular frequency of a harmonic motion */
-        angular: (f) => 2 * Math.PI * f,
     }, SI_LABELS);
 }

@@ -1,6 +1,6 @@
 /* Exports: CSV of the response (the API's numbers as answered) and of the
  * design and comparison tables, PNG of any plot. */
-import {harmonic, relative, second} from './derive.js';
+import {relative, second} from './derive.js';
 import {ND} from './model.js';
 import {tidy, unitsOf, view} from './units.js';
 import {$} from './view-cards.js';
@@ -72,8 +72,8 @@ export function responseCsv(state, si) {
         };
         cols.push([`${v.si ? 'x1' : 'y1'}_exact (${len})`, at('y1')], [`stroke_exact (${len})`, at('stroke')]);
     }
-    if ($('accel').checked)
-        cols.push([`acceleration_1 (${v.si ? 'm/s²' : 'x_s ω1²'})`, v.of(a, 'omega').map((f, i) => tidy(harmonic(v.angular(f), v.of(a, 'y1')[i])))]);
+    if ($('accel').checked && a.acceleration)
+        cols.push([`acceleration_1 (${v.si ? 'm/s²' : 'x_s ω1²'})`, v.of(a, 'acceleration').map(tidy)]);
     const lines = csvPreamble(`frequency response, ${a.method} method` + (state.exact ? ', with the exact check' : ''), m, a, state.version);
     downloadLines('ftmd-response.csv', lines.concat(columnLines(cols, a.omega.length)));
 }

@@ -1,7 +1,6 @@
 /* The frequency response card (with its exact check and range guard) and
  * the limit friction card, drawn from one /response answer. */
 import {eng} from './format.js';
-import {harmonic} from './derive.js';
 import {view} from './units.js';
 import {$} from './view-cards.js';
 import {accelUnit} from './view-form.js';
@@ -29,7 +28,7 @@ export function renderResponse(response, exact, si, onPick) {
                   v.of(a, 'stroke'), v.of(a, 'friction_force')];
     const scales = [{key: 'F', label: 'friction force', unit: v.u.force}];
     const au = accelUnit(v);
-    const acc = $('accel').checked ? x.map((f, i) => harmonic(v.angular(f), y1[i]) / au.size) : null;
+    const acc = $('accel').checked && a.acceleration ? v.of(a, 'acceleration').map((y) => y / au.size) : null;
     if (acc) {
         series.push({label: 'primary acceleration', stroke: COLORS.acc, dash: [1, 3], width: 2, scale: 'A', unit: au.unit});
         data.push(acc);
@@ -59,7 +58,7 @@ export function renderResponse(response, exact, si, onPick) {
         (v.si ? `; |Y1| = ${eng(pk.y1, '')}, ω = ${eng(pk.omega, '')}.` : '.') +
         largestStroke(Math.max(...v.of(a, 'stroke')), v) +
         (v.si ? `; slip force μN = ${showValue(v.force(a.system.mu), 'N')}.` : `; slip force μ = ${eng(a.system.mu, '')}.`) +
-        (acc ? ` Peak acceleration ${showValue(Math.max(...acc), au.unit)} (${a.method}, (2π f)² x1).` : '');
+        (acc ? ` Peak acceleration ${showValue(Math.max(...acc), au.unit)} (${a.method}, the server's).` : '');
     renderExactReadout(response, exact, si);
     rangeGuard(a, v);
     renderMulim(a, v);

@@ -742,7 +742,7 @@ await check("SI workflow: design, apply, exact check", async () => {
   await (await page.$("#card-compare")).screenshot({ path: `${shots}/compare-si-1440.png` });
 });
 
-await check("item 7: the primary's acceleration on request, (2π f)² x1 of the API's answer", async () => {
+await check("item 7: the primary's acceleration on request, the API's acceleration_m_s2 ((2π f)² x1 of a harmonic answer)", async () => {
   await redraw(page, "response", () => page.check("#accel"));
   const s = await page.evaluate(() => {
     const u = window.ftmdPlots.response;
@@ -754,6 +754,7 @@ await check("item 7: the primary's acceleration on request, (2π f)² x1 of the 
                     mu: Number(await page.inputValue("#si-slip")) / 5000 };
   appliedSI.c2 = 2 * Number(await page.inputValue("#si-zeta2")) / 100 * phys.m2 * 2 * Math.PI * Number(await page.inputValue("#si-f2"));
   const a = await api("response", { physical: appliedSI, frequency_hz: designerRange });
+  // The server's acceleration_m_s2 is, for the equivalent (harmonic) answer, (2π f)² x1.
   for (const i of [0, 150, 400]) {
     const want = (2 * Math.PI * a.frequency_hz[i]) ** 2 * a.x1[i];
     expect(close(s[2][i], want, 1e-6), `point ${i}: page ${s[2][i]}, (2πf)² x1 = ${want}`);
@@ -1197,8 +1198,10 @@ await check("issue 23 items 6, 8, 2: the footbridge's CSVs (exact check, acceler
   const ex = await api("response", { physical: body.physical, frequency_hz: idx.map((i) => eq.frequency_hz[i]), method: "time-domain" });
   idx.forEach((i, j) => expect(Number(csv.cols.x1_exact[i]) === ex.x1[j] && Number(csv.cols.stroke_exact[i]) === ex.stroke_m[j],
                                `point ${i}: ${csv.cols.x1_exact[i]} ${csv.cols.stroke_exact[i]} vs API ${ex.x1[j]} ${ex.stroke_m[j]}`));
-  eq.x1.forEach((x, i) => { const w = 2 * Math.PI * eq.frequency_hz[i];
-    expect(close(Number(csv.cols.acceleration_1[i]), w * w * x, 1e-12), `acceleration[${i}] ${csv.cols.acceleration_1[i]} vs ${w * w * x}`); });
+  // The acceleration is the server's (the page asks with an explicit load).
+  expect(Array.isArray(eq.acceleration_m_s2), "no acceleration_m_s2 in the answer to the page's request");
+  eq.acceleration_m_s2.forEach((x, i) =>
+    expect(close(Number(csv.cols.acceleration_1[i]), x, 1e-12), `acceleration[${i}] ${csv.cols.acceleration_1[i]} vs ${x}`));
   expect(csv.head.every((h) => h === "regime" || / \((Hz|m|N|-|m\/s²)\)$/.test(h)), csv.head.join(","));
   // The exact check compares the stroke too, at the points it checked.
   const readout = await text(p, "#exact-readout");
@@ -1356,16 +1359,17 @@ await check("issue 23 item 9: no simulation on a double-click; the normalisation
   expect(close(chosen[0], a.system.mu * N, 1e-12) && close(chosen[0], DESIGNER.slip, 1e-9), `chosen ${chosen[0]} N`);
   a.mu_limit.forEach((m, i) => { if (stick[i] != null) expect(close(stick[i], m * N, 1e-12), `μlim N[${i}] ${stick[i]} vs ${m * N}`); });
   expect((await q.evaluate(() => window.ftmdPlots.mulim.series.map((s) => s.label).join("|"))).includes("slip force to stick"), "not in forces");
-  // The acceleration in g: (2π f)² x1 of the API's answer over standard gravity, kept in the link.
+  // The acceleration in g: the API's acceleration_m_s2 over standard gravity, kept in the link.
   await redraw(q, "response", () => q.check("#accel"));
   await redraw(q, "response", () => q.selectOption("#accel-unit", "g"));
   const accel = await q.evaluate(() => { const u = window.ftmdPlots.response;
     const j = u.series.findIndex((s) => s.label === "primary acceleration"); return [u.series[j].unit, Array.from(u.data[j])]; });
   const G = 9.80665;
   expect(accel[0] === "g", `unit ${accel[0]}`);
-  a.x1.forEach((x, i) => { const w = 2 * Math.PI * a.frequency_hz[i];
-    expect(close(accel[1][i], w * w * x / G, 1e-12), `acceleration[${i}] ${accel[1][i]} g vs ${w * w * x / G}`); });
-  const peakG = Math.max(...a.x1.map((x, i) => (2 * Math.PI * a.frequency_hz[i]) ** 2 * x / G));
+  const la = await api("response", { physical: phys, frequency_hz: designerRange, load: { kind: "force" } });
+  la.acceleration_m_s2.forEach((x, i) =>
+    expect(close(accel[1][i], x / G, 1e-12), `acceleration[${i}] ${accel[1][i]} g vs ${x / G}`));
+  const peakG = Math.max(...la.acceleration_m_s2) / G;
   expect(close(siValue(/Peak acceleration (.*)/.exec(await text(q, "#peak"))[1], "g"), peakG, 1e-4) && /accel-unit=g/.test(q.url()),
          `${await text(q, "#peak")} vs ${peakG} g; ${q.url()}`);
   await q.context().close();
