@@ -35,22 +35,22 @@ static inline double ftmdi_load_share(const ftmd_system *s)
     return s->load == FTMD_LOAD_BASE || s->load == FTMD_LOAD_BASE_DISPLACEMENT;
 }
 
-/* The quantity s's peaks measure, of a point and of a periodic motion. */
+/* The quantity s's peaks measure, of a point and of a periodic motion
+ * (both carry y1, velocity, acceleration and stroke). */
+#define FTMDI_QUANTITY(s, p)                                                  \
+    ((s)->quantity == FTMD_VELOCITY       ? (p)->velocity                     \
+     : (s)->quantity == FTMD_ACCELERATION ? (p)->acceleration                 \
+     : (s)->quantity == FTMD_STROKE       ? (p)->stroke                       \
+                                          : (p)->y1)
 static inline double ftmdi_point_quantity(const ftmd_system *s,
                                           const ftmd_point *p)
 {
-    return s->quantity == FTMD_VELOCITY       ? p->velocity
-           : s->quantity == FTMD_ACCELERATION ? p->acceleration
-           : s->quantity == FTMD_STROKE       ? p->stroke
-                                              : p->y1;
+    return FTMDI_QUANTITY(s, p);
 }
 static inline double ftmdi_periodic_quantity(const ftmd_system *s,
                                              const ftmd_periodic *p)
 {
-    return s->quantity == FTMD_VELOCITY       ? p->velocity
-           : s->quantity == FTMD_ACCELERATION ? p->acceleration
-           : s->quantity == FTMD_STROKE       ? p->stroke
-                                              : p->y1;
+    return FTMDI_QUANTITY(s, p);
 }
 
 /* The equivalent-damping phasors Y1, Y2 of s at omega for any load (the

@@ -2,8 +2,10 @@
  * applied, with its verdict, against the viscous baseline and its worst
  * case), the inputs, the designs with the chosen one marked, the methods
  * and their caveats (the plots print from their cards, with legends). */
+import {view} from './units.js';
 import {$, element} from './view-cards.js';
 import {cellText, designTable} from './view-designs.js';
+import {showValue} from './view-plots.js';
 
 const today = () => new Date().toISOString().slice(0, 10);
 
@@ -44,6 +46,20 @@ function recommendation(t, applied) {
     return out;
 }
 
+/* The primary's peak acceleration on the response shown (the server's
+ * `acceleration`, the comfort number of footbridges and floors), in m/s²
+ * and in g in SI. */
+function peakAcceleration(state, si) {
+    const a = state.response && state.response.answer;
+    const v = a && a.acceleration && view(si, a);
+    if (!v) return [];
+    const acc = v.of(a, 'acceleration'), i = acc.indexOf(Math.max(...acc));
+    const g = si ? ` (${showValue(acc[i] / 9.80665, 'g')})` : '';
+    return [element('p', `Peak acceleration of the primary on the response shown: ${showValue(acc[i], v.u.acc)}${g} ` +
+                         `at ${v.freqName} = ${showValue(v.of(a, 'omega')[i], v.u.freq)} (${a.method} method).`,
+                    'peak-acceleration')];
+}
+
 /* The design table as printed: without its buttons, the chosen row marked. */
 function designsCopy(applied) {
     const copy = $('design-table').cloneNode(true);
@@ -63,7 +79,8 @@ export function buildReport(state, si) {
     body.innerHTML = '';
     body.append(masthead(state, si));
     const t = state.designs && designTable(state.designs, si);
-    body.append(element('h3', 'Recommendation'), ...recommendation(t, state.applied));
+    body.append(element('h3', 'Recommendation'), ...recommendation(t, state.applied),
+                ...peakAcceleration(state, si));
     body.append(element('h3', 'Inputs'));
     const inputs = element('table');
     inputs.createCaption().textContent = 'The system as entered';

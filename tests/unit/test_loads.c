@@ -148,54 +148,46 @@ static void slipping_points_equal_rk4_transient(void **state)
         check_point_against_rk4(loads[l], 0.05, 0.95, FTMD_SLIP, 0);
 }
 
-/* An unbalance is the force fe ω² at each ω: every answer is the force
- * system's at that amplitude (μ too is unchanged: it does not scale). */
-static void unbalance_is_the_force_growing_with_omega_squared(void **state)
+/* A load growing with ω² is, at each ω, its fixed twin of amplitude fe ω²
+ * (μ does not scale): every answer of the one is the other's, through the
+ * equivalent kernel or its complex path and through the exact motion. */
+static void grows_like_its_fixed_twin(ftmd_load growing, ftmd_load fixed)
 {
-    (void)state;
-    const double ws[] = {0.5, 0.85, 0.95, 1.2};
+    const double ws[] = {0.5, 0.85, 0.95, 1.2, 1.7};
     for (size_t i = 0; i < sizeof ws / sizeof *ws; i++) {
         double w = ws[i];
-        ftmd_system u = loaded(FTMD_LOAD_UNBALANCE, 0.3);
-        ftmd_system f = u;
-        f.load = FTMD_LOAD_FORCE;
-        f.fe = u.fe * w * w;
-        ftmd_point pu, pf;
-        assert_int_equal(ftmd_response_equivalent_point(&u, w, &pu), FTMD_OK);
+        ftmd_system g = loaded(growing, 0.3);
+        ftmd_system f = g;
+        f.load = fixed;
+        f.fe = g.fe * w * w;
+        ftmd_point pg, pf;
+        assert_int_equal(ftmd_response_equivalent_point(&g, w, &pg), FTMD_OK);
         assert_int_equal(ftmd_response_equivalent_point(&f, w, &pf), FTMD_OK);
-        assert_rel(pu.y1, pf.y1, 1e-12);
-        assert_rel(pu.stroke, pf.stroke, 1e-12);
-        assert_rel(pu.mu_limit, pf.mu_limit, 1e-12);
-        assert_rel(pu.y1_uncontrolled, pf.y1_uncontrolled, 1e-12);
-        ftmd_periodic eu, ef;
-        assert_int_equal(ftmd_periodic_steady(&u, w, &eu, NULL), FTMD_OK);
+        assert_rel(pg.y1, pf.y1, 1e-12);
+        assert_rel(pg.stroke, pf.stroke, 1e-12);
+        assert_rel(pg.mu_limit, pf.mu_limit, 1e-12);
+        assert_rel(pg.y1_uncontrolled, pf.y1_uncontrolled, 1e-12);
+        assert_rel(pg.acceleration, pf.acceleration, 1e-12);
+        ftmd_periodic eg, ef;
+        assert_int_equal(ftmd_periodic_steady(&g, w, &eg, NULL), FTMD_OK);
         assert_int_equal(ftmd_periodic_steady(&f, w, &ef, NULL), FTMD_OK);
-        assert_rel(eu.y1, ef.y1, 1e-9);
-        assert_rel(eu.acceleration, ef.acceleration, 1e-9);
+        assert_rel(eg.y1, ef.y1, 1e-9);
+        assert_rel(eg.acceleration, ef.acceleration, 1e-9);
     }
 }
 
-/* The general (complex) path of the equivalent response gives the
- * vectorised kernel's answers for the force load: a base load with β = 0
- * is a force, so compare the force through both by a load whose
- * amplitude does not grow: the displacement load at ω = 1 is the base
- * acceleration load, and the paper's Fig. 2 force checks the kernel. */
+/* The unbalance against the force (whose equivalent answers come from the
+ * vectorised kernel: the complex path is checked against it here). */
+static void unbalance_is_the_force_growing_with_omega_squared(void **state)
+{
+    (void)state;
+    grows_like_its_fixed_twin(FTMD_LOAD_UNBALANCE, FTMD_LOAD_FORCE);
+}
+
 static void base_displacement_is_base_acceleration_fe_omega_squared(void **state)
 {
     (void)state;
-    const double ws[] = {0.6, 0.9, 1.05, 1.7};
-    for (size_t i = 0; i < sizeof ws / sizeof *ws; i++) {
-        double w = ws[i];
-        ftmd_system d = loaded(FTMD_LOAD_BASE_DISPLACEMENT, 0.3);
-        ftmd_system a = d;
-        a.load = FTMD_LOAD_BASE;
-        a.fe = d.fe * w * w;
-        ftmd_point pd, pa;
-        assert_int_equal(ftmd_response_equivalent_point(&d, w, &pd), FTMD_OK);
-        assert_int_equal(ftmd_response_equivalent_point(&a, w, &pa), FTMD_OK);
-        assert_rel(pd.y1, pa.y1, 1e-12);
-        assert_rel(pd.acceleration, pa.acceleration, 1e-12);
-    }
+    grows_like_its_fixed_twin(FTMD_LOAD_BASE_DISPLACEMENT, FTMD_LOAD_BASE);
 }
 
 /* Far from the stick-slip boundary the equivalent damping is within a few

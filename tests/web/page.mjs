@@ -1074,13 +1074,14 @@ await check("issue 23 items 3, 4: a robust design states its worst case over the
   await p.context().close();
 });
 
-await check("issue 23 item 5: the printed report: project fields from the link, the recommendation, every plot's legend, the report on page 1", async () => {
+await check("issue 23 item 5: the printed report: project fields from the link, the recommendation, the peak acceleration, every plot's legend, the report on page 1", async () => {
   const p = await newPage(1440, 900);
   const who = { "rep-project": "Press hall B foundation", "rep-client": "Acme Presses", "rep-engineer": "J. Doe", "rep-date": "2026-12-19" };
   await open(p, FOUNDATION_URL + "&" + new URLSearchParams(who));
   await redraw(p, "designs", () => p.click("#run-inverse"));
   const chosen = (await named(p, "#design-table")).find((r) => r.design === "exact min-max");
-  await redraw(p, "sim", () => p.click("#design-table tbody tr:nth-child(3) button.apply"));
+  const applied = await sentBody(p, "response",
+    () => redraw(p, "sim", () => p.click("#design-table tbody tr:nth-child(3) button.apply")));
   await idle(p);
   await redraw(p, "compare", () => p.click("#design-table tbody tr:nth-child(3) button.pin"));
   await redraw(p, "compare", () => p.click("#design-table tbody tr:last-child button.pin"));
@@ -1091,6 +1092,11 @@ await check("issue 23 item 5: the printed report: project fields from the link, 
   for (const v of Object.values(who)) expect(body.includes(v), `no "${v}" in the report`);
   expect(body.includes(`Recommended: the exact min-max design. meets target (exact): ${chosen["meets target (exact)"]}`), body.slice(0, 400));
   expect(body.includes("Against the viscous baseline"), "no comparison with the viscous baseline");
+  // The peak acceleration: the server's, on the response the page shows (its own request).
+  const shown = await api("response", applied);
+  const peakAcc = Math.max(...shown.acceleration_m_s2);
+  const said = /Peak acceleration of the primary on the response shown: (\S+ \S+)/.exec(body);
+  expect(said && close(siValue(said[1], "m/s²"), peakAcc, 5e-3), `${said && said[1]} vs ${peakAcc} m/s²`);
   expect(await p.$eval("#report-body tr.chosen th", (th) => th.textContent) === "exact min-max (recommended)", "the chosen row is not marked");
   await p.emulateMedia({ media: "print" });
   await p.waitForFunction(() => Object.values(window.ftmdPlots).every((u) => u.width === 680));
