@@ -86,7 +86,8 @@ static int read_answers(FILE *in, const char *path, cli_answered *done,
                 strerror(errno));
         rc = -1;
     }
-    qsort(done->ids, done->count, sizeof *done->ids, by_text);
+    if (done->count) /* qsort of none would be handed a null array */
+        qsort(done->ids, done->count, sizeof *done->ids, by_text);
     return rc;
 }
 
